@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.22)
+project(handar VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+# The vision hot path is written as plain loops the compiler vectorises.
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -ftree-vectorize -DNDEBUG")
+
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(GTest REQUIRED)
+
+# OpenCV headers are third-party: keep their warnings out of ours.
+include_directories(SYSTEM ${OpenCV_INCLUDE_DIRS})
+include_directories(${CMAKE_SOURCE_DIR}/src)
+
+add_subdirectory(src)
+add_subdirectory(bench)
+
+enable_testing()
+add_subdirectory(tests)

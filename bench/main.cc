@@ -1,0 +1,12 @@
+// `make bench`: the benchmarks with Google Benchmark's own reporters and flags.
+#include <benchmark/benchmark.h>
+
+#include "bench/vision_bench.h"
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  handar::RegisterVisionBenchmarks(handar::HandFeatureParams{}, 5);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

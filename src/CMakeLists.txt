@@ -1,0 +1,37 @@
+configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/core/version.h @ONLY)
+
+add_library(handar_core STATIC
+  core/json_params.cc
+  core/paths.cc
+  core/types.cc
+  io/image_io.cc)
+target_include_directories(handar_core PUBLIC ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(handar_core PRIVATE HANDAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(handar_core PUBLIC nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+
+add_library(handar_vision STATIC
+  vision/skin_segmenter.cc
+  vision/hand_extractor.cc
+  vision/fingertips.cc
+  vision/finger_identity.cc
+  vision/fingertip_tracker.cc
+  vision/hand_features.cc)
+target_link_libraries(handar_vision PUBLIC handar_core Eigen3::Eigen ${OpenCV_LIBS})
+
+add_library(handar_synth STATIC
+  synth/silhouette.cc)
+target_link_libraries(handar_synth PUBLIC handar_core ${OpenCV_LIBS})
+
+add_library(handar_app STATIC
+  app/config.cc
+  app/json_out.cc
+  app/cli_common.cc
+  app/cmd_detect.cc
+  app/cmd_config.cc
+  app/cmd_bench.cc)
+target_link_libraries(handar_app PUBLIC handar_vision handar_bench_cases CLI11::CLI11)
+
+add_executable(handar app/main.cc)
+target_link_libraries(handar PRIVATE handar_app)
+set_target_properties(handar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+install(TARGETS handar RUNTIME DESTINATION bin)

@@ -1,0 +1,40 @@
+// What every subcommand shares: the --config option, loading the config once the
+// command line is parsed, and the error boundary that turns exceptions into the one
+// line "handar: error: ..." with the exit code of DESIGN.md.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "app/config.h"
+
+namespace handar {
+
+struct CommonOptions {
+  std::string config_path;
+  // Loads the config file if one was given, else the defaults.
+  Config LoadConfig() const;
+};
+
+// A subcommand's body: returns the process exit code.
+using CommandBody = std::function<int(const Config&)>;
+
+// Adds a subcommand with --config, whose callback runs `body` inside the error boundary.
+CLI::App* AddCommand(CLI::App& app, const std::string& name, const std::string& description,
+                     std::shared_ptr<CommonOptions> common, int* exit_code, CommandBody body);
+
+// Prints "handar: error: <message>" on stderr.
+void PrintError(const std::string& message);
+
+// Runs `body`, mapping handar::Error, cv::Exception and std::exception to an error
+// line and exit code.
+int RunGuarded(const std::function<int()>& body);
+
+void AddDetectCommand(CLI::App& app, int* exit_code);
+void AddConfigCommand(CLI::App& app, int* exit_code);
+void AddBenchCommand(CLI::App& app, int* exit_code);
+
+}  // namespace handar

@@ -1,0 +1,68 @@
+// `handar detect`: hand features of still images, one JSON line (or one summary line)
+// per image. A bad image gets its error line and the others still run; the exit code
+// is then 2.
+#include <chrono>
+#include <iostream>
+
+#include "app/cli_common.h"
+#include "app/json_out.h"
+#include "io/image_io.h"
+
+namespace handar {
+namespace {
+
+struct DetectOptions {
+  bool json = false;
+  std::vector<std::string> images;
+};
+
+void PrintSummary(const std::string& path, const std::vector<Hand>& hands, double ms) {
+  std::cout << path << ": " << hands.size() << " hand(s)";
+  for (const Hand& hand : hands)
+    std::cout << "; " << HandSideName(hand.side) << " hand, " << hand.fingertips.size()
+              << " finger(s) extended, palm at (" << RoundTo(hand.palm_center.x, 0.1) << ", "
+              << RoundTo(hand.palm_center.y, 0.1) << ")";
+  std::cout << " [" << RoundTo(ms, 0.01) << " ms]\n";
+}
+
+int RunDetect(const DetectOptions& options, const Config& config) {
+  HandFeatureExtractor extractor(config.features);
+  std::vector<Hand> hands;
+  int exit_code = 0;
+  for (const std::string& path : options.images) {
+    const int code = RunGuarded([&] {
+      const cv::Mat image = LoadBgrImage(path);
+      const auto start = std::chrono::steady_clock::now();
+      extractor.Process(image, &hands);
+      const double ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      if (options.json) {
+        nlohmann::json line = {{"image", path},      {"width", image.cols},
+                               {"height", image.rows}, {"ms", RoundTo(ms, 0.001)},
+                               {"hands", nlohmann::json::array()}};
+        for (const Hand& hand : hands) line["hands"].push_back(HandJson(hand));
+        std::cout << line.dump() << "\n";
+      } else {
+        PrintSummary(path, hands, ms);
+      }
+      return 0;
+    });
+    if (code != 0 && exit_code == 0) exit_code = code;
+  }
+  std::cout.flush();
+  return exit_code;
+}
+
+}  // namespace
+
+void AddDetectCommand(CLI::App& app, int* exit_code) {
+  auto common = std::make_shared<CommonOptions>();
+  auto options = std::make_shared<DetectOptions>();
+  CLI::App* command = AddCommand(app, "detect", "hand features (palm, fingertips, side) per image",
+                                 common, exit_code,
+                                 [options](const Config& config) { return RunDetect(*options, config); });
+  command->add_flag("--json", options->json, "one JSON line per image (DESIGN.md contract)");
+  command->add_option("images", options->images, "image files")->required();
+}
+
+}  // namespace handar

@@ -1,0 +1,35 @@
+// The config file: every stage's Params under one section each, as JSON. Missing keys
+// keep their defaults; an unknown key or an out-of-range value is an InputError
+// naming "section.key". `handar config --dump` prints the defaults.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "vision/fingertip_tracker.h"
+#include "vision/hand_features.h"
+
+namespace handar {
+
+struct Config {
+  HandFeatureParams features;
+  FingertipTrackerParams tracker;
+};
+
+// Visits (section name, Params&) for every section of the config, in file order.
+template <class Self, class F>
+void ForEachSection(Self& config, F&& f) {
+  f("features", config.features);
+  f("skin", config.features.skin);
+  f("hands", config.features.hands);
+  f("fingertips", config.features.fingertips);
+  f("identity", config.features.identity);
+  f("tracker", config.tracker);
+}
+
+Config LoadConfig(const std::string& path);  // throws InputError
+nlohmann::json ConfigToJson(const Config& config);
+Config ConfigFromJson(const nlohmann::json& json, const std::string& origin);
+
+}  // namespace handar

@@ -1,0 +1,43 @@
+// Per-frame data that travels between the vision stages. Image-space features use
+// OpenCV's pixel types (they come from and go back to OpenCV calls); 3D geometry in
+// later stages uses Eigen.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <array>
+#include <string_view>
+#include <vector>
+
+namespace handar {
+
+enum class HandSide { kUnknown, kLeft, kRight };
+std::string_view HandSideName(HandSide side);
+
+// Finger names in the thumb→little order used everywhere in handar.
+enum class Finger : int { kUnknown = -1, kThumb = 0, kIndex, kMiddle, kRing, kLittle };
+inline constexpr std::array<std::string_view, 5> kFingerNames = {"thumb", "index", "middle",
+                                                                  "ring", "little"};
+
+struct Fingertip {
+  cv::Point2f position;   // sub-pixel tip, input-image pixels
+  cv::Point2f direction;  // unit vector from the finger's base toward the tip
+  int contour_index = 0;  // index of the tip's contour point
+  float width = 0;        // finger width near the tip, pixels
+  Finger finger = Finger::kUnknown;
+  int id = -1;  // stable tracking id, -1 before tracking
+};
+
+struct Hand {
+  std::vector<cv::Point> contour;  // outer boundary, counter-clockwise in image coordinates
+  cv::Rect bbox;
+  double area = 0;  // pixels inside the contour
+  cv::Point2f palm_center;
+  float palm_radius = 0;  // distance-transform maximum (eq. 3)
+  cv::Point2f wrist_direction;  // unit vector from the palm centre toward the wrist
+  std::vector<Fingertip> fingertips;  // extended fingers, thumb→little once identified
+  HandSide side = HandSide::kUnknown;
+  float side_confidence = 0;  // 0 = a guess, 1 = certain
+};
+
+}  // namespace handar

@@ -1,0 +1,55 @@
+// Finger identity and handedness. Tips are ordered by their angle about the palm
+// centre, measured from the hand's up direction (away from the wrist); the thumb is the
+// end finger set apart by the widest angular gap, lying far to the side, and shorter
+// than the rest; the other fingers take the names whose typical angles fit them in
+// order. The thumb's side gives handedness, given whether the palm faces the camera
+// and whether the image is mirrored. With two hands in a frame they are told apart
+// together: the surer hand decides, and without any thumb their image positions do.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/params.h"
+#include "core/types.h"
+
+namespace handar {
+
+struct FingerIdentityParams {
+  bool palm_faces_camera = true;  // the hands show their palms to the camera
+  bool mirrored = false;          // the image is mirrored (a selfie view)
+  double thumb_min_gap_deg = 24;  // least angular gap that sets the thumb apart
+  double thumb_min_angle_deg = 48;  // a lone finger this far from "up" is the thumb
+  std::string left_hand_image_side = "right";  // where the left hand is when no thumb tells
+
+  template <class Self, class V>
+  static void Fields(Self& self, V& v) {
+    v("palm_faces_camera", self.palm_faces_camera, "palms face the camera (else backs)");
+    v("mirrored", self.mirrored, "images are mirrored left to right");
+    v("thumb_min_gap_deg", self.thumb_min_gap_deg, RealRange{0, 180},
+      "angular gap that sets the thumb apart from the index");
+    v("thumb_min_angle_deg", self.thumb_min_angle_deg, RealRange{0, 180},
+      "angle from the hand axis that makes a lone finger the thumb");
+    v("left_hand_image_side", self.left_hand_image_side, Choices{"left", "right"},
+      "image side of the left hand of two when no thumb is seen");
+  }
+};
+
+class FingerIdentifier {
+ public:
+  explicit FingerIdentifier(const FingerIdentityParams& params);
+
+  // Orders each hand's fingertips thumb→little, names them when the thumb is found,
+  // and sets side and side_confidence on every hand.
+  void Process(std::vector<Hand>* hands) const;
+
+  // One hand: order and name its fingertips; returns the signed lateral position of
+  // the thumb (>0 right of the hand axis in the image), 0 when no thumb is found.
+  float IdentifyFingers(Hand* hand) const;
+
+ private:
+  HandSide SideFromThumb(float thumb_lateral) const;
+  FingerIdentityParams params_;
+};
+
+}  // namespace handar

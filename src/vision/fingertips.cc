@@ -1,0 +1,259 @@
+#include "vision/fingertips.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "vision/skin_segmenter.h"
+
+namespace handar {
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+float Dot(cv::Point2f a, cv::Point2f b) { return a.x * b.x + a.y * b.y; }
+float Length(cv::Point2f a) { return std::hypot(a.x, a.y); }
+cv::Point2f Normalized(cv::Point2f v) {
+  const float n = Length(v);
+  return n > 1e-6f ? v / n : cv::Point2f(0, -1);
+}
+
+}  // namespace
+
+FingertipDetector::FingertipDetector(const FingertipParams& params) : params_(params) {
+  ValidateParams(params_, "fingertips");
+}
+
+void FingertipDetector::Process(const cv::Mat& region, const cv::Size& frame, Hand* hand) {
+  hand->fingertips.clear();
+  const int n = static_cast<int>(hand->contour.size());
+  const int step = std::clamp(static_cast<int>(std::lround(params_.l_fraction * hand->palm_radius)),
+                              3, std::max(3, n / 8));
+  if (n < 4 * step) return;
+  FindPeaks(frame, *hand, step);
+  tips_.clear();
+  for (int index : peaks_) {
+    Fingertip tip = Refine(*hand, index, step);
+    tip.width = MeasureWidth(region, *hand, tip);
+    tips_.push_back(tip);
+  }
+  if (params_.split_touching) {
+    SplitTouching(*hand, step);
+    FindFusedNeighbours(region, *hand, step);
+  }
+  Merge(*hand);
+  hand->fingertips = tips_;
+}
+
+void FingertipDetector::FindPeaks(const cv::Size& frame, const Hand& hand, int step) {
+  const std::vector<cv::Point>& c = hand.contour;
+  const int n = static_cast<int>(c.size());
+  const float cos_peak = static_cast<float>(std::cos(params_.max_angle_deg * kDegToRad));
+  const float cos_wrist = static_cast<float>(std::cos(params_.wrist_exclusion_deg * kDegToRad));
+  const float min_distance = static_cast<float>(params_.min_tip_distance) * hand.palm_radius;
+  const float margin = static_cast<float>(params_.border_margin * FrameScale(frame.height));
+  curvature_.resize(n);
+  std::vector<uint8_t> candidate(n, 0);
+  for (int i = 0; i < n; ++i) {
+    const cv::Point2f p = c[i];
+    const cv::Point2f v1 = cv::Point2f(c[(i - step + n) % n]) - p;
+    const cv::Point2f v2 = cv::Point2f(c[(i + step) % n]) - p;
+    const float cosine = Dot(v1, v2) / std::max(1e-6f, Length(v1) * Length(v2));
+    curvature_[i] = cosine;
+    // With the contour in positive orientation, a peak turns one way, a valley the other.
+    const bool convex = v1.x * v2.y - v1.y * v2.x < 0;
+    const cv::Point2f from_palm = p - hand.palm_center;
+    const float distance = Length(from_palm);
+    const bool on_border =
+        p.x < margin || p.y < margin || p.x >= frame.width - margin || p.y >= frame.height - margin;
+    candidate[i] = cosine > cos_peak && convex && distance > min_distance && !on_border &&
+                   Dot(from_palm, hand.wrist_direction) < cos_wrist * distance;
+  }
+  // One peak per run of candidates: the point farthest from the palm centre.
+  peaks_.clear();
+  const int start = static_cast<int>(std::find(candidate.begin(), candidate.end(), 0) -
+                                     candidate.begin());
+  if (start == n) return;  // every point a candidate: not a hand
+  int best = -1;
+  float best_distance = 0;
+  for (int k = 1; k <= n; ++k) {
+    const int i = (start + k) % n;
+    if (candidate[i]) {
+      const float d = Length(cv::Point2f(c[i]) - hand.palm_center);
+      if (best < 0 || d > best_distance) best = i, best_distance = d;
+    } else if (best >= 0) {
+      peaks_.push_back(best);
+      best = -1;
+    }
+  }
+}
+
+Fingertip FingertipDetector::Refine(const Hand& hand, int index, int step) const {
+  const std::vector<cv::Point>& c = hand.contour;
+  const int n = static_cast<int>(c.size());
+  const cv::Point2f base =
+      (cv::Point2f(c[(index - step + n) % n]) + cv::Point2f(c[(index + step) % n])) * 0.5f;
+  Fingertip tip;
+  tip.direction = Normalized(cv::Point2f(c[index]) - base);
+  // The tip is the extreme contour point along the finger axis; averaging the points
+  // within half a pixel of the extreme gives sub-pixel precision on a round tip.
+  const int half = std::max(2, step / 2);
+  float best = -1e30f;
+  for (int k = -half; k <= half; ++k) best = std::max(best, Dot(c[(index + k + n) % n], tip.direction));
+  cv::Point2f sum(0, 0);
+  int count = 0, best_index = index;
+  for (int k = -half; k <= half; ++k) {
+    const int j = (index + k + n) % n;
+    if (Dot(c[j], tip.direction) >= best - 0.5f) {
+      sum += cv::Point2f(c[j]);
+      ++count;
+      if (std::abs(k) < std::abs(best_index - index)) best_index = j;
+    }
+  }
+  // Contour points are the centres of boundary pixels, half a pixel inside the edge.
+  tip.position = sum / count + 0.5f * tip.direction;
+  tip.contour_index = index;
+  (void)hand;
+  return tip;
+}
+
+bool FingertipDetector::Inside(const cv::Mat& region, const Hand& hand, cv::Point2f p) const {
+  const int x = cvRound(p.x) + 1 - hand.bbox.x, y = cvRound(p.y) + 1 - hand.bbox.y;
+  return x >= 0 && y >= 0 && x < region.cols && y < region.rows && region.at<uint8_t>(y, x);
+}
+
+float FingertipDetector::Extent(const cv::Mat& region, const Hand& hand, cv::Point2f from,
+                                cv::Point2f step, float limit) const {
+  // Distance from `from` to the region's edge along `step` (a unit vector), in 0.5 px
+  // steps; a gap ends the march, so a separate finger across it does not count.
+  float s = 0;
+  while (s < limit && Inside(region, hand, from + step * (s + 0.5f))) s += 0.5f;
+  return s;
+}
+
+float FingertipDetector::MeasureWidth(const cv::Mat& region, const Hand& hand,
+                                      const Fingertip& tip) const {
+  // Width across the finger axis, one expected finger width below the tip.
+  const float expected = static_cast<float>(params_.finger_width) * hand.palm_radius;
+  const cv::Point2f centre = tip.position - tip.direction * expected;
+  if (!Inside(region, hand, centre)) return 0;
+  const cv::Point2f across(-tip.direction.y, tip.direction.x);
+  const float limit = 3.0f * hand.palm_radius;
+  return Extent(region, hand, centre, across, limit) + Extent(region, hand, centre, -across, limit);
+}
+
+void FingertipDetector::FindFusedNeighbours(const cv::Mat& region, const Hand& hand, int step) {
+  // A finger pressed against a longer one has no peak of its own: it shows as a step
+  // in the longer finger's side. Walk down each finger's axis and watch the side
+  // extents; where one grows by most of a finger width, a neighbour's tip begins.
+  const float expected = static_cast<float>(params_.finger_width) * hand.palm_radius;
+  const float min_distance = static_cast<float>(params_.min_tip_distance) * hand.palm_radius;
+  const float jump = static_cast<float>(params_.neighbour_jump) * expected;
+  const float limit = 3.0f * hand.palm_radius;
+  // A curled finger's knuckle makes a step too, but further down than a fused tip.
+  const float max_depth = static_cast<float>(params_.neighbour_max_depth) * hand.palm_radius;
+  const std::vector<cv::Point>& c = hand.contour;
+  const int n = static_cast<int>(c.size());
+  const size_t count = tips_.size();
+  const int rise = std::max(2, static_cast<int>(std::lround(0.6f * expected)));  // steps, 1 px each
+  for (size_t t = 0; t < count; ++t) {
+    const Fingertip tip = tips_[t];
+    const cv::Point2f across(-tip.direction.y, tip.direction.x);
+    for (float side : {-1.0f, 1.0f}) {
+      const cv::Point2f out = across * side;
+      // The side extent at each depth below the tip, down to where the axis leaves the hand.
+      profile_.clear();
+      for (float depth = 0.5f * expected; depth < max_depth + expected; depth += 1.0f) {
+        const cv::Point2f axis = tip.position - tip.direction * depth;
+        if (!Inside(region, hand, axis)) break;
+        profile_.push_back(Extent(region, hand, axis, out, limit));
+      }
+      float plateau = profile_.empty() ? 0 : profile_[0];
+      const int m = static_cast<int>(profile_.size());
+      for (int k = rise; k + rise < m; ++k) {
+        plateau = std::min(plateau, profile_[k - rise]);
+        // A fingertip beside the finger: an abrupt step (within `rise` px of depth)
+        // that stays (a finger follows it), not the gradual widening toward the palm.
+        const bool step_up = profile_[k] - profile_[k - rise] >= jump && profile_[k] - plateau >= jump;
+        const bool stays = profile_[k + rise] - plateau >= jump;
+        if (!step_up || !stays) continue;
+        const float depth = 0.5f * expected + static_cast<float>(k);
+        if (depth > max_depth) break;
+        const cv::Point2f axis = tip.position - tip.direction * depth;
+        const cv::Point2f guess = axis + out * (plateau + 0.5f * expected);
+        if (cv::norm(guess - hand.palm_center) < min_distance) break;
+        int best = -1;
+        float best_along = -1e30f;
+        for (int j = 0; j < n; ++j) {
+          const cv::Point2f d = cv::Point2f(c[j]) - guess;
+          const float along = Dot(d, tip.direction);
+          // Beyond the finger's own edge, within the neighbour's width.
+          const float lateral = Dot(d, out);
+          if (lateral < -0.25f * expected || lateral > 0.5f * expected || std::abs(along) > expected)
+            continue;
+          if (along > best_along) best_along = along, best = j;
+        }
+        if (best < 0) break;
+        Fingertip neighbour = Refine(hand, best, std::max(3, step / 2));
+        neighbour.direction = tip.direction;
+        neighbour.width = expected;
+        if (cv::norm(neighbour.position - hand.palm_center) < min_distance) break;
+        tips_.push_back(neighbour);
+        plateau = profile_[k];  // a further step on this side is a further finger
+        k += rise;
+      }
+    }
+  }
+}
+
+void FingertipDetector::SplitTouching(const Hand& hand, int step) {
+  const float expected = static_cast<float>(params_.finger_width) * hand.palm_radius;
+  const std::vector<cv::Point>& c = hand.contour;
+  const int n = static_cast<int>(c.size());
+  std::vector<Fingertip> out;
+  for (const Fingertip& tip : tips_) {
+    const int fingers = std::min(4, static_cast<int>(std::lround(tip.width / expected)));
+    if (tip.width < params_.split_ratio * expected || fingers < 2) {
+      out.push_back(tip);
+      continue;
+    }
+    // Each finger of the group is the extreme contour point along the axis within its
+    // share of the group's width.
+    const cv::Point2f across(-tip.direction.y, tip.direction.x);
+    const float share = tip.width / fingers;
+    for (int f = 0; f < fingers; ++f) {
+      const float lateral = (f - (fingers - 1) * 0.5f) * share;
+      float best = -1e30f;
+      int best_index = -1;
+      for (int k = -2 * step; k <= 2 * step; ++k) {
+        const int j = (tip.contour_index + k + n) % n;
+        const cv::Point2f d = cv::Point2f(c[j]) - tip.position;
+        if (std::abs(Dot(d, across) - lateral) > share * 0.5f) continue;
+        const float along = Dot(d, tip.direction);
+        if (along > best) best = along, best_index = j;
+      }
+      if (best_index < 0) continue;
+      Fingertip part = Refine(hand, best_index, std::max(3, step / 2));
+      part.direction = tip.direction;
+      part.width = share;
+      out.push_back(part);
+    }
+  }
+  tips_ = std::move(out);
+}
+
+void FingertipDetector::Merge(const Hand& hand) {
+  // Candidates nearer than the merge radius are one fingertip: keep the farther one.
+  const float radius = static_cast<float>(params_.merge_distance) * hand.palm_radius;
+  std::sort(tips_.begin(), tips_.end(), [&](const Fingertip& a, const Fingertip& b) {
+    return Length(a.position - hand.palm_center) > Length(b.position - hand.palm_center);
+  });
+  std::vector<Fingertip> kept;
+  for (const Fingertip& tip : tips_) {
+    bool near = false;
+    for (const Fingertip& k : kept) near = near || Length(k.position - tip.position) < radius;
+    if (!near) kept.push_back(tip);
+  }
+  tips_ = std::move(kept);
+}
+
+}  // namespace handar

@@ -1,0 +1,114 @@
+#include "vision/hand_extractor.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace handar {
+namespace {
+
+cv::Point2f Normalized(cv::Point2f v) {
+  const float n = std::hypot(v.x, v.y);
+  return n > 1e-6f ? v / n : cv::Point2f(0, 1);
+}
+
+}  // namespace
+
+HandExtractor::HandExtractor(const HandExtractorParams& params) : params_(params) {
+  ValidateParams(params_, "hands");
+  regions_.resize(2);
+  distances_.resize(2);
+}
+
+void HandExtractor::Process(const cv::Mat& mask, std::vector<Hand>* hands) {
+  CV_Assert(mask.type() == CV_8UC1);
+  hands->clear();
+  contours_.clear();
+  cv::findContours(mask, contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+
+  const double min_area = params_.min_area_fraction * mask.total();
+  std::vector<std::pair<double, int>> by_area;
+  for (int i = 0; i < static_cast<int>(contours_.size()); ++i) {
+    if (contours_[i].size() < 8) continue;
+    const double area = cv::contourArea(contours_[i]);
+    if (area >= min_area && area > 0) by_area.emplace_back(area, i);
+  }
+  std::sort(by_area.begin(), by_area.end(), std::greater<>());
+  const int count = std::min<int>(params_.max_hands, by_area.size());
+  hands->resize(count);
+  for (int k = 0; k < count; ++k) {
+    Hand& hand = (*hands)[k];
+    hand.contour = std::move(contours_[by_area[k].second]);
+    // findContours gives outer contours clockwise on screen (y down); keep one order.
+    if (cv::contourArea(hand.contour, true) < 0)
+      std::reverse(hand.contour.begin(), hand.contour.end());
+    hand.area = by_area[k].first;
+    hand.bbox = cv::boundingRect(hand.contour);
+    FindPalm(k, &hand);
+    FindWrist(mask.size(), &hand);
+  }
+}
+
+void HandExtractor::FindPalm(int index, Hand* hand) {
+  // The region is filled from the contour: holes (an O gesture, a ring) do not move
+  // the palm centre. One pixel of margin so the distance to the background is defined.
+  const cv::Rect box = hand->bbox;
+  cv::Mat& region = regions_[index];
+  region.create(box.height + 2, box.width + 2, CV_8UC1);
+  region.setTo(0);
+  const std::vector<std::vector<cv::Point>> one = {hand->contour};
+  cv::drawContours(region, one, 0, 255, cv::FILLED, cv::LINE_8, cv::noArray(), 0,
+                   cv::Point(1 - box.x, 1 - box.y));
+  cv::Mat& distance = distances_[index];
+  cv::distanceTransform(region, distance, cv::DIST_L2, cv::DIST_MASK_5, CV_32F);
+  double max_value = 0;
+  cv::Point max_at;
+  cv::minMaxLoc(distance, nullptr, &max_value, nullptr, &max_at);
+  // Sub-pixel centre: centroid of the plateau near the maximum (the maximum alone
+  // jumps between pixels of a flat ridge from frame to frame).
+  const float plateau = static_cast<float>(max_value) - 0.75f;
+  const int r = static_cast<int>(std::ceil(max_value * 0.5));
+  double sx = 0, sy = 0, sw = 0;
+  for (int y = std::max(0, max_at.y - r); y <= std::min(distance.rows - 1, max_at.y + r); ++y) {
+    const float* d = distance.ptr<float>(y);
+    for (int x = std::max(0, max_at.x - r); x <= std::min(distance.cols - 1, max_at.x + r); ++x)
+      if (d[x] >= plateau) {
+        const double w = d[x] - plateau;
+        sx += w * x;
+        sy += w * y;
+        sw += w;
+      }
+  }
+  const cv::Point2f local = sw > 0 ? cv::Point2f(sx / sw, sy / sw) : cv::Point2f(max_at);
+  hand->palm_center = local + cv::Point2f(box.x - 1, box.y - 1);
+  hand->palm_radius = static_cast<float>(max_value);
+}
+
+void HandExtractor::FindWrist(const cv::Size& frame, Hand* hand) const {
+  // Where the arm leaves the image: the mean of the contour points on the border.
+  const float m = static_cast<float>(params_.border_margin);
+  cv::Point2f border_sum(0, 0);
+  int border_count = 0;
+  for (const cv::Point& p : hand->contour)
+    if (p.x < m || p.y < m || p.x >= frame.width - m || p.y >= frame.height - m) {
+      border_sum += cv::Point2f(p);
+      ++border_count;
+    }
+  if (border_count > 0) {
+    hand->wrist_direction = Normalized(border_sum / border_count - hand->palm_center);
+    return;
+  }
+  // A hand wholly inside the frame: the wrist lies opposite the mass of the far contour
+  // (fingers reach further from the palm than the wrist does).
+  cv::Point2f far_sum(0, 0);
+  const float reach = 1.5f * hand->palm_radius;
+  for (const cv::Point& p : hand->contour) {
+    const cv::Point2f d = cv::Point2f(p) - hand->palm_center;
+    if (std::hypot(d.x, d.y) > reach) far_sum += d;
+  }
+  hand->wrist_direction = Normalized(-far_sum);
+}
+
+}  // namespace handar

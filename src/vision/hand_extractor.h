@@ -1,0 +1,54 @@
+// Hand regions from a skin mask: connected regions by their outer contours, the two
+// largest above a minimum area kept as hands, each with its palm centre at the maximum
+// of the distance transform (eq. 3 of 004) and the palm radius, the value there. The
+// wrist direction comes from where the arm leaves the image, or else from the shape.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <string>
+#include <vector>
+
+#include "core/params.h"
+#include "core/types.h"
+
+namespace handar {
+
+struct HandExtractorParams {
+  int max_hands = 2;
+  double min_area_fraction = 0.004;  // of the frame area
+  double border_margin = 2;          // px: contour points this near the border touch it
+
+  template <class Self, class V>
+  static void Fields(Self& self, V& v) {
+    v("max_hands", self.max_hands, IntRange{0, 2}, "hands kept per frame, largest first");
+    v("min_area_fraction", self.min_area_fraction, RealRange{0, 1},
+      "smallest hand, as a fraction of the frame area");
+    v("border_margin", self.border_margin, RealRange{0, 50},
+      "px from the image border that count as touching it");
+  }
+};
+
+class HandExtractor {
+ public:
+  explicit HandExtractor(const HandExtractorParams& params);
+
+  // mask: CV_8UC1 skin mask. hands: cleared, then filled largest first; each with
+  // contour, bbox, area, palm centre and radius, wrist direction.
+  void Process(const cv::Mat& mask, std::vector<Hand>* hands);
+
+  // The filled hand region of the last Process() call for hand `index`, in the
+  // coordinates of its bbox, and the distance transform over it.
+  const cv::Mat& region(int index) const { return regions_[index]; }
+  const cv::Mat& distance(int index) const { return distances_[index]; }
+
+ private:
+  void FindPalm(int index, Hand* hand);
+  void FindWrist(const cv::Size& frame, Hand* hand) const;
+
+  HandExtractorParams params_;
+  std::vector<std::vector<cv::Point>> contours_;
+  std::vector<cv::Mat> regions_, distances_;
+};
+
+}  // namespace handar

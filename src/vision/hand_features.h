@@ -1,0 +1,58 @@
+// Hand features of one image: skin mask → hand regions with palm centre → fingertips →
+// finger names and handedness. The single-image chain of 004 sections 3.1-3.2, shared
+// by `handar detect`, the benchmarks and the live pipeline (which adds tracking).
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+#include "core/types.h"
+#include "vision/finger_identity.h"
+#include "vision/fingertips.h"
+#include "vision/hand_extractor.h"
+#include "vision/skin_segmenter.h"
+
+namespace handar {
+
+struct HandFeatureParams {
+  SkinParams skin;
+  HandExtractorParams hands;
+  FingertipParams fingertips;
+  FingerIdentityParams identity;
+  // Images with fewer lines than this are upsampled first: a 100x100 photo has
+  // fingers a few pixels wide, too thin for contour curvature.
+  int min_working_rows = 240;
+
+  // The chain's own field; the stages' Params are sections of their own.
+  template <class Self, class V>
+  static void Fields(Self& self, V& v) {
+    v("min_working_rows", self.min_working_rows, IntRange{1, 4096},
+      "smaller images are upsampled to at least this many lines");
+  }
+};
+
+class HandFeatureExtractor {
+ public:
+  explicit HandFeatureExtractor(const HandFeatureParams& params);
+
+  // bgr: CV_8UC3. hands: coordinates in the input image's pixels.
+  void Process(const cv::Mat& bgr, std::vector<Hand>* hands);
+
+  const cv::Mat& mask() const { return mask_; }  // skin mask at working resolution
+  double working_scale() const { return scale_; }
+  SkinSegmenter& segmenter() { return segmenter_; }
+
+ private:
+  void ToInputCoordinates(Hand* hand) const;
+
+  HandFeatureParams params_;
+  SkinSegmenter segmenter_;
+  HandExtractor extractor_;
+  FingertipDetector fingertips_;
+  FingerIdentifier identifier_;
+  cv::Mat working_, mask_, core_;
+  double scale_ = 1;
+};
+
+}  // namespace handar
