@@ -29,13 +29,21 @@ void FingertipDetector::Process(const cv::Mat& region, const cv::Size& frame, Ha
   const int step = std::clamp(static_cast<int>(std::lround(params_.l_fraction * hand->palm_radius)),
                               3, std::max(3, n / 8));
   if (n < 4 * step) return;
-  FindPeaks(frame, *hand, step);
   tips_.clear();
-  for (int index : peaks_) {
-    Fingertip tip = Refine(*hand, index, step);
-    tip.width = MeasureWidth(region, *hand, tip);
-    tips_.push_back(tip);
+  // Two scales: l finds single fingers; a longer l also finds the blunt top of fingers
+  // held together, which is too wide to be sharp at the short step. The base scale
+  // runs last so curvature() shows it.
+  const int wide_step = static_cast<int>(std::lround(params_.wide_scale * step));
+  for (int s : {wide_step, step}) {
+    if (s > n / 6) continue;
+    FindPeaks(frame, *hand, s);
+    for (int index : peaks_) {
+      Fingertip tip = Refine(*hand, index, s);
+      tip.width = MeasureWidth(region, *hand, tip);
+      tips_.push_back(tip);
+    }
   }
+  Merge(*hand);
   if (params_.split_touching) {
     SplitTouching(*hand, step);
     FindFusedNeighbours(region, *hand, step);
@@ -151,6 +159,9 @@ void FingertipDetector::FindFusedNeighbours(const cv::Mat& region, const Hand& h
   const float limit = 3.0f * hand.palm_radius;
   // A curled finger's knuckle makes a step too, but further down than a fused tip.
   const float max_depth = static_cast<float>(params_.neighbour_max_depth) * hand.palm_radius;
+  // ... and lies nearer the palm than the tip of a fused (extended) finger does.
+  const float neighbour_distance =
+      static_cast<float>(params_.neighbour_min_distance) * hand.palm_radius;
   const std::vector<cv::Point>& c = hand.contour;
   const int n = static_cast<int>(c.size());
   const size_t count = tips_.size();
@@ -192,11 +203,13 @@ void FingertipDetector::FindFusedNeighbours(const cv::Mat& region, const Hand& h
             continue;
           if (along > best_along) best_along = along, best = j;
         }
-        if (best < 0) break;
+        // A tip is a top inside the window; where two separate fingers merge (the
+        // bottom of a V) the outline keeps rising to the window's edge instead.
+        if (best < 0 || best_along > 0.7f * expected) continue;
         Fingertip neighbour = Refine(hand, best, std::max(3, step / 2));
         neighbour.direction = tip.direction;
         neighbour.width = expected;
-        if (cv::norm(neighbour.position - hand.palm_center) < min_distance) break;
+        if (cv::norm(neighbour.position - hand.palm_center) < neighbour_distance) break;
         tips_.push_back(neighbour);
         plateau = profile_[k];  // a further step on this side is a further finger
         k += rise;

@@ -21,6 +21,7 @@ namespace handar {
 
 struct FingertipParams {
   double l_fraction = 0.85;        // l, in contour points, per pixel of palm radius
+  double wide_scale = 1.7;         // the second, longer l, as a multiple of the first
   double max_angle_deg = 65;       // peak when the angle at p_i is below this
   double min_tip_distance = 1.45;  // tip to palm centre, in palm radii
   double wrist_exclusion_deg = 75; // no finger points within this angle of the wrist
@@ -30,11 +31,13 @@ struct FingertipParams {
   bool split_touching = true;      // split a peak as wide as several fingers
   double split_ratio = 1.6;        // a peak this many finger widths wide is split
   double neighbour_jump = 0.7;     // a side step this many finger widths is a fused finger
-  double neighbour_max_depth = 0.9;  // ... when at most this far below the tip, palm radii
+  double neighbour_max_depth = 1.4;  // ... when at most this far below the tip, palm radii
+  double neighbour_min_distance = 2.6;  // ... and this far from the palm centre, palm radii
 
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
     v("l_fraction", self.l_fraction, RealRange{0.1, 3}, "l-curvature step per palm radius");
+    v("wide_scale", self.wide_scale, RealRange{1, 4}, "second l-curvature step, times l");
     v("max_angle_deg", self.max_angle_deg, RealRange{5, 120}, "sharpest angle that is a peak");
     v("min_tip_distance", self.min_tip_distance, RealRange{0, 5},
       "least tip distance from the palm centre, palm radii");
@@ -49,6 +52,8 @@ struct FingertipParams {
       "side step along a finger that is a fused neighbour, finger widths");
     v("neighbour_max_depth", self.neighbour_max_depth, RealRange{0, 5},
       "deepest such step below the tip, palm radii");
+    v("neighbour_min_distance", self.neighbour_min_distance, RealRange{0, 10},
+      "least distance of a fused neighbour's tip from the palm centre, palm radii");
   }
 };
 
