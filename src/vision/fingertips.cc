@@ -224,13 +224,15 @@ void FingertipDetector::SplitTouching(const Hand& hand, int step) {
   const int n = static_cast<int>(c.size());
   std::vector<Fingertip> out;
   for (const Fingertip& tip : tips_) {
-    const int fingers = std::min(4, static_cast<int>(std::lround(tip.width / expected)));
-    if (tip.width < params_.split_ratio * expected || fingers < 2) {
+    if (tip.width < params_.split_ratio * expected) {
       out.push_back(tip);
       continue;
     }
     // Each finger of the group is the extreme contour point along the axis within its
     // share of the group's width.
+    // Fingers pressed together are narrower than apart: a group at least split_ratio
+    // fingers wide holds two or more.
+    const int fingers = std::clamp(static_cast<int>(std::lround(tip.width / expected)), 2, 4);
     const cv::Point2f across(-tip.direction.y, tip.direction.x);
     const float share = tip.width / fingers;
     for (int f = 0; f < fingers; ++f) {
