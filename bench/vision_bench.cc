@@ -14,8 +14,8 @@ namespace {
 // A realistic frame: an open right hand (palm radius ~1/9 of the height) in skin tone
 // with sensor noise over a real room photo.
 cv::Mat BenchFrame(cv::Size size) {
-  const cv::Mat background = cv::imread(DataPath("assets/backgrounds/home.jpg"));
-  if (background.empty()) throw std::runtime_error("bench: assets/backgrounds/home.jpg missing");
+  const cv::Mat background = cv::imread(DataPath("assets/backgrounds/building.jpg"));
+  if (background.empty()) throw std::runtime_error("bench: assets/backgrounds/building.jpg missing");
   SilhouetteSpec spec;
   spec.size = size;
   spec.palm_radius = size.height / 9.0;

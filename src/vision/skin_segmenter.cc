@@ -1,5 +1,6 @@
 #include "vision/skin_segmenter.h"
 
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -8,15 +9,23 @@
 namespace handar {
 namespace {
 
-// Eq. 1 in 16.16 fixed point, with the +128 offset and rounding folded into one constant.
-constexpr int kFix = 16;
-constexpr int kRound = (128 << kFix) + (1 << (kFix - 1));
-constexpr int kCbR = -11059, kCbG = -21709, kCbB = 32768;  // -0.16874, -0.33126, 0.5
-constexpr int kCrR = 32768, kCrG = -27439, kCrB = -5329;   // 0.5, -0.41869, -0.081313
+// Eq. 1 with 8-bit coefficients (-0.16874 -> -43/256 ...), each set summing to 0 so
+// grey stays at 128. Every intermediate fits in int16, so the vector path computes
+// exactly the same values as this scalar one; they differ from eq. 1 in real numbers
+// by at most one level.
+constexpr int kCbR = -43, kCbG = -85, kCbB = 128;
+constexpr int kCrR = 128, kCrG = -107, kCrB = -21;
+constexpr int kOffset = 32768 + 127;  // +128 after the shift, and rounding
+static_assert(kCbB == 128 && kCrR == 128, "the vector path multiplies these by a shift");
 
-cv::Mat DiskKernel(double radius) {
+inline int ChromaCb(int b, int g, int r) { return (kCbR * r + kCbG * g + kCbB * b + kOffset) >> 8; }
+inline int ChromaCr(int b, int g, int r) { return (kCrR * r + kCrG * g + kCrB * b + kOffset) >> 8; }
+
+// Square structuring elements: separable, so opening and closing cost O(1) per pixel
+// whatever the radius (a disc would cost O(r^2)).
+cv::Mat SquareKernel(double radius) {
   const int r = std::max(0, static_cast<int>(std::lround(radius)));
-  return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1));
+  return cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * r + 1, 2 * r + 1));
 }
 
 }  // namespace
@@ -32,52 +41,84 @@ double FrameScale(int rows) { return rows / 480.0; }
 
 SkinSegmenter::SkinSegmenter(const SkinParams& params) : params_(params) {
   ValidateParams(params_, "skin");
-  BuildBoxTable();
+  SetBoxModel();
 }
 
-void SkinSegmenter::BuildBoxTable() {
-  for (int cb = 0; cb < 256; ++cb)
-    for (int cr = 0; cr < 256; ++cr) {
-      const bool skin = cb >= params_.cb_min && cb <= params_.cb_max && cr >= params_.cr_min &&
-                        cr <= params_.cr_max;
-      table_[cb * 256 + cr] = skin ? 255 : 0;
-    }
+void SkinSegmenter::SetBoxModel() {
+  box_ = {params_.cb_min, params_.cb_max, params_.cr_min, params_.cr_max};
 }
 
-void SkinSegmenter::BuildAdaptiveTable() {
-  const cv::Matx22d inverse = covariance_.inv();
-  const double limit = params_.adaptive_sigma * params_.adaptive_sigma;
-  const double m = params_.adaptive_margin;
-  for (int cb = 0; cb < 256; ++cb)
-    for (int cr = 0; cr < 256; ++cr) {
-      const cv::Vec2d d(cb - mean_[0], cr - mean_[1]);
-      const double mahalanobis2 = d.dot(inverse * d);
-      const bool in_box = cb >= params_.cb_min - m && cb <= params_.cb_max + m &&
-                          cr >= params_.cr_min - m && cr <= params_.cr_max + m;
-      table_[cb * 256 + cr] = (in_box && mahalanobis2 <= limit) ? 255 : 0;
-    }
+void SkinSegmenter::SetAdaptiveModel() {
+  // The learned box: mean ± sigma standard deviations on each axis, kept within the
+  // static box grown by the margin so a bad update cannot take over the background.
+  const double m = params_.adaptive_margin, k = params_.adaptive_sigma;
+  const double cb_half = k * std::sqrt(variance_[0]), cr_half = k * std::sqrt(variance_[1]);
+  auto bound = [](double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 255.0))); };
+  box_ = {bound(std::max(mean_[0] - cb_half, params_.cb_min - m)),
+          bound(std::min(mean_[0] + cb_half, params_.cb_max + m)),
+          bound(std::max(mean_[1] - cr_half, params_.cr_min - m)),
+          bound(std::min(mean_[1] + cr_half, params_.cr_max + m))};
 }
 
 void SkinSegmenter::Classify(const cv::Mat& bgr, cv::Mat* mask) const {
   mask->create(bgr.size(), CV_8UC1);
-  const uint8_t* table = table_.data();
-  for (int y = 0; y < bgr.rows; ++y) {
+  const int rows = bgr.rows, cols = bgr.cols;
+  for (int y = 0; y < rows; ++y) {
     const uint8_t* in = bgr.ptr<uint8_t>(y);
     uint8_t* out = mask->ptr<uint8_t>(y);
-    for (int x = 0; x < bgr.cols; ++x, in += 3) {
-      const int b = in[0], g = in[1], r = in[2];
-      const int cb = (kCbR * r + kCbG * g + kCbB * b + kRound) >> kFix;
-      const int cr = (kCrR * r + kCrG * g + kCrB * b + kRound) >> kFix;
-      out[x] = table[(std::clamp(cb, 0, 255) << 8) | std::clamp(cr, 0, 255)];
+    const int done = ClassifyRowSimd(in, cols, out);
+    for (int x = done; x < cols; ++x) {
+      const int cb = ChromaCb(in[3 * x], in[3 * x + 1], in[3 * x + 2]);
+      const int cr = ChromaCr(in[3 * x], in[3 * x + 1], in[3 * x + 2]);
+      out[x] = (cb >= box_.cb_min && cb <= box_.cb_max && cr >= box_.cr_min && cr <= box_.cr_max)
+                   ? 255
+                   : 0;
     }
   }
+}
+
+int SkinSegmenter::ClassifyRowSimd(const uint8_t* in, int cols, uint8_t* out) const {
+#if CV_SIMD128
+  // ChromaCb/ChromaCr in 16-bit lanes, 16 pixels at a time.
+  const cv::v_int16x8 k43 = cv::v_setall_s16(-kCbR), k85 = cv::v_setall_s16(-kCbG),
+                      k107 = cv::v_setall_s16(-kCrG), k21 = cv::v_setall_s16(-kCrB);
+  const cv::v_uint16x8 offset = cv::v_setall_u16(kOffset);
+  const cv::v_uint16x8 cb_lo = cv::v_setall_u16(static_cast<uint16_t>(box_.cb_min)),
+                       cb_hi = cv::v_setall_u16(static_cast<uint16_t>(box_.cb_max)),
+                       cr_lo = cv::v_setall_u16(static_cast<uint16_t>(box_.cr_min)),
+                       cr_hi = cv::v_setall_u16(static_cast<uint16_t>(box_.cr_max));
+  auto half = [&](const cv::v_uint16x8& b, const cv::v_uint16x8& g, const cv::v_uint16x8& r) {
+    const cv::v_int16x8 sb = cv::v_reinterpret_as_s16(b), sg = cv::v_reinterpret_as_s16(g),
+                        sr = cv::v_reinterpret_as_s16(r);
+    const cv::v_int16x8 cb256 = (sb << 7) - sr * k43 - sg * k85;
+    const cv::v_int16x8 cr256 = (sr << 7) - sg * k107 - sb * k21;
+    // Wrapping add (the operators saturate): the offset moves [-32640, 32640] to unsigned.
+    const cv::v_uint16x8 cb = cv::v_add_wrap(cv::v_reinterpret_as_u16(cb256), offset) >> 8;
+    const cv::v_uint16x8 cr = cv::v_add_wrap(cv::v_reinterpret_as_u16(cr256), offset) >> 8;
+    return (cb >= cb_lo) & (cb <= cb_hi) & (cr >= cr_lo) & (cr <= cr_hi);
+  };
+  int x = 0;
+  for (; x + 16 <= cols; x += 16) {
+    cv::v_uint8x16 b, g, r;
+    cv::v_load_deinterleave(in + 3 * x, b, g, r);
+    cv::v_uint16x8 b0, b1, g0, g1, r0, r1;
+    cv::v_expand(b, b0, b1);
+    cv::v_expand(g, g0, g1);
+    cv::v_expand(r, r0, r1);
+    cv::v_store(out + x, cv::v_pack(half(b0, g0, r0), half(b1, g1, r1)));
+  }
+  return x;
+#else
+  (void)in, (void)cols, (void)out;
+  return 0;
+#endif
 }
 
 void SkinSegmenter::CleanUp(cv::Mat* mask) {
   if (kernel_rows_ != mask->rows) {
     const double scale = FrameScale(mask->rows);
-    open_kernel_ = DiskKernel(params_.open_radius * scale);
-    close_kernel_ = DiskKernel(params_.close_radius * scale);
+    open_kernel_ = SquareKernel(params_.open_radius * scale);
+    close_kernel_ = SquareKernel(params_.close_radius * scale);
     kernel_rows_ = mask->rows;
   }
   if (open_kernel_.rows > 1) cv::morphologyEx(*mask, *mask, cv::MORPH_OPEN, open_kernel_);
@@ -94,31 +135,27 @@ void SkinSegmenter::Adapt(const cv::Mat& bgr, const cv::Mat& core, cv::Point off
   if (!params_.adaptive) return;
   CV_Assert(core.type() == CV_8UC1);
   double n = 0;
-  cv::Vec2d sum(0, 0);
-  cv::Matx22d sum_sq(0, 0, 0, 0);
+  cv::Vec2d sum(0, 0), sum_sq(0, 0);
   for (int y = 0; y < core.rows; ++y) {
     const uint8_t* c = core.ptr<uint8_t>(y);
     const uint8_t* in = bgr.ptr<uint8_t>(y + offset.y) + 3 * offset.x;
     for (int x = 0; x < core.cols; ++x, in += 3) {
       if (!c[x]) continue;
-      const int b = in[0], g = in[1], r = in[2];
-      const cv::Vec2d v((kCbR * r + kCbG * g + kCbB * b + kRound) >> kFix,
-                        (kCrR * r + kCrG * g + kCrB * b + kRound) >> kFix);
+      const cv::Vec2d v(ChromaCb(in[0], in[1], in[2]), ChromaCr(in[0], in[1], in[2]));
       n += 1;
       sum += v;
-      sum_sq += v * v.t();
+      sum_sq += v.mul(v);
     }
   }
   if (n < params_.adaptive_min_pixels) return;
   const cv::Vec2d mean = sum / n;
-  cv::Matx22d covariance = sum_sq * (1.0 / n) - mean * mean.t();
-  covariance(0, 0) += 1.0;  // quantisation floor: never a degenerate ellipse
-  covariance(1, 1) += 1.0;
+  // One level of quantisation floor: never a box of zero width.
+  const cv::Vec2d variance = sum_sq / n - mean.mul(mean) + cv::Vec2d(1, 1);
   const double a = learned_ ? params_.adaptive_rate : 1.0;
   mean_ = (1 - a) * mean_ + a * mean;
-  covariance_ = (1 - a) * covariance_ + a * covariance;
+  variance_ = (1 - a) * variance_ + a * variance;
   learned_ = true;
-  BuildAdaptiveTable();
+  SetAdaptiveModel();
 }
 
 }  // namespace handar
