@@ -60,6 +60,9 @@ void HandFeatures(benchmark::State& state, cv::Size size, const HandFeatureParam
 }  // namespace
 
 void RegisterVisionBenchmarks(const HandFeatureParams& params, int repetitions) {
+  // One core: the targets are per-core figures, and OpenCV's worker threads would
+  // otherwise spin on the second core.
+  cv::setNumThreads(1);
   const std::pair<const char*, cv::Size> sizes[] = {{"640x480", {640, 480}}, {"1280x720", {1280, 720}}};
   for (const auto& [name, size] : sizes) {
     const cv::Size s = size;

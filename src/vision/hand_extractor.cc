@@ -20,6 +20,7 @@ HandExtractor::HandExtractor(const HandExtractorParams& params) : params_(params
   ValidateParams(params_, "hands");
   regions_.resize(2);
   distances_.resize(2);
+  distance_shrink_.assign(2, 1);
 }
 
 void HandExtractor::Process(const cv::Mat& mask, std::vector<Hand>* hands) {
@@ -61,8 +62,20 @@ void HandExtractor::FindPalm(int index, Hand* hand) {
   const std::vector<std::vector<cv::Point>> one = {hand->contour};
   cv::drawContours(region, one, 0, 255, cv::FILLED, cv::LINE_8, cv::noArray(), 0,
                    cv::Point(1 - box.x, 1 - box.y));
+  // The palm is a wide, smooth blob: its distance transform can be taken on a region
+  // shrunk to at most distance_max_side pixels with no visible loss, at a fraction of
+  // the cost.
+  const int longest = std::max(region.cols, region.rows);
+  const int shrink = std::max(1, (longest + params_.distance_max_side - 1) / params_.distance_max_side);
+  distance_shrink_[index] = shrink;
+  const cv::Mat* source = &region;
+  if (shrink > 1) {
+    cv::resize(region, small_region_, cv::Size(), 1.0 / shrink, 1.0 / shrink, cv::INTER_AREA);
+    cv::threshold(small_region_, small_region_, 127, 255, cv::THRESH_BINARY);
+    source = &small_region_;
+  }
   cv::Mat& distance = distances_[index];
-  cv::distanceTransform(region, distance, cv::DIST_L2, cv::DIST_MASK_5, CV_32F);
+  cv::distanceTransform(*source, distance, cv::DIST_L2, cv::DIST_MASK_5, CV_32F);
   double max_value = 0;
   cv::Point max_at;
   cv::minMaxLoc(distance, nullptr, &max_value, nullptr, &max_at);
@@ -81,9 +94,19 @@ void HandExtractor::FindPalm(int index, Hand* hand) {
         sw += w;
       }
   }
-  const cv::Point2f local = sw > 0 ? cv::Point2f(sx / sw, sy / sw) : cv::Point2f(max_at);
+  const cv::Point2f small = sw > 0 ? cv::Point2f(sx / sw, sy / sw) : cv::Point2f(max_at);
+  // Pixel centres: (x + 0.5) * shrink - 0.5 maps the small grid onto the region's.
+  const float f = static_cast<float>(shrink);
+  const cv::Point2f local = (small + cv::Point2f(0.5f, 0.5f)) * f - cv::Point2f(0.5f, 0.5f);
   hand->palm_center = local + cv::Point2f(box.x - 1, box.y - 1);
-  hand->palm_radius = static_cast<float>(max_value);
+  hand->palm_radius = static_cast<float>(max_value) * f;
+}
+
+void HandExtractor::CoreMask(int index, double fraction, float palm_radius, cv::Mat* core) const {
+  const float limit = static_cast<float>(fraction) * palm_radius / distance_shrink_[index];
+  cv::compare(distances_[index], limit, *core, cv::CMP_GT);
+  if (distance_shrink_[index] > 1)
+    cv::resize(*core, *core, regions_[index].size(), 0, 0, cv::INTER_NEAREST);
 }
 
 void HandExtractor::FindWrist(const cv::Size& frame, Hand* hand) const {

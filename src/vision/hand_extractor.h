@@ -18,6 +18,7 @@ struct HandExtractorParams {
   int max_hands = 2;
   double min_area_fraction = 0.004;  // of the frame area
   double border_margin = 2;          // px: contour points this near the border touch it
+  int distance_max_side = 128;       // the distance transform runs on at most this size
 
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
@@ -26,6 +27,8 @@ struct HandExtractorParams {
       "smallest hand, as a fraction of the frame area");
     v("border_margin", self.border_margin, RealRange{0, 50},
       "px from the image border that count as touching it");
+    v("distance_max_side", self.distance_max_side, IntRange{16, 4096},
+      "longest side of the (shrunk) region the distance transform runs on, px");
   }
 };
 
@@ -38,9 +41,11 @@ class HandExtractor {
   void Process(const cv::Mat& mask, std::vector<Hand>* hands);
 
   // The filled hand region of the last Process() call for hand `index`, in the
-  // coordinates of its bbox, and the distance transform over it.
+  // coordinates of its bbox with a 1 px margin.
   const cv::Mat& region(int index) const { return regions_[index]; }
-  const cv::Mat& distance(int index) const { return distances_[index]; }
+  // The hand's confident core in the same coordinates: points deeper inside than
+  // `fraction` palm radii (from the distance transform).
+  void CoreMask(int index, double fraction, float palm_radius, cv::Mat* core) const;
 
  private:
   void FindPalm(int index, Hand* hand);
@@ -49,6 +54,8 @@ class HandExtractor {
   HandExtractorParams params_;
   std::vector<std::vector<cv::Point>> contours_;
   std::vector<cv::Mat> regions_, distances_;
+  std::vector<int> distance_shrink_;
+  cv::Mat small_region_;
 };
 
 }  // namespace handar

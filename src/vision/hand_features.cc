@@ -29,7 +29,7 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands)
     fingertips_.Process(extractor_.region(i), input->size(), &hand);
     if (segmenter_.params().adaptive && i == 0) {
       // The confident core: well inside the palm, away from edges and shadows.
-      cv::compare(extractor_.distance(i), 0.5 * hand.palm_radius, core_, cv::CMP_GT);
+      extractor_.CoreMask(i, 0.5, hand.palm_radius, &core_);
       segmenter_.Adapt(*input, core_, hand.bbox.tl() - cv::Point(1, 1));
     }
   }
