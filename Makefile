@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: all deps configure build demo test bench clean
+.PHONY: all deps configure build demo test bench eval clean
 
 all: build
 
@@ -25,6 +25,10 @@ test: build
 
 bench: build
 	$(BUILD)/handar bench
+
+# Accuracy on real photos: finger counts and skin chrominance of the sign-digit set.
+eval: build
+	$(BUILD)/bench/eval_sign_digits
 
 clean:
 	rm -rf $(BUILD)

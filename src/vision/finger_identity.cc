@@ -55,29 +55,35 @@ float FingerIdentifier::IdentifyFingers(Hand* hand) const {
   if (n == 0) return 0;
   const cv::Point2f up = -hand->wrist_direction;
   const cv::Point2f right(-up.y, up.x);  // image-right of the axis when "up" is screen-up
-  std::vector<float> angle(n), length(n);
+  std::vector<float> angle(n), height(n);
   for (int i = 0; i < n; ++i) {
     const cv::Point2f d = tips[i].position - hand->palm_center;
-    angle[i] = std::atan2(d.x * right.x + d.y * right.y, d.x * up.x + d.y * up.y) * kRadToDeg;
-    length[i] = std::hypot(d.x, d.y);
+    height[i] = d.x * up.x + d.y * up.y;
+    angle[i] = std::atan2(d.x * right.x + d.y * right.y, height[i]) * kRadToDeg;
   }
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) { return angle[a] > angle[b]; });
 
-  // Thumb: an end of the angular order, apart from its neighbour, to the side, short.
+  // Thumb: an end of the angular order, set apart from its neighbour by a gap, and
+  // low: its tip rises above the palm centre by at most thumb_max_height of the
+  // highest tip (a little more when far to the side). A little finger beside a gap
+  // (a folded ring finger) is higher. With five fingers one end must be the thumb.
   int thumb_end = -1;  // 0: the most positive end, 1: the most negative end
   if (n == 1) {
     if (std::abs(angle[order[0]]) > params_.thumb_min_angle_deg) thumb_end = angle[order[0]] > 0 ? 0 : 1;
   } else {
-    const float mean_length = std::accumulate(length.begin(), length.end(), 0.0f) / n;
+    const float top = std::max(1e-3f, *std::max_element(height.begin(), height.end()));
     float best_score = -1e30f;
     for (int end = 0; end < 2; ++end) {
       const int tip = end == 0 ? order[0] : order[n - 1];
       const int neighbour = end == 0 ? order[1] : order[n - 2];
       const float gap = std::abs(angle[tip] - angle[neighbour]);
-      if (gap < params_.thumb_min_gap_deg) continue;
-      const float score = gap + 0.5f * std::abs(angle[tip]) + 40.0f * (1 - length[tip] / mean_length);
+      const float relative = height[tip] / top, side = std::abs(angle[tip]);
+      const bool low = relative <= params_.thumb_max_height ||
+                       (relative <= params_.thumb_side_height && side >= params_.thumb_min_angle_deg);
+      if (gap < params_.thumb_min_gap_deg || (n < 5 && !low)) continue;
+      const float score = gap + 0.5f * side + 60.0f * (1 - relative);
       if (score > best_score) best_score = score, thumb_end = end;
     }
   }

@@ -1,7 +1,7 @@
 // Finger identity and handedness. Tips are ordered by their angle about the palm
 // centre, measured from the hand's up direction (away from the wrist); the thumb is the
-// end finger set apart by the widest angular gap, lying far to the side, and shorter
-// than the rest; the other fingers take the names whose typical angles fit them in
+// end finger set apart by an angular gap whose tip stays low (near the palm centre's
+// height, where the other fingertips reach far above it); the other fingers take the names whose typical angles fit them in
 // order. The thumb's side gives handedness, given whether the palm faces the camera
 // and whether the image is mirrored. With two hands in a frame they are told apart
 // together: the surer hand decides, and without any thumb their image positions do.
@@ -19,7 +19,9 @@ struct FingerIdentityParams {
   bool palm_faces_camera = true;  // the hands show their palms to the camera
   bool mirrored = false;          // the image is mirrored (a selfie view)
   double thumb_min_gap_deg = 24;  // least angular gap that sets the thumb apart
-  double thumb_min_angle_deg = 48;  // a lone finger this far from "up" is the thumb
+  double thumb_min_angle_deg = 45;  // a lone finger this far from "up" is the thumb
+  double thumb_max_height = 0.5;    // thumb tip height over the palm centre / highest tip's
+  double thumb_side_height = 0.6;   // ... or this, when thumb_min_angle_deg to the side
   std::string left_hand_image_side = "right";  // where the left hand is when no thumb tells
 
   template <class Self, class V>
@@ -30,6 +32,10 @@ struct FingerIdentityParams {
       "angular gap that sets the thumb apart from the index");
     v("thumb_min_angle_deg", self.thumb_min_angle_deg, RealRange{0, 180},
       "angle from the hand axis that makes a lone finger the thumb");
+    v("thumb_max_height", self.thumb_max_height, RealRange{0, 1},
+      "highest thumb tip, as a fraction of the highest fingertip's height over the palm");
+    v("thumb_side_height", self.thumb_side_height, RealRange{0, 1},
+      "the same for a thumb far to the side");
     v("left_hand_image_side", self.left_hand_image_side, Choices{"left", "right"},
       "image side of the left hand of two when no thumb is seen");
   }
