@@ -50,7 +50,7 @@ int RunBench(const BenchOptions& options, const Config& config) {
   std::map<std::string, double> reference;
   for (const auto& [name, ms] : collector.medians)
     if (name.rfind("reference_", 0) == 0) reference[name.substr(name.find('/') + 1)] = ms;
-  nlohmann::json out = nlohmann::json::array();
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (const auto& [name, ms] : collector.medians) {
     const std::string size = name.substr(name.find('/') + 1);
     const double ratio = reference.count(size) ? ms / reference[size] : 0;
@@ -58,7 +58,7 @@ int RunBench(const BenchOptions& options, const Config& config) {
                    {"x_reference", RoundTo(ratio, 0.01)}, {"repetitions", options.repetitions}});
   }
   if (options.json) {
-    std::cout << nlohmann::json{{"benchmarks", out}}.dump() << std::endl;
+    std::cout << nlohmann::ordered_json{{"benchmarks", out}}.dump() << std::endl;
   } else {
     std::cout << std::left << std::setw(32) << "stage/frame" << std::right << std::setw(12)
               << "median ms" << std::setw(14) << "x reference" << "\n";

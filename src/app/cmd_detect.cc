@@ -37,9 +37,9 @@ int RunDetect(const DetectOptions& options, const Config& config) {
       const double ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       if (options.json) {
-        nlohmann::json line = {{"image", path},      {"width", image.cols},
+        nlohmann::ordered_json line = {{"image", path},      {"width", image.cols},
                                {"height", image.rows}, {"ms", RoundTo(ms, 0.001)},
-                               {"hands", nlohmann::json::array()}};
+                               {"hands", nlohmann::ordered_json::array()}};
         for (const Hand& hand : hands) line["hands"].push_back(HandJson(hand));
         std::cout << line.dump() << "\n";
       } else {
@@ -61,7 +61,7 @@ void AddDetectCommand(CLI::App& app, int* exit_code) {
   CLI::App* command = AddCommand(app, "detect", "hand features (palm, fingertips, side) per image",
                                  common, exit_code,
                                  [options](const Config& config) { return RunDetect(*options, config); });
-  command->add_flag("--json", options->json, "one JSON line per image (DESIGN.md contract)");
+  command->add_flag("--json", options->json, "one JSON line per image instead of a summary");
   command->add_option("images", options->images, "image files")->required();
 }
 

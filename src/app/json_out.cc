@@ -5,21 +5,28 @@
 
 namespace handar {
 
-double RoundTo(double value, double step) { return std::round(value / step) * step; }
+double RoundTo(double value, double step) {
+  // Divide by an exact integer so 52.91 prints as 52.91, not 52.910000000000004.
+  if (step < 1) {
+    const double scale = std::round(1.0 / step);
+    return std::round(value * scale) / scale;
+  }
+  return std::round(value / step) * step;
+}
 
-nlohmann::json PointJson(cv::Point2f p) { return {RoundTo(p.x), RoundTo(p.y)}; }
+nlohmann::ordered_json PointJson(cv::Point2f p) { return {RoundTo(p.x), RoundTo(p.y)}; }
 
-nlohmann::json HandJson(const Hand& hand) {
-  nlohmann::json tips = nlohmann::json::array(), names = nlohmann::json::array(),
-                 ids = nlohmann::json::array();
+nlohmann::ordered_json HandJson(const Hand& hand) {
+  nlohmann::ordered_json tips = nlohmann::ordered_json::array(), names = nlohmann::ordered_json::array(),
+                 ids = nlohmann::ordered_json::array();
   for (const Fingertip& tip : hand.fingertips) {
     tips.push_back(PointJson(tip.position));
     names.push_back(tip.finger == Finger::kUnknown
-                        ? nlohmann::json(nullptr)
-                        : nlohmann::json(std::string(kFingerNames[static_cast<int>(tip.finger)])));
+                        ? nlohmann::ordered_json(nullptr)
+                        : nlohmann::ordered_json(std::string(kFingerNames[static_cast<int>(tip.finger)])));
     if (tip.id >= 0) ids.push_back(tip.id);
   }
-  nlohmann::json out = {
+  nlohmann::ordered_json out = {
       {"side", std::string(HandSideName(hand.side))},
       {"area", RoundTo(hand.area, 1)},
       {"bbox", {hand.bbox.x, hand.bbox.y, hand.bbox.width, hand.bbox.height}},

@@ -1,4 +1,5 @@
-// JSON forms of the per-frame results, as fixed by the contracts of DESIGN.md.
+// JSON forms of the per-frame results. Field names are a contract scripts rely on;
+// ordered_json keeps them in the documented order.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -11,10 +12,10 @@ namespace handar {
 
 // A coordinate rounded to 0.01 px, so JSON lines stay short.
 double RoundTo(double value, double step = 0.01);
-nlohmann::json PointJson(cv::Point2f p);
+nlohmann::ordered_json PointJson(cv::Point2f p);
 
 // One hand of the detect line: side, area, bbox, palm, palm_radius, fingertips
 // (thumb→little), plus the finger names and track ids where known.
-nlohmann::json HandJson(const Hand& hand);
+nlohmann::ordered_json HandJson(const Hand& hand);
 
 }  // namespace handar

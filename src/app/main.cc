@@ -1,4 +1,4 @@
-// handar: one binary, one subcommand per job (DESIGN.md, contracts).
+// handar: one binary, one subcommand per job (README, "Subcommands").
 #include <CLI/CLI.hpp>
 
 #include "app/cli_common.h"

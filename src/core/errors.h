@@ -1,5 +1,5 @@
 // Errors that reach the user: one exception type carrying the exit code of the
-// DESIGN.md contract (2 bad usage or input, 1 runtime failure). Library stages throw;
+// documented contract (2 bad usage or input, 1 runtime failure). Library stages throw;
 // only the app boundary catches and prints.
 #pragma once
 
