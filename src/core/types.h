@@ -19,6 +19,9 @@ enum class Finger : int { kUnknown = -1, kThumb = 0, kIndex, kMiddle, kRing, kLi
 inline constexpr std::array<std::string_view, 5> kFingerNames = {"thumb", "index", "middle",
                                                                   "ring", "little"};
 
+// More candidate tips than this in one hand are noise; the farthest from the palm are kept.
+inline constexpr int kMaxFingertips = 8;
+
 struct Fingertip {
   cv::Point2f position;   // sub-pixel tip, input-image pixels
   cv::Point2f direction;  // unit vector from the finger's base toward the tip

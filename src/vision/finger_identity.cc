@@ -18,28 +18,27 @@ HandSide Opposite(HandSide s) {
                               : (s == HandSide::kRight ? HandSide::kLeft : HandSide::kUnknown);
 }
 
-// Assigns fingers 1..4 (index..little) to `angles` (already in thumb→little order,
-// positive toward the thumb) keeping order, minimising the distance to typical angles.
-void NameInOrder(const std::vector<float>& angles, int first_finger, std::vector<Finger>* names) {
-  const int n = static_cast<int>(angles.size());
-  const int slots = 5 - first_finger;
-  // cost[i][s]: best cost placing tips 0..i-1 in slots 0..s-1 (tip i-1 at slot < s).
-  std::vector<std::vector<float>> cost(n + 1, std::vector<float>(slots + 1, 1e30f));
-  std::vector<std::vector<int>> choice(n + 1, std::vector<int>(slots + 1, -1));
-  for (int s = 0; s <= slots; ++s) cost[0][s] = 0;
+// Names the tips after the thumb index..little, keeping their order (thumb→little,
+// angles positive toward the thumb) and minimising the distance to typical angles.
+// Needs at most four tips. Small fixed tables: no allocation per frame.
+void NameInOrder(const float* angles, int n, Fingertip* tips) {
+  constexpr int kSlots = 4;
+  // cost[i][s]: best cost of placing tips 0..i-1 in slots 0..s-1; choice: slot of tip i-1.
+  std::array<std::array<float, kSlots + 1>, kSlots + 1> cost;
+  std::array<std::array<int, kSlots + 1>, kSlots + 1> choice;
+  for (auto& row : cost) row.fill(1e30f);
+  for (auto& row : choice) row.fill(-1);
+  cost[0].fill(0);
   for (int i = 1; i <= n; ++i)
-    for (int s = i; s <= slots; ++s) {
-      const float place = cost[i - 1][s - 1] +
-                          std::abs(angles[i - 1] - kTypicalAngleDeg[first_finger + s - 1]);
+    for (int s = i; s <= kSlots; ++s) {
+      const float place = cost[i - 1][s - 1] + std::abs(angles[i - 1] - kTypicalAngleDeg[s]);
       cost[i][s] = cost[i][s - 1];
       choice[i][s] = choice[i][s - 1];
       if (place < cost[i][s]) cost[i][s] = place, choice[i][s] = s - 1;
     }
-  names->assign(n, Finger::kUnknown);
-  for (int i = n, s = slots; i > 0; --i) {
-    const int slot = choice[i][s];
-    (*names)[i - 1] = static_cast<Finger>(first_finger + slot);
-    s = slot;
+  for (int i = n, s = kSlots; i > 0; --i) {
+    s = choice[i][s];
+    tips[i - 1].finger = static_cast<Finger>(1 + s);
   }
 }
 
@@ -51,62 +50,68 @@ FingerIdentifier::FingerIdentifier(const FingerIdentityParams& params) : params_
 
 float FingerIdentifier::IdentifyFingers(Hand* hand) const {
   std::vector<Fingertip>& tips = hand->fingertips;
-  const int n = static_cast<int>(tips.size());
+  const int n = std::min<int>(tips.size(), kMaxFingertips);
+  tips.resize(n);
   if (n == 0) return 0;
   const cv::Point2f up = -hand->wrist_direction;
   const cv::Point2f right(-up.y, up.x);  // image-right of the axis when "up" is screen-up
-  std::vector<float> angle(n), height(n);
+  // Sort by angle about the palm centre, most positive (image-right of the axis) first.
+  std::array<float, kMaxFingertips> angle{}, height{};
   for (int i = 0; i < n; ++i) {
     const cv::Point2f d = tips[i].position - hand->palm_center;
     height[i] = d.x * up.x + d.y * up.y;
     angle[i] = std::atan2(d.x * right.x + d.y * right.y, height[i]) * kRadToDeg;
   }
-  std::vector<int> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return angle[a] > angle[b]; });
+  std::array<int, kMaxFingertips> order{};
+  for (int i = 0; i < n; ++i) {  // insertion sort: at most kMaxFingertips entries
+    int j = i;
+    for (; j > 0 && angle[order[j - 1]] < angle[i]; --j) order[j] = order[j - 1];
+    order[j] = i;
+  }
 
+  const int thumb_end = FindThumbEnd(angle.data(), height.data(), order.data(), n);
+  // Order thumb→little: start from the thumb's end, or the positive end if unknown.
+  if (thumb_end == 1) std::reverse(order.begin(), order.begin() + n);
+  std::array<Fingertip, kMaxFingertips> ordered;
+  std::array<float, kMaxFingertips> toward_thumb{};
+  for (int i = 0; i < n; ++i) {
+    ordered[i] = tips[order[i]];
+    ordered[i].finger = Finger::kUnknown;
+    toward_thumb[i] = (thumb_end == 1 ? -1.0f : 1.0f) * angle[order[i]];
+  }
+  std::copy(ordered.begin(), ordered.begin() + n, tips.begin());
+  if (thumb_end < 0) return 0;
+  tips[0].finger = Finger::kThumb;
+  if (n <= 5) NameInOrder(toward_thumb.data() + 1, n - 1, tips.data() + 1);
+  const cv::Point2f d = tips[0].position - hand->palm_center;
+  const float lateral = d.x * right.x + d.y * right.y;
+  return lateral == 0 ? 1e-3f : lateral;
+}
+
+int FingerIdentifier::FindThumbEnd(const float* angle, const float* height, const int* order,
+                                   int n) const {
   // Thumb: an end of the angular order, set apart from its neighbour by a gap, and
   // low: its tip rises above the palm centre by at most thumb_max_height of the
   // highest tip (a little more when far to the side). A little finger beside a gap
   // (a folded ring finger) is higher. With five fingers one end must be the thumb.
-  int thumb_end = -1;  // 0: the most positive end, 1: the most negative end
-  if (n == 1) {
-    if (std::abs(angle[order[0]]) > params_.thumb_min_angle_deg) thumb_end = angle[order[0]] > 0 ? 0 : 1;
-  } else {
-    const float top = std::max(1e-3f, *std::max_element(height.begin(), height.end()));
-    float best_score = -1e30f;
-    for (int end = 0; end < 2; ++end) {
-      const int tip = end == 0 ? order[0] : order[n - 1];
-      const int neighbour = end == 0 ? order[1] : order[n - 2];
-      const float gap = std::abs(angle[tip] - angle[neighbour]);
-      const float relative = height[tip] / top, side = std::abs(angle[tip]);
-      const bool low = relative <= params_.thumb_max_height ||
-                       (relative <= params_.thumb_side_height && side >= params_.thumb_min_angle_deg);
-      if (gap < params_.thumb_min_gap_deg || (n < 5 && !low)) continue;
-      const float score = gap + 0.5f * side + 60.0f * (1 - relative);
-      if (score > best_score) best_score = score, thumb_end = end;
-    }
+  if (n == 1)
+    return std::abs(angle[order[0]]) > params_.thumb_min_angle_deg ? (angle[order[0]] > 0 ? 0 : 1)
+                                                                    : -1;
+  const float top = std::max(1e-3f, *std::max_element(height, height + n));
+  int thumb_end = -1;
+  float best_score = -1e30f;
+  for (int end = 0; end < 2; ++end) {
+    const int tip = end == 0 ? order[0] : order[n - 1];
+    const int neighbour = end == 0 ? order[1] : order[n - 2];
+    const float gap = std::abs(angle[tip] - angle[neighbour]);
+    const float relative = height[tip] / top, side = std::abs(angle[tip]);
+    const bool low = relative <= params_.thumb_max_height ||
+                     (relative <= params_.thumb_side_height && side >= params_.thumb_min_angle_deg);
+    if (gap < params_.thumb_min_gap_deg || (n < 5 && !low)) continue;
+    const float score = gap + 0.5f * side + 60.0f * (1 - relative);
+    if (score > best_score) best_score = score, thumb_end = end;
   }
-  // Order thumb→little: start from the thumb's end, or the positive end if unknown.
-  if (thumb_end == 1) std::reverse(order.begin(), order.end());
-  std::vector<Fingertip> ordered(n);
-  std::vector<float> signed_angle(n);
-  const float sign = thumb_end == 1 ? -1.0f : 1.0f;
-  for (int i = 0; i < n; ++i) {
-    ordered[i] = tips[order[i]];
-    signed_angle[i] = sign * angle[order[i]];
-  }
-  if (thumb_end >= 0) {
-    ordered[0].finger = Finger::kThumb;
-    std::vector<Finger> names;
-    NameInOrder(std::vector<float>(signed_angle.begin() + 1, signed_angle.end()), 1, &names);
-    for (int i = 1; i < n; ++i) ordered[i].finger = names[i - 1];
-  }
-  tips = std::move(ordered);
-  if (thumb_end < 0) return 0;
-  const cv::Point2f d = tips[0].position - hand->palm_center;
-  const float lateral = d.x * right.x + d.y * right.y;
-  return lateral == 0 ? 1e-3f : lateral;
+  return thumb_end;
 }
 
 HandSide FingerIdentifier::SideFromThumb(float thumb_lateral) const {

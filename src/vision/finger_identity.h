@@ -54,6 +54,8 @@ class FingerIdentifier {
   float IdentifyFingers(Hand* hand) const;
 
  private:
+  // Which end of the angle-sorted tips is the thumb: 0 the first, 1 the last, -1 none.
+  int FindThumbEnd(const float* angle, const float* height, const int* order, int n) const;
   HandSide SideFromThumb(float thumb_lateral) const;
   FingerIdentityParams params_;
 };

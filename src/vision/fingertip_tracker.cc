@@ -31,7 +31,9 @@ void FingertipTracker::Assign(const Hand& hand, std::array<int, kMaxTips>* match
       cost[k][j] = Distance(hand.fingertips[k].position - hand.palm_center, tracks_[j].relative);
 
   std::array<int, kMaxTips> current{};
-  float best = std::numeric_limits<float>::infinity();
+  // Start from "nothing matched" so the search prunes from its first branch.
+  match->fill(-1);
+  float best = bound * static_cast<float>(tips + tracks);
   uint32_t used = 0;
   auto search = [&](auto&& self, int k, float sum, int matched) -> void {
     if (sum >= best) return;

@@ -47,7 +47,7 @@ struct FingertipTrackerParams {
 // Tracks the fingertips of one hand.
 class FingertipTracker {
  public:
-  static constexpr int kMaxTips = 8;  // more tips than this in one hand are ignored
+  static constexpr int kMaxTips = kMaxFingertips;
 
   explicit FingertipTracker(const FingertipTrackerParams& params);
 

@@ -60,7 +60,8 @@ void FingertipDetector::FindPeaks(const cv::Size& frame, const Hand& hand, int s
   const float min_distance = static_cast<float>(params_.min_tip_distance) * hand.palm_radius;
   const float margin = static_cast<float>(params_.border_margin * FrameScale(frame.height));
   curvature_.resize(n);
-  std::vector<uint8_t> candidate(n, 0);
+  std::vector<uint8_t>& candidate = candidate_;
+  candidate.assign(n, 0);
   for (int i = 0; i < n; ++i) {
     const cv::Point2f p = c[i];
     const cv::Point2f v1 = cv::Point2f(c[(i - step + n) % n]) - p;
@@ -222,7 +223,8 @@ void FingertipDetector::SplitTouching(const Hand& hand, int step) {
   const float expected = static_cast<float>(params_.finger_width) * hand.palm_radius;
   const std::vector<cv::Point>& c = hand.contour;
   const int n = static_cast<int>(c.size());
-  std::vector<Fingertip> out;
+  std::vector<Fingertip>& out = scratch_;
+  out.clear();
   for (const Fingertip& tip : tips_) {
     if (tip.width < params_.split_ratio * expected) {
       out.push_back(tip);
@@ -253,7 +255,7 @@ void FingertipDetector::SplitTouching(const Hand& hand, int step) {
       out.push_back(part);
     }
   }
-  tips_ = std::move(out);
+  tips_.swap(out);
 }
 
 void FingertipDetector::Merge(const Hand& hand) {
@@ -262,13 +264,14 @@ void FingertipDetector::Merge(const Hand& hand) {
   std::sort(tips_.begin(), tips_.end(), [&](const Fingertip& a, const Fingertip& b) {
     return Length(a.position - hand.palm_center) > Length(b.position - hand.palm_center);
   });
-  std::vector<Fingertip> kept;
+  std::vector<Fingertip>& kept = scratch_;
+  kept.clear();
   for (const Fingertip& tip : tips_) {
     bool near = false;
     for (const Fingertip& k : kept) near = near || Length(k.position - tip.position) < radius;
-    if (!near) kept.push_back(tip);
+    if (!near && static_cast<int>(kept.size()) < kMaxFingertips) kept.push_back(tip);
   }
-  tips_ = std::move(kept);
+  tips_.swap(kept);
 }
 
 }  // namespace handar

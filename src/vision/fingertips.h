@@ -83,6 +83,8 @@ class FingertipDetector {
   FingertipParams params_;
   std::vector<float> curvature_;
   std::vector<int> peaks_;
+  std::vector<uint8_t> candidate_;
+  std::vector<Fingertip> scratch_;
   std::vector<float> profile_;
   std::vector<Fingertip> tips_;
 };

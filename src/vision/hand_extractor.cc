@@ -30,7 +30,8 @@ void HandExtractor::Process(const cv::Mat& mask, std::vector<Hand>* hands) {
   cv::findContours(mask, contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
 
   const double min_area = params_.min_area_fraction * mask.total();
-  std::vector<std::pair<double, int>> by_area;
+  std::vector<std::pair<double, int>>& by_area = by_area_;
+  by_area.clear();
   for (int i = 0; i < static_cast<int>(contours_.size()); ++i) {
     if (contours_[i].size() < 8) continue;
     const double area = cv::contourArea(contours_[i]);
@@ -59,9 +60,9 @@ void HandExtractor::FindPalm(int index, Hand* hand) {
   cv::Mat& region = regions_[index];
   region.create(box.height + 2, box.width + 2, CV_8UC1);
   region.setTo(0);
-  const std::vector<std::vector<cv::Point>> one = {hand->contour};
-  cv::drawContours(region, one, 0, 255, cv::FILLED, cv::LINE_8, cv::noArray(), 0,
-                   cv::Point(1 - box.x, 1 - box.y));
+  const cv::Point* points = hand->contour.data();
+  const int count = static_cast<int>(hand->contour.size());
+  cv::fillPoly(region, &points, &count, 1, 255, cv::LINE_8, 0, cv::Point(1 - box.x, 1 - box.y));
   // The palm is a wide, smooth blob: its distance transform can be taken on a region
   // shrunk to at most distance_max_side pixels with no visible loss, at a fraction of
   // the cost.

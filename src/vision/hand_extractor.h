@@ -53,6 +53,7 @@ class HandExtractor {
 
   HandExtractorParams params_;
   std::vector<std::vector<cv::Point>> contours_;
+  std::vector<std::pair<double, int>> by_area_;
   std::vector<cv::Mat> regions_, distances_;
   std::vector<int> distance_shrink_;
   cv::Mat small_region_;
