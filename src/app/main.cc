@@ -12,6 +12,12 @@ int main(int argc, char** argv) {
   handar::AddDetectCommand(app, &exit_code);
   handar::AddConfigCommand(app, &exit_code);
   handar::AddBenchCommand(app, &exit_code);
+  // CLI11 would call a stray word a missing subcommand; name it instead.
+  const auto named = [&](const CLI::App* sub) { return argc > 1 && sub->check_name(argv[1]); };
+  if (argc > 1 && argv[1][0] != '-' && app.get_subcommands(named).empty()) {
+    handar::PrintError(std::string("unknown subcommand '") + argv[1] + "' (see --help)");
+    return static_cast<int>(handar::ExitCode::kBadInput);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

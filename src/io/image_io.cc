@@ -9,6 +9,26 @@
 #include "core/errors.h"
 
 namespace handar {
+namespace {
+
+// A JPEG ends with the EOI marker (FF D9), a PNG with its IEND chunk; a file cut short
+// lacks them. Checked before decoding, so the decoder never prints its own warnings.
+bool LooksTruncated(const std::string& path, uintmax_t size) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char head[8] = {};
+  in.read(reinterpret_cast<char*>(head), sizeof(head));
+  const bool jpeg = head[0] == 0xFF && head[1] == 0xD8;
+  const bool png = head[0] == 0x89 && head[1] == 'P' && head[2] == 'N' && head[3] == 'G';
+  if (!jpeg && !png) return false;
+  const std::streamoff tail_size = static_cast<std::streamoff>(std::min<uintmax_t>(size, 64));
+  std::string tail(static_cast<size_t>(tail_size), '\0');
+  in.seekg(-tail_size, std::ios::end);
+  in.read(tail.data(), tail_size);
+  if (jpeg) return tail.find("\xFF\xD9") == std::string::npos;
+  return tail.find("IEND") == std::string::npos;
+}
+
+}  // namespace
 
 cv::Mat LoadBgrImage(const std::string& path) {
   namespace fs = std::filesystem;
@@ -17,7 +37,9 @@ cv::Mat LoadBgrImage(const std::string& path) {
   if (ec || !fs::exists(status)) throw InputError(path + ": no such file");
   if (fs::is_directory(status)) throw InputError(path + ": is a directory, not an image");
   if (!std::ifstream(path, std::ios::binary).good()) throw InputError(path + ": cannot be read");
-  if (fs::file_size(path, ec) == 0) throw InputError(path + ": empty file");
+  const uintmax_t size = fs::file_size(path, ec);
+  if (ec || size == 0) throw InputError(path + ": empty file");
+  if (LooksTruncated(path, size)) throw InputError(path + ": truncated image file");
   cv::Mat image;
   try {
     image = cv::imread(path, cv::IMREAD_UNCHANGED);
