@@ -1,8 +1,16 @@
 include(GoogleTest)
 
 add_executable(handar_tests
+  app/cli_test.cc
   core/params_test.cc
-  vision/fingertips_test.cc)
+  vision/fingertip_tracker_test.cc
+  vision/fingertips_test.cc
+  vision/sign_digits_test.cc
+  vision/skin_segmenter_test.cc)
 target_link_libraries(handar_tests PRIVATE handar_app handar_synth GTest::gtest GTest::gtest_main)
-target_compile_definitions(handar_tests PRIVATE HANDAR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(handar_tests PRIVATE
+  HANDAR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  # The CLI tests run the built binary.
+  HANDAR_BINARY="$<TARGET_FILE:handar>")
+add_dependencies(handar_tests handar)
 gtest_discover_tests(handar_tests DISCOVERY_TIMEOUT 60)

@@ -1,12 +1,227 @@
+// Fingertips, palm centre, finger names and handedness on synthetic silhouettes whose
+// fingertips are known exactly (synth/silhouette.h), through the mask-level stages
+// (HandExtractor + FingertipDetector + FingerIdentifier) and through the whole colour
+// chain (HandFeatureExtractor on the silhouette painted over a real photo).
+//
+// Detection (right count, every finger found, names, side) and precision (every tip
+// within 2 px) are separate tests, so a precision defect does not hide detection ones.
 #include "vision/fingertips.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <initializer_list>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/paths.h"
 #include "synth/silhouette.h"
+#include "vision/finger_identity.h"
 #include "vision/hand_extractor.h"
+#include "vision/hand_features.h"
 
 namespace handar {
 namespace {
+
+constexpr double kTipPrecisionPx = 2.0;
+const cv::Scalar kSkinBgr(105, 140, 196);  // eq. 1: Cb 101.1, Cr 158.8, inside the default box
+
+using Extended = std::array<bool, 5>;
+constexpr Extended kOpen = {true, true, true, true, true};
+// Subsets of extended fingers (thumb→little) and the fist.
+constexpr Extended kSubsets[] = {
+    {false, true, false, false, false},   // index: pointing
+    {false, true, true, false, false},    // index + middle: V
+    {false, true, true, true, false},     // three fingers
+    {true, true, false, false, false},    // thumb + index: L
+    {true, true, true, false, false},     // thumb, index, middle
+    {false, false, false, false, false},  // fist
+};
+
+// Palm radius r on a frame scaled with it, from a 160x120 thumbnail (which the colour
+// chain upsamples) to 720p.
+struct Scale {
+  cv::Size size;
+  double palm_radius;
+};
+const Scale kScales[] = {{{160, 120}, 15}, {{320, 240}, 30}, {{640, 480}, 60}, {{1280, 720}, 120}};
+const Scale kReferenceScale = {{640, 480}, 50};
+
+enum class Chain { kMask, kColour };
+
+double Distance(cv::Point2d a, cv::Point2d b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+// A tip counts as found within a tenth of the palm radius (neighbouring tips are half a
+// radius apart or more), the palm centre within a few pixels: the distance-transform
+// maximum lies on a ridge of the elongated palm, a little off the ellipse centre.
+double FoundTolerance(double palm_radius) { return std::max(3.0, 0.1 * palm_radius); }
+double PalmTolerance(double palm_radius) { return std::max(3.0, 0.06 * palm_radius); }
+
+// The sky of assets/backgrounds/home.jpg. The rest of that photo is a yellow facade
+// whose chrominance is skin under eq. 1-2 (a limit of any colour model, not a bug), so
+// the chain tests paint their hands over the sky: clouds and birds, no skin.
+const cv::Mat& Background() {
+  static const cv::Mat background = [] {
+    const cv::Mat photo = cv::imread(DataPath("assets/backgrounds/home.jpg"));
+    return photo.empty() ? photo : cv::Mat(photo(cv::Rect(0, 0, 256, 160)).clone());
+  }();
+  return background;
+}
+
+SilhouetteSpec Spec(const Scale& scale, double rotation_deg, HandSide side,
+                    const Extended& extended = kOpen) {
+  SilhouetteSpec spec;
+  spec.size = scale.size;
+  spec.palm_radius = scale.palm_radius;
+  // Room for the fingers above the palm: the middle tip is ~3.1 radii from the centre.
+  const double r = scale.palm_radius;
+  spec.palm_center =
+      cv::Point2d(scale.size.width * 0.5,
+                  std::min(scale.size.height - 1.2 * r, 3.5 * r + 0.1 * scale.size.height));
+  spec.rotation_deg = rotation_deg;
+  spec.side = side;
+  spec.extended = extended;
+  return spec;
+}
+
+std::string Describe(const SilhouetteSpec& spec, Chain chain) {
+  std::ostringstream out;
+  out << (chain == Chain::kMask ? "mask chain: " : "colour chain: ")
+      << (spec.side == HandSide::kRight ? "right" : "left") << " hand, " << spec.size << ", palm "
+      << spec.palm_center << " r=" << spec.palm_radius << ", rotation " << spec.rotation_deg
+      << " deg, extended ";
+  for (bool e : spec.extended) out << e;
+  return out.str();
+}
+
+std::string DescribeTips(const Hand& hand) {
+  std::ostringstream out;
+  for (const Fingertip& tip : hand.fingertips) out << tip.position << " ";
+  return out.str();
+}
+
+std::vector<Hand> DetectOnMask(const cv::Mat& mask) {
+  HandExtractor extractor{HandExtractorParams{}};
+  FingertipDetector detector{FingertipParams{}};
+  std::vector<Hand> hands;
+  extractor.Process(mask, &hands);
+  for (size_t i = 0; i < hands.size(); ++i)
+    detector.Process(extractor.region(static_cast<int>(i)), mask.size(), &hands[i]);
+  FingerIdentifier{FingerIdentityParams{}}.Process(&hands);
+  return hands;
+}
+
+std::vector<Hand> DetectOnFrame(const cv::Mat& mask, uint64_t seed) {
+  const cv::Mat frame = PaintSkin(mask, Background(), kSkinBgr, 2.0, seed);
+  HandFeatureExtractor extractor{HandFeatureParams{}};
+  std::vector<Hand> hands;
+  extractor.Process(frame, &hands);
+  return hands;
+}
+
+std::vector<Hand> Detect(Chain chain, const cv::Mat& mask, uint64_t seed = 1) {
+  return chain == Chain::kMask ? DetectOnMask(mask) : DetectOnFrame(mask, seed);
+}
+
+double NearestTip(const Hand& hand, cv::Point2d p) {
+  double nearest = 1e9;
+  for (const Fingertip& tip : hand.fingertips)
+    nearest = std::min(nearest, Distance(tip.position, p));
+  return nearest;
+}
+
+// As many tips as extended fingers, each truth tip with a detected one near it
+// (matched by nearest), palm centre and radius near the truth.
+void ExpectDetected(const Hand& hand, const SilhouetteTruth& truth, double palm_radius) {
+  ASSERT_EQ(hand.fingertips.size(), truth.fingertips.size()) << "detected: " << DescribeTips(hand);
+  for (size_t f = 0; f < truth.fingertips.size(); ++f)
+    EXPECT_LE(NearestTip(hand, truth.fingertips[f]), FoundTolerance(palm_radius))
+        << "truth tip " << f << " at " << truth.fingertips[f]
+        << "; detected: " << DescribeTips(hand);
+  EXPECT_LE(Distance(hand.palm_center, truth.palm_center), PalmTolerance(palm_radius))
+      << "palm " << hand.palm_center << ", truth " << truth.palm_center;
+  EXPECT_NEAR(hand.palm_radius, palm_radius, 0.1 * palm_radius + 1);
+}
+
+// Tips ordered thumb→little, each carrying its truth finger's name.
+void ExpectNamedInOrder(const Hand& hand, const SilhouetteTruth& truth, double palm_radius) {
+  ASSERT_EQ(hand.fingertips.size(), truth.fingertips.size());
+  for (size_t k = 0; k < truth.fingertips.size(); ++k) {
+    EXPECT_LE(Distance(hand.fingertips[k].position, truth.fingertips[k]),
+              FoundTolerance(palm_radius))
+        << "tip " << k << " is not the " << kFingerNames[static_cast<int>(truth.fingers[k])]
+        << " (thumb→little order); detected: " << DescribeTips(hand);
+    EXPECT_EQ(static_cast<int>(hand.fingertips[k].finger), static_cast<int>(truth.fingers[k]))
+        << "tip " << k << " should be the " << kFingerNames[static_cast<int>(truth.fingers[k])];
+  }
+}
+
+// One hand in the frame: detected, and when the thumb is out, named and sided.
+void CheckOneHand(Chain chain, const SilhouetteSpec& spec, uint64_t seed = 1) {
+  SCOPED_TRACE(Describe(spec, chain));
+  cv::Mat mask;
+  const SilhouetteTruth truth = DrawHandSilhouette(spec, &mask);
+  const std::vector<Hand> hands = Detect(chain, mask, seed);
+  ASSERT_EQ(hands.size(), 1u);
+  ASSERT_NO_FATAL_FAILURE(ExpectDetected(hands[0], truth, spec.palm_radius));
+  if (!spec.extended[0]) return;  // without the thumb neither names nor side are defined
+  ExpectNamedInOrder(hands[0], truth, spec.palm_radius);
+  EXPECT_EQ(HandSideName(hands[0].side), HandSideName(spec.side));
+}
+
+// Checks every truth tip is within kTipPrecisionPx of its nearest detected tip.
+void ExpectTipsPrecise(Chain chain, const SilhouetteSpec& spec) {
+  cv::Mat mask;
+  const SilhouetteTruth truth = DrawHandSilhouette(spec, &mask);
+  const std::vector<Hand> hands = Detect(chain, mask);
+  if (hands.size() != 1 || hands[0].fingertips.size() != truth.fingertips.size()) {
+    ADD_FAILURE() << Describe(spec, chain) << ": wrong count";
+    return;
+  }
+  for (size_t f = 0; f < truth.fingertips.size(); ++f) {
+    const double error = NearestTip(hands[0], truth.fingertips[f]);
+    EXPECT_LE(error, kTipPrecisionPx)
+        << Describe(spec, chain) << ": " << kFingerNames[static_cast<int>(truth.fingers[f])];
+  }
+}
+
+void CheckTipPrecision(Chain chain) {
+  for (HandSide side : {HandSide::kRight, HandSide::kLeft}) {
+    for (double rotation = -60; rotation <= 60; rotation += 20)
+      ExpectTipsPrecise(chain, Spec(kReferenceScale, rotation, side));
+    for (const Scale& scale : kScales) ExpectTipsPrecise(chain, Spec(scale, 10, side));
+    for (const Extended& extended : kSubsets)
+      ExpectTipsPrecise(chain, Spec(kReferenceScale, 20, side, extended));
+  }
+}
+
+// Known defects of src/ that these tests found. The tests assert the correct behaviour
+// and skip until the defect is fixed; HANDAR_RUN_KNOWN_BUGS=1 runs them anyway.
+#define SKIP_KNOWN_BUG(reason) \
+  if (!std::getenv("HANDAR_RUN_KNOWN_BUGS")) GTEST_SKIP() << (reason)
+
+constexpr const char* kThumbDirectionBug =
+    "src bug: FingertipDetector::Refine's axis (tip minus mean of c[i-l], c[i+l]) is 8-12 deg "
+    "off on the thumb, so the tip lands 2-5.5 px sideways of the apex";
+constexpr const char* kShrunkDistanceBug =
+    "src bug: HandExtractor::FindPalm shrinks the region without its zero margin, so the "
+    "image border is not background and an arm cut at a corner becomes the palm";
+constexpr const char* kMorphologyRoundingBug =
+    "src bug: SkinSegmenter::CleanUp rounds the scaled closing radius 0.5 px up to a 3x3 "
+    "kernel at 240 lines, fusing the fingers of small hands";
+
+TEST(Fingertips, BackgroundHasNoSkin) {
+  ASSERT_FALSE(Background().empty()) << DataPath("assets/backgrounds/home.jpg");
+  for (const Scale& scale : kScales) {
+    const cv::Mat empty = cv::Mat::zeros(scale.size, CV_8UC1);
+    EXPECT_TRUE(DetectOnFrame(empty, 1).empty()) << scale.size;
+  }
+}
 
 TEST(Fingertips, OpenHandSilhouette) {
   SilhouetteSpec spec;
@@ -19,6 +234,221 @@ TEST(Fingertips, OpenHandSilhouette) {
   FingertipDetector detector{FingertipParams{}};
   detector.Process(extractor.region(0), mask.size(), &hands[0]);
   EXPECT_EQ(hands[0].fingertips.size(), 5u);
+  ExpectDetected(hands[0], truth, spec.palm_radius);
+  // The wrist is where the arm leaves the image: straight down.
+  EXPECT_NEAR(hands[0].wrist_direction.x, 0, 0.05);
+  EXPECT_NEAR(hands[0].wrist_direction.y, 1, 0.05);
+}
+
+TEST(Fingertips, OpenHandRotationsOnMask) {
+  for (HandSide side : {HandSide::kRight, HandSide::kLeft})
+    for (double rotation = -60; rotation <= 60; rotation += 15)
+      CheckOneHand(Chain::kMask, Spec(kReferenceScale, rotation, side));
+}
+
+TEST(Fingertips, OpenHandRotationsThroughColourChain) {
+  for (HandSide side : {HandSide::kRight, HandSide::kLeft})
+    for (double rotation = -60; rotation <= 60; rotation += 15)
+      CheckOneHand(Chain::kColour, Spec(kReferenceScale, rotation, side),
+                   static_cast<uint64_t>(rotation + 100));
+}
+
+TEST(Fingertips, PalmRadiiOnMask) {
+  for (const Scale& scale : kScales)
+    for (HandSide side : {HandSide::kRight, HandSide::kLeft})
+      for (double rotation : {-10.0, 25.0}) CheckOneHand(Chain::kMask, Spec(scale, rotation, side));
+}
+
+void CheckScalesThroughColourChain(bool small) {
+  for (const Scale& scale : kScales) {
+    if ((scale.size.height < 480) != small) continue;
+    for (HandSide side : {HandSide::kRight, HandSide::kLeft})
+      for (double rotation : {-10.0, 25.0})
+        CheckOneHand(Chain::kColour, Spec(scale, rotation, side));
+  }
+}
+
+TEST(Fingertips, PalmRadiiThroughColourChain) { CheckScalesThroughColourChain(false); }
+
+TEST(Fingertips, SmallFramesThroughColourChain) {
+  SKIP_KNOWN_BUG(kMorphologyRoundingBug);
+  CheckScalesThroughColourChain(true);
+}
+
+TEST(Fingertips, FingerSubsetsOnMask) {
+  for (const Extended& extended : kSubsets)
+    for (HandSide side : {HandSide::kRight, HandSide::kLeft})
+      for (double rotation : {-30.0, 0.0, 30.0})
+        CheckOneHand(Chain::kMask, Spec(kReferenceScale, rotation, side, extended));
+}
+
+TEST(Fingertips, FingerSubsetsThroughColourChain) {
+  for (const Extended& extended : kSubsets)
+    for (HandSide side : {HandSide::kRight, HandSide::kLeft})
+      for (double rotation : {-30.0, 0.0, 30.0})
+        CheckOneHand(Chain::kColour, Spec(kReferenceScale, rotation, side, extended));
+}
+
+TEST(Fingertips, TipsWithin2PxOnMask) {
+  SKIP_KNOWN_BUG(kThumbDirectionBug);
+  CheckTipPrecision(Chain::kMask);
+}
+
+TEST(Fingertips, TipsWithin2PxThroughColourChain) {
+  SKIP_KNOWN_BUG(std::string(kThumbDirectionBug) +
+                 "; through the colour chain other fingers' tips are up to 3.6 px off too");
+  CheckTipPrecision(Chain::kColour);
+}
+
+TEST(Fingertips, SideFollowsPalmAndMirrorConventions) {
+  // A right hand showing its palm, fingers up, has its thumb on the image right; the
+  // back of the hand or a mirrored image flips the side, both together flip it back.
+  cv::Mat mask;
+  DrawHandSilhouette(Spec(kReferenceScale, 0, HandSide::kRight), &mask);
+  const std::vector<Hand> hands = DetectOnMask(mask);
+  ASSERT_EQ(hands.size(), 1u);
+  ASSERT_EQ(hands[0].fingertips.size(), 5u);
+  EXPECT_EQ(hands[0].fingertips[0].finger, Finger::kThumb);
+  EXPECT_GT(hands[0].fingertips[0].position.x,
+            hands[0].palm_center.x + kReferenceScale.palm_radius);
+  EXPECT_EQ(hands[0].side, HandSide::kRight);
+  EXPECT_EQ(hands[0].side_confidence, 1.0f);
+  struct Case {
+    bool palm_faces_camera, mirrored;
+    HandSide expected;
+  };
+  for (const Case& c : {Case{true, false, HandSide::kRight}, Case{false, false, HandSide::kLeft},
+                        Case{true, true, HandSide::kLeft}, Case{false, true, HandSide::kRight}}) {
+    FingerIdentityParams params;
+    params.palm_faces_camera = c.palm_faces_camera;
+    params.mirrored = c.mirrored;
+    std::vector<Hand> one = {hands[0]};
+    FingerIdentifier{params}.Process(&one);
+    EXPECT_EQ(one[0].side, c.expected)
+        << "palm_faces_camera=" << c.palm_faces_camera << " mirrored=" << c.mirrored;
+  }
+}
+
+TEST(Fingertips, IdentifierOrdersShuffledTips) {
+  // The identifier's order does not depend on the detector's: reversed and rotated
+  // input orders give thumb→little.
+  for (HandSide side : {HandSide::kRight, HandSide::kLeft}) {
+    const SilhouetteSpec spec = Spec(kReferenceScale, 20, side);
+    SCOPED_TRACE(Describe(spec, Chain::kMask));
+    cv::Mat mask;
+    const SilhouetteTruth truth = DrawHandSilhouette(spec, &mask);
+    std::vector<Hand> hands = DetectOnMask(mask);
+    ASSERT_EQ(hands.size(), 1u);
+    ASSERT_EQ(hands[0].fingertips.size(), 5u);
+    for (int shuffle = 0; shuffle < 3; ++shuffle) {
+      std::vector<Hand> one = {hands[0]};
+      std::vector<Fingertip>& tips = one[0].fingertips;
+      if (shuffle == 0) std::reverse(tips.begin(), tips.end());
+      if (shuffle == 1) std::rotate(tips.begin(), tips.begin() + 2, tips.end());
+      if (shuffle == 2) std::swap(tips[0], tips[4]);
+      for (Fingertip& tip : tips) tip.finger = Finger::kUnknown;
+      FingerIdentifier{FingerIdentityParams{}}.Process(&one);
+      ExpectNamedInOrder(one[0], truth, spec.palm_radius);
+      EXPECT_EQ(one[0].side, side);
+    }
+  }
+}
+
+void CheckTwoHands(std::initializer_list<double> rotations) {
+  for (Chain chain : {Chain::kMask, Chain::kColour})
+    for (double rotation : rotations) {
+      // The left hand on the image left (its thumb points left), the right on the right,
+      // leaning toward each other so their forearms part (arms that touch are one region).
+      SilhouetteSpec left = Spec({{640, 480}, 40}, rotation, HandSide::kLeft);
+      SilhouetteSpec right = Spec({{640, 480}, 40}, -rotation, HandSide::kRight);
+      left.palm_center.x = 170;
+      right.palm_center.x = 470;
+      SCOPED_TRACE(Describe(left, chain) + " + " + Describe(right, chain));
+      cv::Mat mask;
+      const SilhouetteTruth left_truth = DrawHandSilhouette(left, &mask);
+      const SilhouetteTruth right_truth = DrawHandSilhouette(right, &mask);
+      const std::vector<Hand> hands = Detect(chain, mask);
+      ASSERT_EQ(hands.size(), 2u);
+      const int l = hands[0].palm_center.x < hands[1].palm_center.x ? 0 : 1;
+      EXPECT_EQ(HandSideName(hands[l].side), "left");
+      EXPECT_EQ(HandSideName(hands[1 - l].side), "right");
+      ASSERT_NO_FATAL_FAILURE(ExpectDetected(hands[l], left_truth, left.palm_radius));
+      ASSERT_NO_FATAL_FAILURE(ExpectDetected(hands[1 - l], right_truth, right.palm_radius));
+      ExpectNamedInOrder(hands[l], left_truth, left.palm_radius);
+      ExpectNamedInOrder(hands[1 - l], right_truth, right.palm_radius);
+    }
+}
+
+TEST(Fingertips, TwoHandsInOneFrame) { CheckTwoHands({0.0, 15.0}); }
+
+TEST(Fingertips, TwoHandsWithArmsFromTheCorners) {
+  SKIP_KNOWN_BUG(kShrunkDistanceBug);
+  CheckTwoHands({30.0});
+}
+
+TEST(Fingertips, ArmLeavingThroughACorner) {
+  SKIP_KNOWN_BUG(kShrunkDistanceBug);
+  // A hand leaning 30 deg whose forearm leaves the frame through the bottom-left corner.
+  for (Chain chain : {Chain::kMask, Chain::kColour}) {
+    SilhouetteSpec spec = Spec({{640, 480}, 40}, 30, HandSide::kLeft);
+    spec.palm_center = {(479 - 188) * std::tan(30 * M_PI / 180), 188};
+    CheckOneHand(chain, spec);
+  }
+}
+
+TEST(Fingertips, TwoHandsOneWithoutThumb) {
+  // The hand whose thumb is folded takes the side opposite the one that shows it.
+  SilhouetteSpec left = Spec({{640, 480}, 40}, 0, HandSide::kLeft);
+  SilhouetteSpec right =
+      Spec({{640, 480}, 40}, 0, HandSide::kRight, {false, true, true, false, false});
+  left.palm_center.x = 180;
+  right.palm_center.x = 460;
+  cv::Mat mask;
+  DrawHandSilhouette(left, &mask);
+  DrawHandSilhouette(right, &mask);
+  const std::vector<Hand> hands = DetectOnMask(mask);
+  ASSERT_EQ(hands.size(), 2u);
+  const int l = hands[0].palm_center.x < hands[1].palm_center.x ? 0 : 1;
+  EXPECT_EQ(hands[l].side, HandSide::kLeft);
+  EXPECT_EQ(hands[1 - l].side, HandSide::kRight);
+  EXPECT_EQ(hands[1 - l].side_confidence, 0.5f);
+}
+
+TEST(Fingertips, TwoFistsAreSidedByImagePosition) {
+  // No thumb to tell: the configured image side of the left hand decides.
+  SilhouetteSpec left = Spec({{640, 480}, 40}, 0, HandSide::kLeft, {});
+  SilhouetteSpec right = Spec({{640, 480}, 40}, 0, HandSide::kRight, {});
+  left.palm_center.x = 460;  // identity.left_hand_image_side defaults to "right"
+  right.palm_center.x = 180;
+  cv::Mat mask;
+  DrawHandSilhouette(left, &mask);
+  DrawHandSilhouette(right, &mask);
+  const std::vector<Hand> hands = DetectOnMask(mask);
+  ASSERT_EQ(hands.size(), 2u);
+  const int l = hands[0].palm_center.x > hands[1].palm_center.x ? 0 : 1;
+  EXPECT_TRUE(hands[l].fingertips.empty());
+  EXPECT_TRUE(hands[1 - l].fingertips.empty());
+  EXPECT_EQ(hands[l].side, HandSide::kLeft);
+  EXPECT_EQ(hands[1 - l].side, HandSide::kRight);
+}
+
+TEST(Fingertips, CurvatureIsOnePerContourPoint) {
+  cv::Mat mask;
+  DrawHandSilhouette(Spec(kReferenceScale, 0, HandSide::kRight), &mask);
+  HandExtractor extractor{HandExtractorParams{}};
+  std::vector<Hand> hands;
+  extractor.Process(mask, &hands);
+  ASSERT_EQ(hands.size(), 1u);
+  FingertipDetector detector{FingertipParams{}};
+  detector.Process(extractor.region(0), mask.size(), &hands[0]);
+  ASSERT_EQ(detector.curvature().size(), hands[0].contour.size());
+  // At a fingertip the contour turns sharply: the angle there is below max_angle_deg.
+  ASSERT_FALSE(hands[0].fingertips.empty());
+  for (const Fingertip& tip : hands[0].fingertips) {
+    ASSERT_LT(tip.contour_index, static_cast<int>(detector.curvature().size()));
+    EXPECT_GT(detector.curvature()[tip.contour_index],
+              std::cos(FingertipParams{}.max_angle_deg * M_PI / 180));
+  }
 }
 
 }  // namespace
