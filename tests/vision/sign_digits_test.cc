@@ -1,5 +1,6 @@
 // The hand-feature chain on real photos with known labels (the sign-digit set).
 #include <gtest/gtest.h>
+
 #include <opencv2/imgcodecs.hpp>
 
 #include "bench/sign_digits_eval.h"
