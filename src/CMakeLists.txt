@@ -22,6 +22,32 @@ add_library(handar_synth STATIC
   synth/silhouette.cc)
 target_link_libraries(handar_synth PUBLIC handar_core ${OpenCV_LIBS})
 
+# The renderer (src/render/): GL entry points are loaded at run time (render/gl_api.h),
+# so neither libGL nor libOSMesa's gl* symbols are linked; only OSMesa's context
+# functions and GLFW.
+find_package(glfw3 3.3 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+add_library(handar_render STATIC
+  render/camera.cc
+  render/gl_api.cc
+  render/gl_mesh.cc
+  render/gl_texture.cc
+  render/glfw_context.cc
+  render/gltf_accessor.cc
+  render/gltf_mesh.cc
+  render/gltf_model.cc
+  render/gpu_model.cc
+  render/model_pose.cc
+  render/osmesa_context.cc
+  render/overlay.cc
+  render/render_context.cc
+  render/renderer.cc
+  render/shader_program.cc)
+# calib3d: Rodrigues and projectPoints (imported by OpenCV's config with every module).
+target_link_libraries(handar_render PUBLIC handar_core ${OpenCV_LIBS} opencv_calib3d
+  PRIVATE glfw TinyGLTF::TinyGLTF ${OSMESA_LIBRARY})
+
 add_library(handar_app STATIC
   app/config.cc
   app/json_out.cc
@@ -29,7 +55,7 @@ add_library(handar_app STATIC
   app/cmd_detect.cc
   app/cmd_config.cc
   app/cmd_bench.cc)
-target_link_libraries(handar_app PUBLIC handar_vision handar_bench_cases CLI11::CLI11)
+target_link_libraries(handar_app PUBLIC handar_vision handar_render handar_bench_cases CLI11::CLI11)
 
 add_executable(handar app/main.cc)
 target_link_libraries(handar PRIVATE handar_app)

@@ -71,8 +71,14 @@ void HandExtractor::FindPalm(int index, Hand* hand) {
   distance_shrink_[index] = shrink;
   const cv::Mat* source = &region;
   if (shrink > 1) {
-    cv::resize(region, small_region_, cv::Size(), 1.0 / shrink, 1.0 / shrink, cv::INTER_AREA);
-    cv::threshold(small_region_, small_region_, 127, 255, cv::THRESH_BINARY);
+    // Shrink the inside (without the margin) and give it a fresh zero margin: the
+    // image border must stay background, or an arm leaving through a corner pulls the
+    // maximum onto it.
+    const cv::Mat inside = region(cv::Rect(1, 1, box.width, box.height));
+    const cv::Size small((box.width + shrink - 1) / shrink, (box.height + shrink - 1) / shrink);
+    cv::resize(inside, shrunk_, small, 0, 0, cv::INTER_AREA);
+    cv::threshold(shrunk_, shrunk_, 127, 255, cv::THRESH_BINARY);
+    cv::copyMakeBorder(shrunk_, small_region_, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
     source = &small_region_;
   }
   cv::Mat& distance = distances_[index];
@@ -95,19 +101,29 @@ void HandExtractor::FindPalm(int index, Hand* hand) {
         sw += w;
       }
   }
-  const cv::Point2f small = sw > 0 ? cv::Point2f(sx / sw, sy / sw) : cv::Point2f(max_at);
-  // Pixel centres: (x + 0.5) * shrink - 0.5 maps the small grid onto the region's.
+  // Both grids have a 1 px margin; inside it, pixel centres map as (x + 0.5) * f - 0.5
+  // (only approximately at the last, partial cell).
+  const cv::Point2f at = (sw > 0 ? cv::Point2f(sx / sw, sy / sw) : cv::Point2f(max_at)) -
+                         cv::Point2f(1, 1);
   const float f = static_cast<float>(shrink);
-  const cv::Point2f local = (small + cv::Point2f(0.5f, 0.5f)) * f - cv::Point2f(0.5f, 0.5f);
-  hand->palm_center = local + cv::Point2f(box.x - 1, box.y - 1);
+  const cv::Point2f local = (at + cv::Point2f(0.5f, 0.5f)) * f - cv::Point2f(0.5f, 0.5f);
+  hand->palm_center = local + cv::Point2f(box.x, box.y);
   hand->palm_radius = static_cast<float>(max_value) * f;
 }
 
 void HandExtractor::CoreMask(int index, double fraction, float palm_radius, cv::Mat* core) const {
-  const float limit = static_cast<float>(fraction) * palm_radius / distance_shrink_[index];
+  const int shrink = distance_shrink_[index];
+  const float limit = static_cast<float>(fraction) * palm_radius / shrink;
   cv::compare(distances_[index], limit, *core, cv::CMP_GT);
-  if (distance_shrink_[index] > 1)
-    cv::resize(*core, *core, regions_[index].size(), 0, 0, cv::INTER_NEAREST);
+  if (shrink > 1) {
+    // Back to region coordinates: drop the small margin, scale up, add the margin.
+    const cv::Mat& region = regions_[index];
+    const cv::Mat inside = (*core)(cv::Rect(1, 1, core->cols - 2, core->rows - 2)).clone();
+    cv::resize(inside, *core, cv::Size(inside.cols * shrink, inside.rows * shrink), 0, 0,
+               cv::INTER_NEAREST);
+    *core = (*core)(cv::Rect(0, 0, region.cols - 2, region.rows - 2)).clone();
+    cv::copyMakeBorder(*core, *core, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  }
 }
 
 void HandExtractor::FindWrist(const cv::Size& frame, Hand* hand) const {

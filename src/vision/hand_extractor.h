@@ -56,7 +56,7 @@ class HandExtractor {
   std::vector<std::pair<double, int>> by_area_;
   std::vector<cv::Mat> regions_, distances_;
   std::vector<int> distance_shrink_;
-  cv::Mat small_region_;
+  cv::Mat shrunk_, small_region_;
 };
 
 }  // namespace handar

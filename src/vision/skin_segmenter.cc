@@ -24,7 +24,8 @@ inline int ChromaCr(int b, int g, int r) { return (kCrR * r + kCrG * g + kCrB * 
 // Square structuring elements: separable, so opening and closing cost O(1) per pixel
 // whatever the radius (a disc would cost O(r^2)).
 cv::Mat SquareKernel(double radius) {
-  const int r = std::max(0, static_cast<int>(std::lround(radius)));
+  // Half-width floor(radius): a radius of 1.5 is a 3x3 square, never 5x5.
+  const int r = std::max(0, static_cast<int>(std::floor(radius + 1e-6)));
   return cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * r + 1, 2 * r + 1));
 }
 

@@ -26,7 +26,7 @@ struct SkinParams {
   int cr_max = 173;
   // Morphological clean-up; radii in pixels for a 480-line frame, scaled to the frame.
   double open_radius = 1.5;
-  double close_radius = 1.0;
+  double close_radius = 1.6;
   // Adaptive chrominance model (beyond the paper).
   bool adaptive = false;
   double adaptive_rate = 0.05;    // weight of the newest frame in the running model

@@ -1,0 +1,42 @@
+#include "render/render_context.h"
+
+#include <opencv2/core.hpp>
+
+#include "core/errors.h"
+#include "render/gl_api.h"
+
+namespace handar {
+
+void RenderContext::UseProcAddress(void* (*get_proc)(const char*)) {
+  static void* (*loaded_from)(const char*) = nullptr;
+  if (loaded_from == get_proc) return;
+  gl::LoadFunctions(get_proc);
+  loaded_from = get_proc;
+}
+
+void RenderContext::ReadColor(cv::Mat* bgr) {
+  const cv::Size s = size();
+  flipped_.create(s, CV_8UC3);
+  gl::PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl::ReadPixels(0, 0, s.width, s.height, GL_BGR, GL_UNSIGNED_BYTE, flipped_.data);
+  gl::CheckError("reading the colour buffer");
+  // GL rows run bottom to top, image rows top to bottom.
+  cv::flip(flipped_, *bgr, 0);
+}
+
+void RenderContext::ReadDepth(cv::Mat* depth) {
+  const cv::Size s = size();
+  flipped_.create(s, CV_32FC1);
+  gl::PixelStorei(GL_PACK_ALIGNMENT, 4);
+  gl::ReadPixels(0, 0, s.width, s.height, GL_DEPTH_COMPONENT, GL_FLOAT, flipped_.data);
+  gl::CheckError("reading the depth buffer");
+  cv::flip(flipped_, *depth, 0);
+}
+
+void CheckRenderSize(cv::Size size, int max_side) {
+  if (size.width <= 0 || size.height <= 0 || size.width > max_side || size.height > max_side)
+    throw InputError("render: framebuffer size " + std::to_string(size.width) + "x" +
+                     std::to_string(size.height) + " is outside 1.." + std::to_string(max_side));
+}
+
+}  // namespace handar

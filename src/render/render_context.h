@@ -1,0 +1,56 @@
+// A place to draw with OpenGL 3.3 core: an off-screen OSMesa buffer (llvmpipe, for the
+// headless regression and benchmarks) or a GLFW window (live demo). The draw code is
+// the same for both; only context creation, presenting and proc-address lookup differ
+// (DESIGN.md, "Renderer").
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <memory>
+#include <string>
+
+namespace handar {
+
+class RenderContext {
+ public:
+  virtual ~RenderContext() = default;
+  RenderContext(const RenderContext&) = delete;
+  RenderContext& operator=(const RenderContext&) = delete;
+
+  // Makes this context current on the calling thread and points the GL table at it.
+  virtual void MakeCurrent() = 0;
+  // Size of the default framebuffer in pixels.
+  virtual cv::Size size() const = 0;
+  // Resizes the framebuffer; a zero or negative size is an InputError.
+  virtual void Resize(cv::Size size) = 0;
+  // Shows the frame (window: swap buffers) or waits for it to finish (off-screen).
+  virtual void Present() = 0;
+  // False once the user closed the window; always true off-screen.
+  virtual bool IsOpen() const { return true; }
+
+  // Colour of the frame just drawn (before Present), top row first, BGR8.
+  void ReadColor(cv::Mat* bgr);
+  // Window-space depth in [0, 1] of the frame just drawn, top row first, CV_32F.
+  void ReadDepth(cv::Mat* depth);
+
+ protected:
+  RenderContext() = default;
+  // Loads the GL table from `get_proc` unless it was last loaded from the same source.
+  static void UseProcAddress(void* (*get_proc)(const char*));
+
+ private:
+  cv::Mat flipped_;  // read-back scratch, reused frame to frame
+};
+
+// Off-screen core-profile 3.3 context on llvmpipe. Pins llvmpipe to one thread
+// (LP_NUM_THREADS, unless set by the user) so renders are identical run to run.
+std::unique_ptr<RenderContext> CreateOsmesaContext(cv::Size size);
+
+// A window with a core-profile 3.3 context; RuntimeFailure without a display.
+std::unique_ptr<RenderContext> CreateGlfwContext(cv::Size size, const std::string& title,
+                                                 bool visible = true);
+
+// Throws InputError unless both sides are positive and at most `max_side`.
+void CheckRenderSize(cv::Size size, int max_side);
+
+}  // namespace handar

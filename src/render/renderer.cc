@@ -1,0 +1,279 @@
+#include "render/renderer.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <opencv2/calib3d.hpp>
+
+#include <algorithm>
+#include <map>
+
+#include "core/errors.h"
+#include "core/paths.h"
+#include "render/gl_api.h"
+#include "render/gl_mesh.h"
+#include "render/gl_texture.h"
+#include "render/gpu_model.h"
+#include "render/shader_program.h"
+
+namespace handar {
+namespace {
+
+glm::vec3 ToGlm(const cv::Vec3d& v) { return {v[0], v[1], v[2]}; }
+
+glm::mat4 ToGlm(const cv::Matx44d& m) {
+  glm::mat4 out;
+  for (int row = 0; row < 4; ++row)
+    for (int col = 0; col < 4; ++col) out[col][row] = static_cast<float>(m(row, col));
+  return out;
+}
+
+// One primitive to draw, with everything it needs fixed at queue time.
+struct DrawItem {
+  const GpuModel* model;
+  int mesh, primitive, material;
+  glm::mat4 model_view;
+  std::vector<glm::mat4> joints;  // empty: not skinned
+  float eye_depth;                // -z of the bounds centre, for sorting blended items
+  bool blend, double_sided;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  explicit Impl(const std::string& dir)
+      : pbr(dir + "/pbr.vert", dir + "/pbr.frag"),
+        background(dir + "/fullscreen.vert", dir + "/textured.frag"),
+        widget(dir + "/widget.vert", dir + "/textured.frag"),
+        overlay(dir + "/overlay.vert", dir + "/overlay.frag") {
+    fullscreen.set_vertex_count(3);
+    const float corners[] = {-0.5f, -0.5f, 0, 0.5f, -0.5f, 0, 0.5f, 0.5f, 0,
+                             -0.5f, -0.5f, 0, 0.5f, 0.5f,  0, -0.5f, 0.5f, 0};
+    const float uvs[] = {0, 0, 1, 0, 1, 1, 0, 0, 1, 1, 0, 1};
+    widget_quad.SetFloats(kPositionAttribute, 3, corners, 6);
+    widget_quad.SetFloats(kUv0Attribute, 2, uvs, 6);
+    glyphs.Upload(GlyphAtlas::Default().coverage(), TextureParams{});
+  }
+
+  void DrawItems();
+  void DrawWidgets();
+  void DrawImageOverlays();
+
+  ShaderProgram pbr, background, widget, overlay;
+  DefaultTextures defaults;
+  GlMesh fullscreen, widget_quad, overlay_mesh;
+  GlTexture background_texture, glyphs;
+  std::map<std::string, std::unique_ptr<GlTexture>> widget_faces;
+  glm::mat4 projection{1.0f};
+  double near = 0.01, far = 100;
+  LightParams light;
+  cv::Size viewport;
+  std::vector<DrawItem> items;
+  std::vector<OverlayWidget> widgets;
+  std::vector<OverlayVertex> overlay_vertices;
+};
+
+Renderer::Renderer(RenderContext* context, const Options& options) : context_(context) {
+  context_->MakeCurrent();
+  impl_ = std::make_unique<Impl>(options.shader_dir.empty() ? DataPath("shaders")
+                                                            : options.shader_dir);
+  SetCamera(CameraIntrinsics{}, 0.01, 100);
+}
+
+Renderer::~Renderer() = default;
+
+void Renderer::SetCamera(const CameraIntrinsics& camera, double near, double far) {
+  impl_->projection = ProjectionFromIntrinsics(camera, near, far);
+  impl_->near = near;
+  impl_->far = far;
+}
+
+void Renderer::SetLight(const LightParams& light) { impl_->light = light; }
+
+std::shared_ptr<GpuModel> Renderer::Upload(const GltfModel& model) {
+  context_->MakeCurrent();
+  return std::make_shared<GpuModel>(model);
+}
+
+void Renderer::BeginFrame(const cv::Mat& background) {
+  context_->MakeCurrent();
+  impl_->viewport = context_->size();
+  impl_->items.clear();
+  impl_->widgets.clear();
+  impl_->overlay_vertices.clear();
+  gl::Viewport(0, 0, impl_->viewport.width, impl_->viewport.height);
+  gl::DepthMask(GL_TRUE);
+  gl::ClearColor(0, 0, 0, 1);
+  gl::ClearDepth(1.0);
+  gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (background.empty()) return;
+  if (background.type() != CV_8UC3) throw InputError("render: the background must be BGR8");
+  impl_->background_texture.Upload(background, TextureParams{});
+  gl::Disable(GL_DEPTH_TEST);
+  gl::Disable(GL_BLEND);
+  gl::Disable(GL_CULL_FACE);
+  impl_->background.Use();
+  impl_->background_texture.Bind(0);
+  impl_->background.Set("u_texture", 0);
+  impl_->background.Set("u_tint", glm::vec4(1.0f));
+  impl_->fullscreen.Draw();
+}
+
+void Renderer::DrawModel(const GpuModel& gpu, const ModelPose& pose,
+                         const cv::Matx44d& model_to_camera) {
+  const GltfModel& model = gpu.model();
+  const glm::mat4 view = OpenCvToGlCamera() * ToGlm(model_to_camera);
+  for (int node : gpu.drawn_nodes()) {
+    const GltfNode& n = model.nodes[static_cast<size_t>(node)];
+    if (n.mesh < 0) continue;
+    const GltfMesh& mesh = model.meshes[static_cast<size_t>(n.mesh)];
+    for (size_t k = 0; k < mesh.primitives.size(); ++k) {
+      const GltfPrimitive& p = mesh.primitives[k];
+      DrawItem item{&gpu, n.mesh, static_cast<int>(k), p.material, view * pose.NodeTransform(node),
+                    {}, 0.0f, false, false};
+      if (n.skin >= 0 && !p.joints.empty()) item.joints = pose.JointMatrices(n.skin, node);
+      const glm::vec4 centre = item.model_view * glm::vec4(0.5f * (p.min + p.max), 1.0f);
+      item.eye_depth = -centre.z;
+      if (p.material >= 0) {
+        const GltfMaterial& m = model.materials[static_cast<size_t>(p.material)];
+        item.blend = m.alpha_mode == AlphaMode::kBlend;
+        item.double_sided = m.double_sided;
+      }
+      impl_->items.push_back(std::move(item));
+    }
+  }
+}
+
+void Renderer::DrawOverlay(const Overlay& overlay) {
+  impl_->widgets.insert(impl_->widgets.end(), overlay.widgets().begin(), overlay.widgets().end());
+  impl_->overlay_vertices.insert(impl_->overlay_vertices.end(), overlay.vertices().begin(),
+                                 overlay.vertices().end());
+}
+
+void Renderer::Impl::DrawItems() {
+  // Opaque and masked first in queue order, then blended from far to near (spec 3.9.4).
+  std::stable_sort(items.begin(), items.end(), [](const DrawItem& a, const DrawItem& b) {
+    if (a.blend != b.blend) return !a.blend;
+    return a.blend && a.eye_depth > b.eye_depth;
+  });
+  pbr.Use();
+  pbr.Set("u_projection", projection);
+  const glm::vec3 toward_light = ToGlm(light.toward_light) * glm::vec3(1, -1, -1);
+  pbr.Set("u_light_direction", glm::normalize(toward_light));
+  pbr.Set("u_light_radiance", ToGlm(light.color) * static_cast<float>(light.intensity));
+  pbr.Set("u_sky_radiance", ToGlm(light.sky) * static_cast<float>(light.ambient));
+  pbr.Set("u_ground_radiance", ToGlm(light.ground) * static_cast<float>(light.ambient));
+  pbr.Set("u_up", glm::vec3(0, 1, 0));  // the camera's up, -y in OpenCV's frame
+  pbr.Set("u_exposure", static_cast<float>(light.exposure));
+  gl::Enable(GL_DEPTH_TEST);
+  gl::DepthFunc(GL_LESS);
+  for (const DrawItem& item : items) {
+    gl::DepthMask(item.blend ? GL_FALSE : GL_TRUE);
+    if (item.blend) {
+      gl::Enable(GL_BLEND);
+      gl::BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    } else {
+      gl::Disable(GL_BLEND);
+    }
+    if (item.double_sided) {
+      gl::Disable(GL_CULL_FACE);
+    } else {
+      gl::Enable(GL_CULL_FACE);
+      gl::CullFace(GL_BACK);
+    }
+    // A mirroring transform flips the winding of front faces (spec 3.7.4).
+    gl::FrontFace(glm::determinant(glm::mat3(item.model_view)) < 0 ? GL_CW : GL_CCW);
+    pbr.Set("u_model_view", item.model_view);
+    pbr.Set("u_skinned", item.joints.empty() ? 0 : 1);
+    if (!item.joints.empty())
+      pbr.Set("u_joints", item.joints.data(), static_cast<int>(item.joints.size()));
+    item.model->BindMaterial(item.material, defaults, &pbr);
+    const GlMesh& mesh = item.model->mesh(item.mesh, item.primitive);
+    if (!mesh.has(kColorAttribute)) gl::VertexAttrib4f(kColorAttribute, 1, 1, 1, 1);
+    if (!mesh.has(kUv0Attribute)) gl::VertexAttrib4f(kUv0Attribute, 0, 0, 0, 1);
+    mesh.Draw();
+  }
+  gl::FrontFace(GL_CCW);
+  gl::DepthMask(GL_TRUE);
+}
+
+void Renderer::Impl::DrawWidgets() {
+  if (widgets.empty()) return;
+  if (widget_faces.size() > 256) widget_faces.clear();
+  gl::Enable(GL_DEPTH_TEST);
+  gl::Enable(GL_BLEND);
+  gl::Disable(GL_CULL_FACE);
+  gl::BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  widget.Use();
+  widget.Set("u_texture", 0);
+  for (const OverlayWidget& w : widgets) {
+    const std::string key = w.text + "|" + std::to_string(w.size.width / w.size.height) + "|" +
+                            std::to_string(w.background[0] + 256 * (w.background[1] + 256 * w.background[2])) +
+                            "|" + std::to_string(w.text_color[0] + 256 * (w.text_color[1] + 256 * w.text_color[2]));
+    std::unique_ptr<GlTexture>& face = widget_faces[key];
+    if (!face) {
+      face = std::make_unique<GlTexture>();
+      TextureParams params;
+      params.min_filter = GL_LINEAR_MIPMAP_LINEAR;
+      face->Upload(RenderWidgetFace(w, 256), params);
+    }
+    const glm::mat4 model_view = OpenCvToGlCamera() * ToGlm(PoseMatrix(w.rvec, w.tvec)) *
+                                 glm::scale(glm::mat4(1.0f), glm::vec3(w.size.width, w.size.height, 1));
+    widget.Set("u_model_view_projection", projection * model_view);
+    widget.Set("u_tint", glm::vec4(1, 1, 1, w.alpha));
+    face->Bind(0);
+    widget_quad.Draw();
+  }
+}
+
+void Renderer::Impl::DrawImageOverlays() {
+  if (overlay_vertices.empty()) return;
+  std::vector<float> positions, styles, uvs, colors;
+  for (const OverlayVertex& v : overlay_vertices) {
+    positions.insert(positions.end(), {v.position.x, v.position.y, 0.0f});
+    styles.insert(styles.end(), {v.style, 0.0f, 0.0f});
+    uvs.insert(uvs.end(), {v.uv.x, v.uv.y});
+    colors.insert(colors.end(), {v.color.r, v.color.g, v.color.b, v.color.a});
+  }
+  const size_t n = overlay_vertices.size();
+  overlay_mesh.SetFloats(kPositionAttribute, 3, positions.data(), n);
+  overlay_mesh.SetFloats(kNormalAttribute, 3, styles.data(), n);
+  overlay_mesh.SetFloats(kUv0Attribute, 2, uvs.data(), n);
+  overlay_mesh.SetFloats(kColorAttribute, 4, colors.data(), n);
+  gl::Disable(GL_DEPTH_TEST);
+  gl::Disable(GL_CULL_FACE);
+  gl::Enable(GL_BLEND);
+  gl::BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  overlay.Use();
+  overlay.Set("u_viewport", glm::vec2(viewport.width, viewport.height));
+  overlay.Set("u_glyphs", 0);
+  glyphs.Bind(0);
+  overlay_mesh.Draw();
+}
+
+void Renderer::EndFrame() {
+  context_->MakeCurrent();
+  impl_->DrawItems();
+  impl_->DrawWidgets();
+  impl_->DrawImageOverlays();
+  impl_->items.clear();
+  impl_->widgets.clear();
+  impl_->overlay_vertices.clear();
+  gl::CheckError("drawing the frame");
+}
+
+void Renderer::ReadColor(cv::Mat* bgr) { context_->ReadColor(bgr); }
+
+void Renderer::ReadDepth(cv::Mat* metric_depth) {
+  cv::Mat window;
+  context_->ReadDepth(&window);
+  LinearizeDepth(window, impl_->near, impl_->far, metric_depth);
+}
+
+cv::Matx44d PoseMatrix(const cv::Vec3d& rvec, const cv::Vec3d& tvec, double scale) {
+  cv::Matx33d r;
+  cv::Rodrigues(rvec, r);
+  return cv::Matx44d(r(0, 0) * scale, r(0, 1) * scale, r(0, 2) * scale, tvec[0],
+                     r(1, 0) * scale, r(1, 1) * scale, r(1, 2) * scale, tvec[1],
+                     r(2, 0) * scale, r(2, 1) * scale, r(2, 2) * scale, tvec[2], 0, 0, 0, 1);
+}
+
+}  // namespace handar
