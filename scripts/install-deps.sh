@@ -8,6 +8,8 @@ packages=(
   libopencv-dev libeigen3-dev
   nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libosmesa6-dev libglfw3-dev libglm-dev libtinygltf-dev libstb-dev
+  xvfb xauth
 )
 
 missing=()

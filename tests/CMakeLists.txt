@@ -14,3 +14,4 @@ target_compile_definitions(handar_tests PRIVATE
   HANDAR_BINARY="$<TARGET_FILE:handar>")
 add_dependencies(handar_tests handar)
 gtest_discover_tests(handar_tests DISCOVERY_TIMEOUT 60)
+add_subdirectory(render)

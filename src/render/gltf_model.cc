@@ -103,9 +103,9 @@ GltfNode ConvertNode(const tinygltf::Node& n) {
     glm::dmat4 m = glm::make_mat4(n.matrix.data());
     // A TRS decomposition without shear (the spec forbids shear in node matrices).
     for (int c = 0; c < 3; ++c) out.scale[c] = static_cast<float>(glm::length(glm::dvec3(m[c])));
-    glm::dmat3 rotation(glm::dvec3(m[0]) / static_cast<double>(out.scale.x),
+    glm::dmat3 rotation{glm::dvec3(m[0]) / static_cast<double>(out.scale.x),
                         glm::dvec3(m[1]) / static_cast<double>(out.scale.y),
-                        glm::dvec3(m[2]) / static_cast<double>(out.scale.z));
+                        glm::dvec3(m[2]) / static_cast<double>(out.scale.z)};
     if (glm::determinant(rotation) < 0) {
       out.scale.x = -out.scale.x;
       rotation[0] = -rotation[0];

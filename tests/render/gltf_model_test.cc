@@ -1,0 +1,3 @@
+#include "render/gltf_model.h"
+
+#include <gtest/gtest.h>
