@@ -26,6 +26,7 @@ include_directories(${CMAKE_SOURCE_DIR}/src)
 
 add_subdirectory(src)
 add_subdirectory(bench)
+add_subdirectory(tools)
 
 enable_testing()
 add_subdirectory(tests)

@@ -37,16 +37,25 @@ add_library(handar_render STATIC
   render/gltf_accessor.cc
   render/gltf_mesh.cc
   render/gltf_model.cc
+  render/gltf_writer.cc
   render/gpu_model.cc
   render/model_pose.cc
   render/osmesa_context.cc
   render/overlay.cc
   render/render_context.cc
   render/renderer.cc
+  render/scene_description.cc
+  render/snapshots.cc
   render/shader_program.cc)
 # calib3d: Rodrigues and projectPoints (imported by OpenCV's config with every module).
 target_link_libraries(handar_render PUBLIC handar_core ${OpenCV_LIBS} opencv_calib3d
   PRIVATE glfw TinyGLTF::TinyGLTF ${OSMESA_LIBRARY})
+
+# Generated models (teapot, material panels) for assets/models and the tests.
+add_library(handar_models STATIC
+  synth/teapot.cc
+  synth/test_models.cc)
+target_link_libraries(handar_models PUBLIC handar_render)
 
 add_library(handar_app STATIC
   app/config.cc
@@ -54,7 +63,8 @@ add_library(handar_app STATIC
   app/cli_common.cc
   app/cmd_detect.cc
   app/cmd_config.cc
-  app/cmd_bench.cc)
+  app/cmd_bench.cc
+  app/cmd_render_snapshots.cc)
 target_link_libraries(handar_app PUBLIC handar_vision handar_render handar_bench_cases CLI11::CLI11)
 
 add_executable(handar app/main.cc)

@@ -36,5 +36,6 @@ int RunGuarded(const std::function<int()>& body);
 void AddDetectCommand(CLI::App& app, int* exit_code);
 void AddConfigCommand(CLI::App& app, int* exit_code);
 void AddBenchCommand(CLI::App& app, int* exit_code);
+void AddRenderSnapshotsCommand(CLI::App& app, int* exit_code);
 
 }  // namespace handar

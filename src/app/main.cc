@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   handar::AddDetectCommand(app, &exit_code);
   handar::AddConfigCommand(app, &exit_code);
   handar::AddBenchCommand(app, &exit_code);
+  handar::AddRenderSnapshotsCommand(app, &exit_code);
   // CLI11 would call a stray word a missing subcommand; name it instead.
   const auto named = [&](const CLI::App* sub) { return argc > 1 && sub->check_name(argv[1]); };
   if (argc > 1 && argv[1][0] != '-' && app.get_subcommands(named).empty()) {

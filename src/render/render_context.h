@@ -2,6 +2,10 @@
 // headless regression and benchmarks) or a GLFW window (live demo). The draw code is
 // the same for both; only context creation, presenting and proc-address lookup differ
 // (DESIGN.md, "Renderer").
+//
+// One backend per process: Mesa's OSMesa and GLX share libglapi's current-context
+// state, and swapping a GLX window after an OSMesa context was made current crashes
+// inside the driver (seen with Mesa 22.3, Debian 12).
 #pragma once
 
 #include <opencv2/core.hpp>

@@ -1,3 +1,170 @@
+// glTF loading: the bundled assets, a write/read round trip of the generated models,
+// and clear InputErrors (naming the file) for missing, truncated, corrupt or
+// inconsistent files and missing textures; unsupported features listed once by name.
 #include "render/gltf_model.h"
 
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "core/errors.h"
+#include "core/paths.h"
+#include "render/gltf_writer.h"
+#include "synth/teapot.h"
+#include "synth/test_models.h"
+
+namespace handar {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string TempPath(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / "handar_render_tests";
+  fs::create_directories(dir);
+  return (dir / name).string();
+}
+
+void WriteFile(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Expects LoadGltf(path) to throw an InputError whose message has `path` and `needle`.
+void ExpectLoadError(const std::string& path, const std::string& needle) {
+  try {
+    LoadGltf(path);
+    ADD_FAILURE() << path << " loaded";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::kBadInput) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+// A minimal .gltf: one triangle in a base64 buffer, then `extra` JSON members.
+std::string TriangleGltf(const std::string& extra) {
+  // Three float vec3 positions (0,0,0), (1,0,0), (0,1,0): 36 bytes.
+  const std::string buffer =
+      "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA";
+  return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
+    "nodes":[{"mesh":0}],
+    "meshes":[{"primitives":[{"attributes":{"POSITION":0}MATERIAL}]}],
+    "buffers":[{"byteLength":36,"uri":")" +
+         buffer + R"("}],
+    "bufferViews":[{"buffer":0,"byteLength":36}],
+    "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3",
+                  "min":[0,0,0],"max":[1,1,0]}])" +
+         extra + "}";
+}
+
+std::string WithMaterial(std::string gltf, const std::string& material) {
+  return gltf.replace(gltf.find("MATERIAL"), 8, material);
+}
+
+TEST(GltfModel, LoadsTheBundledTeapot) {
+  const GltfModel model = LoadGltf(DataPath("assets/models/teapot.glb"));
+  ASSERT_EQ(model.meshes.size(), 1u);
+  const GltfPrimitive& p = model.meshes[0].primitives[0];
+  const GltfPrimitive expected = TessellateTeapot(12, 1.0 / 30);
+  EXPECT_EQ(p.positions.size(), expected.positions.size());
+  EXPECT_EQ(p.indices, expected.indices);
+  EXPECT_NEAR(p.max.y - p.min.y, 3.15 / 30, 1e-4);  // the teapot's height, lid knob included
+  ASSERT_EQ(model.textures.size(), 3u);
+  EXPECT_EQ(model.textures[0].rgba.size(), cv::Size(256, 256));
+  EXPECT_EQ(model.textures[0].min_filter, 9987);  // LINEAR_MIPMAP_LINEAR
+  EXPECT_GE(model.materials[0].normal.texture, 0);
+  EXPECT_TRUE(model.unsupported.empty());
+}
+
+TEST(GltfModel, LoadsTheRiggedHands) {
+  for (const char* file : {"assets/models/generic-hand-left.glb", "assets/models/generic-hand-right.glb"}) {
+    const GltfModel model = LoadGltf(DataPath(file));
+    ASSERT_EQ(model.skins.size(), 1u) << file;
+    EXPECT_EQ(model.skins[0].joints.size(), 25u);
+    EXPECT_GE(model.FindNode("index-finger-tip"), 0);
+    const GltfPrimitive& p = model.meshes[0].primitives[0];
+    EXPECT_EQ(p.joints.size(), p.positions.size());
+    EXPECT_EQ(p.weights.size(), p.positions.size());
+  }
+}
+
+TEST(GltfModel, GeneratedModelsSurviveAWriteReadRoundTrip) {
+  const GltfModel panels = MakePanelsModel();
+  const std::string path = TempPath("panels.glb");
+  SaveGlb(panels, path);
+  const GltfModel loaded = LoadGltf(path);
+  ASSERT_EQ(loaded.materials.size(), panels.materials.size());
+  for (size_t i = 0; i < panels.materials.size(); ++i) {
+    EXPECT_EQ(loaded.materials[i].alpha_mode, panels.materials[i].alpha_mode) << i;
+    EXPECT_EQ(loaded.materials[i].double_sided, panels.materials[i].double_sided) << i;
+    EXPECT_EQ(loaded.materials[i].base_color_factor, panels.materials[i].base_color_factor) << i;
+  }
+  ASSERT_EQ(loaded.nodes.size(), panels.nodes.size());
+  EXPECT_EQ(loaded.meshes[0].primitives[0].colors, panels.meshes[0].primitives[0].colors);
+  EXPECT_EQ(cv::norm(loaded.textures[0].rgba, panels.textures[0].rgba, cv::NORM_INF), 0);
+  EXPECT_FLOAT_EQ(loaded.nodes[4].rotation.y, panels.nodes[4].rotation.y);
+}
+
+TEST(GltfModel, MissingFileIsAnInputError) {
+  ExpectLoadError(TempPath("does-not-exist.glb"), "cannot read");
+}
+
+TEST(GltfModel, CorruptGlbIsAnInputError) {
+  const std::string glb = ReadFile(DataPath("assets/models/teapot.glb"));
+  ASSERT_GT(glb.size(), 2000u);
+  const std::string truncated = TempPath("truncated.glb");
+  WriteFile(truncated, glb.substr(0, 2000));
+  ExpectLoadError(truncated, "not a valid glTF binary");
+  std::string scrambled = glb;
+  for (size_t i = 20; i < 400; ++i) scrambled[i] = static_cast<char>(i * 37);
+  const std::string corrupt = TempPath("corrupt.glb");
+  WriteFile(corrupt, scrambled);
+  ExpectLoadError(corrupt, "not a valid glTF");
+  const std::string empty = TempPath("empty.glb");
+  WriteFile(empty, "");
+  ExpectLoadError(empty, "not a valid glTF");
+}
+
+TEST(GltfModel, AccessorPastItsBufferIsAnInputError) {
+  std::string gltf = WithMaterial(TriangleGltf(""), "");
+  gltf.replace(gltf.find("\"count\":3"), 9, "\"count\":9");
+  const std::string path = TempPath("overrun.gltf");
+  WriteFile(path, gltf);
+  ExpectLoadError(path, "POSITION");
+}
+
+TEST(GltfModel, MissingTextureFileIsAnInputErrorNamingIt) {
+  const std::string path = TempPath("missing-texture.gltf");
+  WriteFile(path, WithMaterial(TriangleGltf(R"(,
+    "materials":[{"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}}],
+    "textures":[{"source":0}],"images":[{"uri":"no-such-texture.png"}])"),
+                               ",\"material\":0"));
+  ExpectLoadError(path, "no-such-texture.png");
+}
+
+TEST(GltfModel, UnsupportedFeaturesAreListedOnceByName) {
+  const std::string path = TempPath("extensions.gltf");
+  WriteFile(path, WithMaterial(TriangleGltf(R"(,
+    "extensionsUsed":["KHR_materials_clearcoat"],
+    "cameras":[{"type":"perspective","perspective":{"yfov":1,"znear":0.1}}],
+    "materials":[{"extensions":{"KHR_materials_clearcoat":{}}},
+                 {"extensions":{"KHR_materials_clearcoat":{}}}])"),
+                               ",\"material\":0"));
+  const GltfModel model = LoadGltf(path);
+  EXPECT_EQ(model.meshes[0].primitives[0].positions.size(), 3u);
+  EXPECT_EQ(model.meshes[0].primitives[0].normals.size(), 3u);  // computed: flat triangle
+  EXPECT_NEAR(model.meshes[0].primitives[0].normals[0].z, 1.0, 1e-6);
+  const std::vector<std::string> expected = {
+      "extension KHR_materials_clearcoat", "cameras (the calibrated camera is used)",
+      "material extension KHR_materials_clearcoat"};
+  EXPECT_EQ(model.unsupported, expected);
+}
+
+}  // namespace
+}  // namespace handar

@@ -1,0 +1,51 @@
+// The window backend draws with the same code as the off-screen one: a frame with a
+// known background and a square, read back from a GLFW window, pixels checked. ctest
+// runs this under xvfb-run with HANDAR_REQUIRE_DISPLAY=1; without a display it is
+// skipped. (It does not open an OSMesa context too: see render_context.h.)
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "core/errors.h"
+#include "render/render_context.h"
+#include "render/renderer.h"
+#include "test_scenes.h"
+
+namespace handar {
+namespace {
+
+TEST(GlfwWindow, DrawsTheFrameInAWindow) {
+  std::unique_ptr<RenderContext> window;
+  try {
+    window = CreateGlfwContext({320, 240}, "handar test");
+  } catch (const Error& e) {
+    if (std::getenv("HANDAR_REQUIRE_DISPLAY")) FAIL() << e.what();
+    GTEST_SKIP() << e.what();
+  }
+  ASSERT_EQ(window->size(), cv::Size(320, 240));
+  const cv::Mat background(240, 320, CV_8UC3, cv::Scalar(40, 90, 200));
+  const GltfModel square =
+      testing::SquareModel(0.1, testing::EmissiveMaterial({10, 10, 10}));  // saturates white
+  const CameraIntrinsics camera{300, 300, 159.5, 119.5, 320, 240};
+
+  Renderer renderer(window.get());
+  renderer.SetCamera(camera, 0.05, 10);
+  const auto gpu = renderer.Upload(square);
+  cv::Mat frame;
+  for (int i = 0; i < 2; ++i) {  // two frames: presenting leaves the context usable
+    renderer.BeginFrame(background);
+    renderer.DrawModel(*gpu, ModelPose(square), PoseMatrix({0, 0, 0}, {0, 0, 0.5}));
+    renderer.EndFrame();
+    renderer.ReadColor(&frame);
+    window->Present();
+  }
+  EXPECT_EQ(frame.at<cv::Vec3b>(10, 10), cv::Vec3b(40, 90, 200));      // background
+  EXPECT_EQ(frame.at<cv::Vec3b>(120, 160), cv::Vec3b(255, 255, 255));  // the square
+  // The square spans 0.1 m at 0.5 m with f = 300: 60 px, centred on (159.5, 119.5).
+  EXPECT_EQ(frame.at<cv::Vec3b>(120, 131), cv::Vec3b(255, 255, 255));
+  EXPECT_EQ(frame.at<cv::Vec3b>(120, 128), cv::Vec3b(40, 90, 200));
+  EXPECT_TRUE(window->IsOpen());
+}
+
+}  // namespace
+}  // namespace handar
