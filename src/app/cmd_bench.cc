@@ -9,6 +9,7 @@
 
 #include "app/cli_common.h"
 #include "app/json_out.h"
+#include "bench/render_bench.h"
 #include "bench/vision_bench.h"
 
 namespace handar {
@@ -41,6 +42,7 @@ int RunBench(const BenchOptions& options, const Config& config) {
   int argc = 2;
   benchmark::Initialize(&argc, argv);
   RegisterVisionBenchmarks(config.features, options.repetitions);
+  RegisterRenderBenchmarks(options.repetitions);
   MedianCollector collector;
   benchmark::RunSpecifiedBenchmarks(&collector);
   benchmark::ClearRegisteredBenchmarks();

@@ -13,7 +13,7 @@ void GlTexture::Upload(const cv::Mat& image, const TextureParams& params) {
     throw RuntimeFailure("render: textures must be 8-bit grey, BGR or RGBA images");
   const cv::Mat pixels = image.isContinuous() ? image : image.clone();
   static const GLenum kFormats[] = {0, GL_RED, 0, GL_BGR, GL_RGBA};
-  const GLenum format = kFormats[pixels.channels()];
+  const GLenum format = params.bgra && pixels.channels() == 4 ? GL_BGRA : kFormats[pixels.channels()];
   if (!id_) gl::GenTextures(1, &id_);
   gl::BindTexture(GL_TEXTURE_2D, id_);
   gl::PixelStorei(GL_UNPACK_ALIGNMENT, 1);

@@ -12,6 +12,7 @@ struct TextureParams {
   GLint wrap_s = GL_CLAMP_TO_EDGE, wrap_t = GL_CLAMP_TO_EDGE;
   GLint mag_filter = GL_LINEAR, min_filter = GL_LINEAR;
   bool srgb = false;  // colour data stored sRGB-encoded, decoded by the sampler
+  bool bgra = false;  // 4-channel data is B, G, R, A (OpenCV's order), not R, G, B, A
 };
 
 class GlTexture {
@@ -21,7 +22,7 @@ class GlTexture {
   GlTexture(const GlTexture&) = delete;
   GlTexture& operator=(const GlTexture&) = delete;
 
-  // Uploads `image` (CV_8UC1 red, CV_8UC3 BGR or CV_8UC4 RGBA; row 0 becomes t = 0),
+  // Uploads `image` (CV_8UC1 red, CV_8UC3 BGR or CV_8UC4 RGBA / BGRA; row 0 becomes t = 0),
   // reusing the storage when size and format are unchanged; builds mipmaps when the
   // minification filter samples them.
   void Upload(const cv::Mat& image, const TextureParams& params);

@@ -71,6 +71,10 @@ void GpuModel::BindMaterial(int index, const DefaultTextures& defaults,
   program->Set("u_normal_scale", m.normal_scale);
   program->Set("u_occlusion_strength", m.occlusion.texture >= 0 ? m.occlusion_strength : 0.0f);
   program->Set("u_has_normal_texture", m.normal.texture >= 0 ? 1 : 0);
+  program->Set("u_has_base_color_texture", m.base_color.texture >= 0 ? 1 : 0);
+  program->Set("u_has_metallic_roughness_texture", m.metallic_roughness.texture >= 0 ? 1 : 0);
+  program->Set("u_has_occlusion_texture", m.occlusion.texture >= 0 ? 1 : 0);
+  program->Set("u_has_emissive_texture", m.emissive.texture >= 0 ? 1 : 0);
   program->Set("u_alpha_mode", static_cast<int>(m.alpha_mode));
   program->Set("u_alpha_cutoff", m.alpha_cutoff);
   const std::pair<const char*, const GlTexture*> units[] = {

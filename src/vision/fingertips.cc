@@ -12,6 +12,7 @@ constexpr double kDegToRad = M_PI / 180.0;
 
 float Dot(cv::Point2f a, cv::Point2f b) { return a.x * b.x + a.y * b.y; }
 float Length(cv::Point2f a) { return std::hypot(a.x, a.y); }
+float Length2(cv::Point2f a) { return a.x * a.x + a.y * a.y; }
 cv::Point2f Normalized(cv::Point2f v) {
   const float n = Length(v);
   return n > 1e-6f ? v / n : cv::Point2f(0, -1);
@@ -39,6 +40,7 @@ void FingertipDetector::Process(const cv::Mat& region, const cv::Size& frame, Ha
     FindPeaks(frame, *hand, s);
     for (int index : peaks_) {
       Fingertip tip = Refine(*hand, index, s);
+      tip.position = PreciseTip(region, *hand, tip);
       tip.width = MeasureWidth(region, *hand, tip);
       tips_.push_back(tip);
     }
@@ -109,20 +111,59 @@ Fingertip FingertipDetector::Refine(const Hand& hand, int index, int step) const
   float best = -1e30f;
   for (int k = -half; k <= half; ++k) best = std::max(best, Dot(c[(index + k + n) % n], tip.direction));
   cv::Point2f sum(0, 0);
-  int count = 0, best_index = index;
+  int count = 0;
   for (int k = -half; k <= half; ++k) {
     const int j = (index + k + n) % n;
-    if (Dot(c[j], tip.direction) >= best - 0.5f) {
-      sum += cv::Point2f(c[j]);
-      ++count;
-      if (std::abs(k) < std::abs(best_index - index)) best_index = j;
-    }
+    if (Dot(c[j], tip.direction) >= best - 0.5f) sum += cv::Point2f(c[j]), ++count;
   }
   // Contour points are the centres of boundary pixels, half a pixel inside the edge.
   tip.position = sum / count + 0.5f * tip.direction;
   tip.contour_index = index;
-  (void)hand;
   return tip;
+}
+
+cv::Point2f FingertipDetector::PreciseTip(const cv::Mat& region, const Hand& hand,
+                                          const Fingertip& tip) const {
+  // The finger's own axis, the line fitted through the middles of five cross-sections
+  // from half a width to 1.5 widths below the tip, does not depend on where on the tip
+  // the peak was found, and one noisy edge pixel moves it little. The tip is the mean
+  // of the outline points within half a pixel of the extreme along that axis. Kept
+  // only where every section crosses a single finger.
+  const std::vector<cv::Point>& c = hand.contour;
+  const int n = static_cast<int>(c.size());
+  const float width = std::max(3.0f, static_cast<float>(params_.finger_width) * hand.palm_radius);
+  constexpr int kSections = 5;
+  cv::Point2f position = tip.position, axis = tip.direction;
+  for (int round = 0; round < 3; ++round) {
+    const cv::Point2f across(-axis.y, axis.x);
+    // Least squares of the middle's lateral offset against depth: offset = a + slope * depth.
+    float sd = 0, so = 0, sdd = 0, sdo = 0;
+    for (int i = 0; i < kSections; ++i) {
+      const float depth = (0.5f + 0.25f * i) * width;
+      const cv::Point2f q = position - axis * depth;
+      const float left = Extent(region, hand, q, -across, 3 * width);
+      const float right = Extent(region, hand, q, across, 3 * width);
+      if (!Inside(region, hand, q) || left + right > 2.0f * width) return tip.position;
+      const float offset = 0.5f * (right - left);
+      sd += depth, so += offset, sdd += depth * depth, sdo += depth * offset;
+    }
+    const float slope = (kSections * sdo - sd * so) / (kSections * sdd - sd * sd);
+    axis = Normalized(axis - across * slope);
+    float top = -1e30f;
+    const int half = std::max(3, static_cast<int>(2 * width));
+    for (int k = -half; k <= half; ++k) top = std::max(top, Dot(c[(tip.contour_index + k + n) % n], axis));
+    cv::Point2f sum(0, 0);
+    int count = 0;
+    for (int k = -half; k <= half; ++k) {
+      const cv::Point p = c[(tip.contour_index + k + n) % n];
+      if (Dot(p, axis) >= top - 0.5f && Length2(cv::Point2f(p) - position) < 4 * width * width)
+        sum += cv::Point2f(p), ++count;
+    }
+    if (count == 0) return tip.position;
+    // Contour points are the centres of boundary pixels, half a pixel inside the edge.
+    position = sum / count + 0.5f * axis;
+  }
+  return position;
 }
 
 bool FingertipDetector::Inside(const cv::Mat& region, const Hand& hand, cv::Point2f p) const {

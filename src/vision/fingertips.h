@@ -72,6 +72,7 @@ class FingertipDetector {
  private:
   void FindPeaks(const cv::Size& frame, const Hand& hand, int step);
   Fingertip Refine(const Hand& hand, int index, int step) const;
+  cv::Point2f PreciseTip(const cv::Mat& region, const Hand& hand, const Fingertip& tip) const;
   bool Inside(const cv::Mat& region, const Hand& hand, cv::Point2f p) const;
   float Extent(const cv::Mat& region, const Hand& hand, cv::Point2f from, cv::Point2f step,
                float limit) const;
