@@ -13,11 +13,18 @@ int main(int argc, char** argv) {
   handar::AddConfigCommand(app, &exit_code);
   handar::AddBenchCommand(app, &exit_code);
   handar::AddRenderSnapshotsCommand(app, &exit_code);
-  // CLI11 would call a stray word a missing subcommand; name it instead.
-  const auto named = [&](const CLI::App* sub) { return argc > 1 && sub->check_name(argv[1]); };
-  if (argc > 1 && argv[1][0] != '-' && app.get_subcommands(named).empty()) {
-    handar::PrintError(std::string("unknown subcommand '") + argv[1] + "' (see --help)");
-    return static_cast<int>(handar::ExitCode::kBadInput);
+  // CLI11 would call a stray first word or option a missing subcommand; name it instead.
+  if (argc > 1) {
+    const std::string first = argv[1];
+    const auto named = [&](const CLI::App* sub) { return sub->check_name(first); };
+    const bool option = first[0] == '-';
+    const bool known = option ? (first == "-h" || first == "--help" || first == "--version")
+                              : !app.get_subcommands(named).empty();
+    if (!known) {
+      handar::PrintError("unknown " + std::string(option ? "option" : "subcommand") + " '" +
+                         first + "' (see --help)");
+      return static_cast<int>(handar::ExitCode::kBadInput);
+    }
   }
   try {
     app.parse(argc, argv);

@@ -9,17 +9,18 @@
 namespace handar {
 namespace {
 
-// Eq. 1 with 8-bit coefficients (-0.16874 -> -43/256 ...), each set summing to 0 so
-// grey stays at 128. Every intermediate fits in int16, so the vector path computes
-// exactly the same values as this scalar one; they differ from eq. 1 in real numbers
-// by at most one level.
-constexpr int kCbR = -43, kCbG = -85, kCbB = 128;
-constexpr int kCrR = 128, kCrG = -107, kCrB = -21;
-constexpr int kOffset = 32768 + 127;  // +128 after the shift, and rounding
-static_assert(kCbB == 128 && kCrR == 128, "the vector path multiplies these by a shift");
+// Eq. 1 in 17.15 fixed point (-0.16874 -> -5529/32768 ...), each set summing to 0 so
+// grey stays at 128, with the +128 offset and rounding in one constant: within 0.02 of
+// a level of eq. 1 in real numbers. The vector path computes exactly the same values.
+constexpr int kFix = 15;
+constexpr int kCbR = -5529, kCbG = -10855, kCbB = 16384;
+constexpr int kCrR = 16384, kCrG = -13720, kCrB = -2664;
+constexpr int kOffset = (128 << kFix) + (1 << (kFix - 1));
+static_assert(kCbR + kCbG + kCbB == 0 && kCrR + kCrG + kCrB == 0, "grey must map to 128");
+static_assert(kCbB == 1 << 14 && kCrR == 1 << 14, "the vector path multiplies these by a shift");
 
-inline int ChromaCb(int b, int g, int r) { return (kCbR * r + kCbG * g + kCbB * b + kOffset) >> 8; }
-inline int ChromaCr(int b, int g, int r) { return (kCrR * r + kCrG * g + kCrB * b + kOffset) >> 8; }
+inline int ChromaCb(int b, int g, int r) { return (kCbR * r + kCbG * g + kCbB * b + kOffset) >> kFix; }
+inline int ChromaCr(int b, int g, int r) { return (kCrR * r + kCrG * g + kCrB * b + kOffset) >> kFix; }
 
 // Square structuring elements: separable, so opening and closing cost O(1) per pixel
 // whatever the radius (a disc would cost O(r^2)).
@@ -80,23 +81,35 @@ void SkinSegmenter::Classify(const cv::Mat& bgr, cv::Mat* mask) const {
 
 int SkinSegmenter::ClassifyRowSimd(const uint8_t* in, int cols, uint8_t* out) const {
 #if CV_SIMD128
-  // ChromaCb/ChromaCr in 16-bit lanes, 16 pixels at a time.
-  const cv::v_int16x8 k43 = cv::v_setall_s16(-kCbR), k85 = cv::v_setall_s16(-kCbG),
-                      k107 = cv::v_setall_s16(-kCrG), k21 = cv::v_setall_s16(-kCrB);
-  const cv::v_uint16x8 offset = cv::v_setall_u16(kOffset);
-  const cv::v_uint16x8 cb_lo = cv::v_setall_u16(static_cast<uint16_t>(box_.cb_min)),
-                       cb_hi = cv::v_setall_u16(static_cast<uint16_t>(box_.cb_max)),
-                       cr_lo = cv::v_setall_u16(static_cast<uint16_t>(box_.cr_min)),
-                       cr_hi = cv::v_setall_u16(static_cast<uint16_t>(box_.cr_max));
+  // ChromaCb/ChromaCr 16 pixels at a time: pairs of 16-bit channels times pairs of
+  // coefficients summed into 32-bit lanes (v_dotprod), the 0.5 term as a shift.
+  const cv::v_int16x8 cb_rg = cv::v_int16x8(kCbR, kCbG, kCbR, kCbG, kCbR, kCbG, kCbR, kCbG);
+  const cv::v_int16x8 cr_gb = cv::v_int16x8(kCrG, kCrB, kCrG, kCrB, kCrG, kCrB, kCrG, kCrB);
+  const cv::v_int32x4 offset = cv::v_setall_s32(kOffset);
+  const cv::v_int16x8 cb_lo = cv::v_setall_s16(static_cast<int16_t>(box_.cb_min)),
+                      cb_hi = cv::v_setall_s16(static_cast<int16_t>(box_.cb_max)),
+                      cr_lo = cv::v_setall_s16(static_cast<int16_t>(box_.cr_min)),
+                      cr_hi = cv::v_setall_s16(static_cast<int16_t>(box_.cr_max));
+  // One chroma channel of 8 pixels: the dot products of the interleaved pair (first,
+  // second) plus `halved` * 2^14 and the offset, shifted down.
+  auto chroma = [&](const cv::v_int16x8& first, const cv::v_int16x8& second,
+                    const cv::v_uint16x8& halved, const cv::v_int16x8& coefficients) {
+    cv::v_int16x8 pair_lo, pair_hi;
+    cv::v_zip(first, second, pair_lo, pair_hi);
+    cv::v_uint32x4 h_lo, h_hi;
+    cv::v_expand(halved, h_lo, h_hi);
+    const cv::v_int32x4 lo = cv::v_dotprod(pair_lo, coefficients) +
+                             (cv::v_reinterpret_as_s32(h_lo) << 14) + offset;
+    const cv::v_int32x4 hi = cv::v_dotprod(pair_hi, coefficients) +
+                             (cv::v_reinterpret_as_s32(h_hi) << 14) + offset;
+    return cv::v_pack(lo >> kFix, hi >> kFix);
+  };
   auto half = [&](const cv::v_uint16x8& b, const cv::v_uint16x8& g, const cv::v_uint16x8& r) {
     const cv::v_int16x8 sb = cv::v_reinterpret_as_s16(b), sg = cv::v_reinterpret_as_s16(g),
                         sr = cv::v_reinterpret_as_s16(r);
-    const cv::v_int16x8 cb256 = (sb << 7) - sr * k43 - sg * k85;
-    const cv::v_int16x8 cr256 = (sr << 7) - sg * k107 - sb * k21;
-    // Wrapping add (the operators saturate): the offset moves [-32640, 32640] to unsigned.
-    const cv::v_uint16x8 cb = cv::v_add_wrap(cv::v_reinterpret_as_u16(cb256), offset) >> 8;
-    const cv::v_uint16x8 cr = cv::v_add_wrap(cv::v_reinterpret_as_u16(cr256), offset) >> 8;
-    return (cb >= cb_lo) & (cb <= cb_hi) & (cr >= cr_lo) & (cr <= cr_hi);
+    const cv::v_int16x8 cb = chroma(sr, sg, b, cb_rg);
+    const cv::v_int16x8 cr = chroma(sg, sb, r, cr_gb);
+    return cv::v_reinterpret_as_u16((cb >= cb_lo) & (cb <= cb_hi) & (cr >= cr_lo) & (cr <= cr_hi));
   };
   int x = 0;
   for (; x + 16 <= cols; x += 16) {
