@@ -1,4 +1,4 @@
-// The `handar` binary against the contracts of DESIGN.md: exit codes, the one-line
+// The `handar` binary against its documented contracts: exit codes, the one-line
 // "handar: error: ..." on stderr, the detect JSON line, and config round trips. Runs the
 // built binary (HANDAR_BINARY) with stdout and stderr captured to files.
 #include <gtest/gtest.h>
@@ -24,9 +24,6 @@ namespace handar {
 namespace {
 
 namespace fs = std::filesystem;
-
-#define SKIP_KNOWN_BUG(reason) \
-  if (!std::getenv("HANDAR_RUN_KNOWN_BUGS")) GTEST_SKIP() << (reason)
 
 const std::string kDigitFive = std::string(HANDAR_TEST_DATA) + "/sign-digits/5/IMG_1123.JPG";
 
@@ -117,7 +114,7 @@ bool IsPoint(const nlohmann::json& p) {
   return p.is_array() && p.size() == 2 && p[0].is_number() && p[1].is_number();
 }
 
-// One detect line with the contract fields of DESIGN.md.
+// One detect line with the documented contract fields.
 void ExpectDetectLine(const nlohmann::json& line, const std::string& image, int width, int height) {
   ASSERT_TRUE(line.is_object()) << line;
   EXPECT_EQ(line.value("image", ""), image);
@@ -203,9 +200,6 @@ TEST_F(Cli, UnknownSubcommandIsAUsageError) {
 TEST_F(Cli, UnknownSubcommandIsNamed) { ExpectInputError(Handar("frobnicate"), "frobnicate"); }
 
 TEST_F(Cli, UnknownTopLevelOptionIsNamed) {
-  SKIP_KNOWN_BUG(
-      "src bug: app/main.cc reports 'A subcommand is required' for `handar --frobnicate` "
-      "instead of naming the unknown option");
   ExpectInputError(Handar("--frobnicate"), "--frobnicate");
 }
 

@@ -200,21 +200,6 @@ void CheckTipPrecision(Chain chain) {
   }
 }
 
-// Known defects of src/ that these tests found. The tests assert the correct behaviour
-// and skip until the defect is fixed; HANDAR_RUN_KNOWN_BUGS=1 runs them anyway.
-#define SKIP_KNOWN_BUG(reason) \
-  if (!std::getenv("HANDAR_RUN_KNOWN_BUGS")) GTEST_SKIP() << (reason)
-
-constexpr const char* kThumbDirectionBug =
-    "src bug: FingertipDetector::Refine's axis (tip minus mean of c[i-l], c[i+l]) is 8-12 deg "
-    "off on the thumb, so the tip lands 2-5.5 px sideways of the apex";
-constexpr const char* kShrunkDistanceBug =
-    "src bug: HandExtractor::FindPalm shrinks the region without its zero margin, so the "
-    "image border is not background and an arm cut at a corner becomes the palm";
-constexpr const char* kMorphologyRoundingBug =
-    "src bug: SkinSegmenter::CleanUp rounds the scaled closing radius 0.5 px up to a 3x3 "
-    "kernel at 240 lines, fusing the fingers of small hands";
-
 TEST(Fingertips, BackgroundHasNoSkin) {
   ASSERT_FALSE(Background().empty()) << DataPath("assets/backgrounds/home.jpg");
   for (const Scale& scale : kScales) {
@@ -271,7 +256,6 @@ void CheckScalesThroughColourChain(bool small) {
 TEST(Fingertips, PalmRadiiThroughColourChain) { CheckScalesThroughColourChain(false); }
 
 TEST(Fingertips, SmallFramesThroughColourChain) {
-  SKIP_KNOWN_BUG(kMorphologyRoundingBug);
   CheckScalesThroughColourChain(true);
 }
 
@@ -290,13 +274,10 @@ TEST(Fingertips, FingerSubsetsThroughColourChain) {
 }
 
 TEST(Fingertips, TipsWithin2PxOnMask) {
-  SKIP_KNOWN_BUG(kThumbDirectionBug);
   CheckTipPrecision(Chain::kMask);
 }
 
 TEST(Fingertips, TipsWithin2PxThroughColourChain) {
-  SKIP_KNOWN_BUG(std::string(kThumbDirectionBug) +
-                 "; through the colour chain other fingers' tips are up to 3.6 px off too");
   CheckTipPrecision(Chain::kColour);
 }
 
@@ -382,12 +363,10 @@ void CheckTwoHands(std::initializer_list<double> rotations) {
 TEST(Fingertips, TwoHandsInOneFrame) { CheckTwoHands({0.0, 15.0}); }
 
 TEST(Fingertips, TwoHandsWithArmsFromTheCorners) {
-  SKIP_KNOWN_BUG(kShrunkDistanceBug);
   CheckTwoHands({30.0});
 }
 
 TEST(Fingertips, ArmLeavingThroughACorner) {
-  SKIP_KNOWN_BUG(kShrunkDistanceBug);
   // A hand leaning 30 deg whose forearm leaves the frame through the bottom-left corner.
   for (Chain chain : {Chain::kMask, Chain::kColour}) {
     SilhouetteSpec spec = Spec({{640, 480}, 40}, 30, HandSide::kLeft);

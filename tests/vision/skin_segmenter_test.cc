@@ -17,9 +17,6 @@
 namespace handar {
 namespace {
 
-#define SKIP_KNOWN_BUG(reason) \
-  if (!std::getenv("HANDAR_RUN_KNOWN_BUGS")) GTEST_SKIP() << (reason)
-
 struct Chroma {
   double cb, cr;
 };
@@ -154,9 +151,6 @@ TEST(SkinSegmenter, EveryPixelMatchesEquation1AndTheBox) {
 }
 
 TEST(SkinSegmenter, PixelsNearTheBoxEdgesFollowRoundedEquation1) {
-  SKIP_KNOWN_BUG(
-      "src bug: skin_segmenter.cc ClassifyRowSimd uses 8-bit eq. 1 coefficients, off by one "
-      "level from the scalar path at the box edges");
   EXPECT_GT(CheckRandomColours(0.0, 1.0), 500);
 }
 
@@ -247,9 +241,6 @@ TEST(SkinSegmenter, MorphologyAtTheReferenceFrame) {
 }
 
 TEST(SkinSegmenter, MorphologyRadiiScaleWithTheFrame) {
-  SKIP_KNOWN_BUG(
-      "src bug: skin_segmenter.cc SquareKernel rounds the scaled radius with lround (1.5 -> 2, "
-      "0.5 -> 1), so opening and closing are up to twice too strong");
   // Radii are px at 480 lines, scaled to the frame. An opening of radius 1.5 px at 480
   // lines cannot remove a 4 px bar (a 3 px structuring element fits in it); at 240 lines
   // a closing of radius 3 * 0.5 = 1.5 px cannot bridge a 4 px gap, as at 480 lines a
