@@ -9,7 +9,10 @@
 namespace handar {
 namespace {
 
-constexpr int kRepeat = 10497, kLinear = 9729, kLinearMipmapLinear = 9987, kClamp = 33071;
+constexpr int kRepeat = 10497, kLinear = 9729, kClamp = 33071;
+// Mipmapped, nearest level: on llvmpipe a trilinear fetch costs about twice as much,
+// and the teapot's fragments are most of a frame (1.3 ms of ~9 at 640x480).
+constexpr int kLinearMipmapNearest = 9985;
 
 int AddTexture(const cv::Mat& rgba, const std::string& name, GltfModel* model, int wrap = kRepeat) {
   GltfTexture texture;
@@ -17,7 +20,7 @@ int AddTexture(const cv::Mat& rgba, const std::string& name, GltfModel* model, i
   texture.name = name;
   texture.wrap_s = texture.wrap_t = wrap;
   texture.mag_filter = kLinear;
-  texture.min_filter = kLinearMipmapLinear;
+  texture.min_filter = kLinearMipmapNearest;
   model->textures.push_back(texture);
   return static_cast<int>(model->textures.size()) - 1;
 }

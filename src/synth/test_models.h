@@ -11,8 +11,10 @@
 
 namespace handar {
 
-// 10.5 cm tall (1/30 m per teapot unit), `segments` grid cells per patch side.
-GltfModel MakeTeapotModel(int segments = 12);
+// 10.5 cm tall (1/30 m per teapot unit), `segments` grid cells per patch side: 8 gives
+// 4096 triangles, smooth at AR sizes; finer grids mostly cost llvmpipe rasterisation
+// time (12: +1.5 ms a frame at 640x480).
+GltfModel MakeTeapotModel(int segments = 8);
 
 GltfModel MakePanelsModel();
 

@@ -18,6 +18,31 @@ cv::Point2f Normalized(cv::Point2f v) {
   return n > 1e-6f ? v / n : cv::Point2f(0, -1);
 }
 
+// Sub-pixel extreme of the outline along `axis`, among the contour points within
+// `half` of `index` (and within `radius` of `near`): the mean of those within half a
+// pixel of the extreme, pushed half a pixel out because contour points are the centres
+// of boundary pixels. The apex of a round tip, the middle of a flat one.
+bool ExtremeAlong(const std::vector<cv::Point>& c, int index, int half, cv::Point2f axis,
+                  cv::Point2f near, float radius, cv::Point2f* extreme) {
+  const int n = static_cast<int>(c.size());
+  const float radius2 = radius * radius;
+  auto usable = [&](cv::Point p) { return Length2(cv::Point2f(p) - near) <= radius2; };
+  float top = -1e30f;
+  for (int k = -half; k <= half; ++k) {
+    const cv::Point p = c[(index + k + n) % n];
+    if (usable(p)) top = std::max(top, Dot(p, axis));
+  }
+  cv::Point2f sum(0, 0);
+  int count = 0;
+  for (int k = -half; k <= half; ++k) {
+    const cv::Point p = c[(index + k + n) % n];
+    if (usable(p) && Dot(p, axis) >= top - 0.5f) sum += cv::Point2f(p), ++count;
+  }
+  if (count == 0) return false;
+  *extreme = sum / count + 0.5f * axis;
+  return true;
+}
+
 }  // namespace
 
 FingertipDetector::FingertipDetector(const FingertipParams& params) : params_(params) {
@@ -103,21 +128,11 @@ Fingertip FingertipDetector::Refine(const Hand& hand, int index, int step) const
   const int n = static_cast<int>(c.size());
   const cv::Point2f base =
       (cv::Point2f(c[(index - step + n) % n]) + cv::Point2f(c[(index + step) % n])) * 0.5f;
+  // The coarse axis, from the midpoint of the points l away toward the peak: good
+  // enough to order, split and step along fingers; PreciseTip measures the true one.
   Fingertip tip;
   tip.direction = Normalized(cv::Point2f(c[index]) - base);
-  // The tip is the extreme contour point along the finger axis; averaging the points
-  // within half a pixel of the extreme gives sub-pixel precision on a round tip.
-  const int half = std::max(2, step / 2);
-  float best = -1e30f;
-  for (int k = -half; k <= half; ++k) best = std::max(best, Dot(c[(index + k + n) % n], tip.direction));
-  cv::Point2f sum(0, 0);
-  int count = 0;
-  for (int k = -half; k <= half; ++k) {
-    const int j = (index + k + n) % n;
-    if (Dot(c[j], tip.direction) >= best - 0.5f) sum += cv::Point2f(c[j]), ++count;
-  }
-  // Contour points are the centres of boundary pixels, half a pixel inside the edge.
-  tip.position = sum / count + 0.5f * tip.direction;
+  ExtremeAlong(c, index, std::max(2, step / 2), tip.direction, c[index], 1e30f, &tip.position);
   tip.contour_index = index;
   return tip;
 }
@@ -129,8 +144,6 @@ cv::Point2f FingertipDetector::PreciseTip(const cv::Mat& region, const Hand& han
   // the peak was found, and one noisy edge pixel moves it little. The tip is the mean
   // of the outline points within half a pixel of the extreme along that axis. Kept
   // only where every section crosses a single finger.
-  const std::vector<cv::Point>& c = hand.contour;
-  const int n = static_cast<int>(c.size());
   const float width = std::max(3.0f, static_cast<float>(params_.finger_width) * hand.palm_radius);
   constexpr int kSections = 5;
   cv::Point2f position = tip.position, axis = tip.direction;
@@ -149,19 +162,9 @@ cv::Point2f FingertipDetector::PreciseTip(const cv::Mat& region, const Hand& han
     }
     const float slope = (kSections * sdo - sd * so) / (kSections * sdd - sd * sd);
     axis = Normalized(axis - across * slope);
-    float top = -1e30f;
     const int half = std::max(3, static_cast<int>(2 * width));
-    for (int k = -half; k <= half; ++k) top = std::max(top, Dot(c[(tip.contour_index + k + n) % n], axis));
-    cv::Point2f sum(0, 0);
-    int count = 0;
-    for (int k = -half; k <= half; ++k) {
-      const cv::Point p = c[(tip.contour_index + k + n) % n];
-      if (Dot(p, axis) >= top - 0.5f && Length2(cv::Point2f(p) - position) < 4 * width * width)
-        sum += cv::Point2f(p), ++count;
-    }
-    if (count == 0) return tip.position;
-    // Contour points are the centres of boundary pixels, half a pixel inside the edge.
-    position = sum / count + 0.5f * axis;
+    if (!ExtremeAlong(hand.contour, tip.contour_index, half, axis, position, 2 * width, &position))
+      return tip.position;
   }
   return position;
 }
@@ -271,10 +274,9 @@ void FingertipDetector::SplitTouching(const Hand& hand, int step) {
       out.push_back(tip);
       continue;
     }
-    // Each finger of the group is the extreme contour point along the axis within its
-    // share of the group's width.
     // Fingers pressed together are narrower than apart: a group at least split_ratio
-    // fingers wide holds two or more.
+    // fingers wide holds two or more. Each is the extreme contour point along the axis
+    // within its share of the group's width.
     const int fingers = std::clamp(static_cast<int>(std::lround(tip.width / expected)), 2, 4);
     const cv::Point2f across(-tip.direction.y, tip.direction.x);
     const float share = tip.width / fingers;
