@@ -9,6 +9,7 @@ in vec3 v_position;
 in vec3 v_normal;
 in vec2 v_uv0;
 in vec4 v_color;
+in vec4 v_tangent;
 
 uniform vec4 u_base_color_factor;
 uniform float u_metallic_factor;
@@ -17,6 +18,11 @@ uniform vec3 u_emissive_factor;
 uniform float u_normal_scale;
 uniform float u_occlusion_strength;
 uniform bool u_has_normal_texture;
+// Empty slots are not sampled at all: on llvmpipe every texture fetch costs.
+uniform bool u_has_base_color_texture;
+uniform bool u_has_metallic_roughness_texture;
+uniform bool u_has_occlusion_texture;
+uniform bool u_has_emissive_texture;
 uniform sampler2D u_base_color_texture;  // sRGB, decoded by the sampler
 uniform sampler2D u_metallic_roughness_texture;
 uniform sampler2D u_normal_texture;
@@ -36,19 +42,15 @@ out vec4 frag_color;
 
 const float kPi = 3.14159265358979;
 
-// Per-pixel tangent frame from screen-space derivatives (Schueler 2006), so normal
-// maps need no TANGENT attribute. glTF's +Y is image-up, i.e. toward decreasing v.
+// The normal map in the vertex tangent frame (glTF 3.9.3: bitangent =
+// cross(normal, tangent.xyz) * tangent.w), re-orthogonalised per pixel.
 vec3 MappedNormal(vec3 n) {
   if (!u_has_normal_texture) return n;
-  vec3 dp1 = dFdx(v_position), dp2 = dFdy(v_position);
-  vec2 duv1 = dFdx(v_uv0), duv2 = dFdy(v_uv0);
-  vec3 dp2perp = cross(dp2, n), dp1perp = cross(n, dp1);
-  vec3 t = dp2perp * duv1.x + dp1perp * duv2.x;
-  vec3 b = dp2perp * duv1.y + dp1perp * duv2.y;
-  float scale = inversesqrt(max(max(dot(t, t), dot(b, b)), 1e-20));
+  vec3 t = normalize(v_tangent.xyz - n * dot(n, v_tangent.xyz));
+  vec3 b = cross(n, t) * (v_tangent.w < 0.0 ? -1.0 : 1.0);
   vec3 m = texture(u_normal_texture, v_uv0).xyz * 2.0 - 1.0;
   m.xy *= u_normal_scale;
-  return normalize(mat3(t * scale, -b * scale, n) * m);
+  return normalize(mat3(t, b, n) * m);
 }
 
 vec3 Aces(vec3 x) {
@@ -60,18 +62,19 @@ vec3 EncodeSrgb(vec3 c) {
 }
 
 void main() {
-  vec4 base = u_base_color_factor * v_color * texture(u_base_color_texture, v_uv0);
+  vec4 base = u_base_color_factor * v_color;
+  if (u_has_base_color_texture) base *= texture(u_base_color_texture, v_uv0);
   if (u_alpha_mode == 1 && base.a < u_alpha_cutoff) discard;
   float alpha = u_alpha_mode == 2 ? base.a : 1.0;
 
-  vec4 mr = texture(u_metallic_roughness_texture, v_uv0);
+  vec4 mr = u_has_metallic_roughness_texture ? texture(u_metallic_roughness_texture, v_uv0)
+                                             : vec4(1.0);
   float metallic = clamp(u_metallic_factor * mr.b, 0.0, 1.0);
   float roughness = clamp(u_roughness_factor * mr.g, 0.04, 1.0);
   float a = roughness * roughness;
 
-  vec3 n = normalize(v_normal);
+  vec3 n = MappedNormal(normalize(v_normal));
   if (!gl_FrontFacing) n = -n;  // double-sided materials light their back faces
-  n = MappedNormal(n);
   vec3 v = normalize(-v_position);
   vec3 l = normalize(u_light_direction);
   vec3 h = normalize(l + v);
@@ -81,9 +84,11 @@ void main() {
   float v_dot_h = max(dot(v, h), 0.0);
 
   vec3 f0 = mix(vec3(0.04), base.rgb, metallic);
-  vec3 fresnel = f0 + (1.0 - f0) * pow(1.0 - v_dot_h, 5.0);
+  float m = 1.0 - v_dot_h, m2 = m * m;
+  vec3 fresnel = f0 + (1.0 - f0) * (m2 * m2 * m);
   float a2 = a * a;
-  float d = a2 / (kPi * pow(n_dot_h * n_dot_h * (a2 - 1.0) + 1.0, 2.0));
+  float denominator = n_dot_h * n_dot_h * (a2 - 1.0) + 1.0;
+  float d = a2 / (kPi * denominator * denominator);
   float visibility = 0.5 / (n_dot_l * sqrt(n_dot_v * n_dot_v * (1.0 - a2) + a2) +
                             n_dot_v * sqrt(n_dot_l * n_dot_l * (1.0 - a2) + a2) + 1e-6);
   vec3 diffuse_color = base.rgb * (1.0 - metallic);
@@ -99,10 +104,13 @@ void main() {
   vec4 k = roughness * c0 + c1;
   float a004 = min(k.x * k.x, exp2(-9.28 * n_dot_v)) * k.x + k.y;
   vec2 env = vec2(-1.04, 1.04) * a004 + k.zw;
-  float occlusion = mix(1.0, texture(u_occlusion_texture, v_uv0).r, u_occlusion_strength);
+  float occlusion = u_has_occlusion_texture
+                        ? mix(1.0, texture(u_occlusion_texture, v_uv0).r, u_occlusion_strength)
+                        : 1.0;
   vec3 ambient = (irradiance * diffuse_color + prefiltered * (f0 * env.x + env.y)) * occlusion;
 
-  vec3 emissive = u_emissive_factor * texture(u_emissive_texture, v_uv0).rgb;
+  vec3 emissive = u_emissive_factor;
+  if (u_has_emissive_texture) emissive *= texture(u_emissive_texture, v_uv0).rgb;
   vec3 color = Aces((direct + ambient + emissive) * u_exposure);
   frag_color = vec4(EncodeSrgb(color), alpha);
 }

@@ -19,12 +19,14 @@ enum AttributeLocation : int {
   kColorAttribute = 3,
   kJointsAttribute = 4,
   kWeightsAttribute = 5,
-  kAttributeCount = 6,
+  kTangentAttribute = 6,
+  kAttributeCount = 7,
 };
 inline constexpr std::pair<int, const char*> kAttributeNames[] = {
     {kPositionAttribute, "a_position"}, {kNormalAttribute, "a_normal"},
     {kUv0Attribute, "a_uv0"},           {kColorAttribute, "a_color"},
-    {kJointsAttribute, "a_joints"},     {kWeightsAttribute, "a_weights"}};
+    {kJointsAttribute, "a_joints"},     {kWeightsAttribute, "a_weights"},
+    {kTangentAttribute, "a_tangent"}};
 
 class GlMesh {
  public:

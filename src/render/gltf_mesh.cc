@@ -51,7 +51,7 @@ void ReadAttributes(const tinygltf::Primitive& p, const GltfAccessorReader& read
     } else if (name == "WEIGHTS_0") {
       out->weights = Gather<glm::vec4, 4>(reader.Floats(accessor, 4, name));
     } else if (name == "TANGENT") {
-      report("TANGENT attribute (normal maps use a per-pixel tangent frame)");
+      out->tangents = Gather<glm::vec4, 4>(reader.Floats(accessor, 4, name));
     } else {
       report("attribute " + name);
     }
@@ -69,6 +69,7 @@ void Validate(const GltfPrimitive& p, const GltfAccessorReader& reader, const st
   check(p.normals.size(), "NORMAL");
   check(p.uv0.size(), "TEXCOORD_0");
   check(p.colors.size(), "COLOR_0");
+  check(p.tangents.size(), "TANGENT");
   check(p.joints.size(), "JOINTS_0");
   check(p.weights.size(), "WEIGHTS_0");
   if (p.joints.empty() != p.weights.empty())
@@ -96,8 +97,36 @@ void ComputeNormals(GltfPrimitive* p) {
   }
 }
 
+void ComputeTangents(GltfPrimitive* p) {
+  const size_t n = p->positions.size();
+  std::vector<glm::vec3> du(n, glm::vec3(0.0f)), dv(n, glm::vec3(0.0f));
+  const size_t count = p->indices.empty() ? n : p->indices.size();
+  const auto vertex = [&](size_t k) { return p->indices.empty() ? k : p->indices[k]; };
+  for (size_t k = 0; k + 2 < count; k += 3) {
+    const size_t a = vertex(k), b = vertex(k + 1), c = vertex(k + 2);
+    const glm::vec3 e1 = p->positions[b] - p->positions[a], e2 = p->positions[c] - p->positions[a];
+    const glm::vec2 t1 = p->uv0[b] - p->uv0[a], t2 = p->uv0[c] - p->uv0[a];
+    const float det = t1.x * t2.y - t2.x * t1.y;
+    if (std::abs(det) < 1e-12f) continue;
+    const glm::vec3 along_u = (e1 * t2.y - e2 * t1.y) / det;
+    const glm::vec3 along_v = (e2 * t1.x - e1 * t2.x) / det;
+    for (size_t v : {a, b, c}) du[v] += along_u, dv[v] += along_v;
+  }
+  p->tangents.resize(n);
+  for (size_t v = 0; v < n; ++v) {
+    const glm::vec3& normal = p->normals[v];
+    glm::vec3 t = du[v] - normal * glm::dot(normal, du[v]);
+    if (glm::length(t) < 1e-12f) {  // no UV gradient: any direction across the normal
+      t = glm::cross(normal, std::abs(normal.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0));
+    }
+    t = glm::normalize(t);
+    const float w = glm::dot(glm::cross(normal, t), -dv[v]) < 0 ? -1.0f : 1.0f;
+    p->tangents[v] = glm::vec4(t, w);
+  }
+}
+
 GltfMesh ConvertMesh(const tinygltf::Mesh& mesh, const GltfAccessorReader& reader,
-                     size_t material_count, const ReportUnsupported& report) {
+                     const std::vector<GltfMaterial>& materials, const ReportUnsupported& report) {
   GltfMesh out;
   out.name = mesh.name;
   for (size_t k = 0; k < mesh.primitives.size(); ++k) {
@@ -119,10 +148,14 @@ GltfMesh ConvertMesh(const tinygltf::Mesh& mesh, const GltfAccessorReader& reade
         for (uint32_t i = 0; i < primitive.positions.size(); ++i) order.push_back(i);
       primitive.indices = ToTriangleList(mode, order);
     }
-    if (p.material >= static_cast<int>(material_count)) reader.Fail(where + ": missing material");
+    if (p.material >= static_cast<int>(materials.size())) reader.Fail(where + ": missing material");
     primitive.material = p.material;
     Validate(primitive, reader, where);
     if (primitive.normals.empty()) ComputeNormals(&primitive);
+    const bool normal_mapped =
+        p.material >= 0 && materials[static_cast<size_t>(p.material)].normal.texture >= 0;
+    if (normal_mapped && primitive.tangents.empty() && !primitive.uv0.empty())
+      ComputeTangents(&primitive);
     primitive.min = primitive.max = primitive.positions[0];
     for (const glm::vec3& v : primitive.positions) {
       primitive.min = glm::min(primitive.min, v);

@@ -276,7 +276,7 @@ GltfModel LoadGltf(const std::string& path) {
       if (slot->texture >= static_cast<int>(out.textures.size()))
         reader.Fail("material " + m.name + " refers to a missing texture");
   for (const tinygltf::Mesh& m : model.meshes)
-    out.meshes.push_back(ConvertMesh(m, reader, out.materials.size(),
+    out.meshes.push_back(ConvertMesh(m, reader, out.materials,
                                      [&](const std::string& f) { unsupported.Add(f); }));
   ConvertSkins(model, reader, &out);
   ConvertAnimations(model, reader, &unsupported, &out);

@@ -53,6 +53,9 @@ struct GltfPrimitive {
   std::vector<glm::vec3> positions, normals;
   std::vector<glm::vec2> uv0;
   std::vector<glm::vec4> colors;  // COLOR_0, RGB expanded with alpha 1
+  // TANGENT (xyz, w = bitangent sign), computed from the UVs when a normal-mapped
+  // material needs it and the file has none.
+  std::vector<glm::vec4> tangents;
   std::vector<glm::u16vec4> joints;
   std::vector<glm::vec4> weights;
   std::vector<uint32_t> indices;  // empty: non-indexed, vertices taken in order

@@ -126,6 +126,7 @@ tinygltf::Primitive AddPrimitive(const GltfPrimitive& p, GlbBuilder* builder) {
   add("NORMAL", p.normals, 3, TINYGLTF_TYPE_VEC3);
   add("TEXCOORD_0", p.uv0, 2, TINYGLTF_TYPE_VEC2);
   add("COLOR_0", p.colors, 4, TINYGLTF_TYPE_VEC4);
+  add("TANGENT", p.tangents, 4, TINYGLTF_TYPE_VEC4);
   add("WEIGHTS_0", p.weights, 4, TINYGLTF_TYPE_VEC4);
   std::vector<uint16_t> joints;
   for (const glm::u16vec4& j : p.joints) joints.insert(joints.end(), {j.x, j.y, j.z, j.w});

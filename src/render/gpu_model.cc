@@ -10,6 +10,8 @@ std::unique_ptr<GlMesh> UploadPrimitive(const GltfPrimitive& p) {
   mesh->SetFloats(kNormalAttribute, 3, floats(p.normals), p.normals.size());
   if (!p.uv0.empty()) mesh->SetFloats(kUv0Attribute, 2, floats(p.uv0), p.uv0.size());
   if (!p.colors.empty()) mesh->SetFloats(kColorAttribute, 4, floats(p.colors), p.colors.size());
+  if (!p.tangents.empty())
+    mesh->SetFloats(kTangentAttribute, 4, floats(p.tangents), p.tangents.size());
   if (!p.joints.empty()) {
     mesh->SetUshorts(kJointsAttribute, 4, reinterpret_cast<const uint16_t*>(p.joints.data()),
                      p.joints.size());
@@ -60,7 +62,7 @@ const GlTexture& GpuModel::Texture(const TextureSlot& slot, bool srgb,
   return *texture;
 }
 
-void GpuModel::BindMaterial(int index, const DefaultTextures& defaults,
+void GpuModel::BindMaterial(int index, bool has_tangents, const DefaultTextures& defaults,
                             ShaderProgram* program) const {
   static const GltfMaterial kDefault;  // spec 3.9.6: white, metallic 1, roughness 1
   const GltfMaterial& m = index < 0 ? kDefault : model_.materials[static_cast<size_t>(index)];
@@ -70,7 +72,7 @@ void GpuModel::BindMaterial(int index, const DefaultTextures& defaults,
   program->Set("u_emissive_factor", m.emissive_factor);
   program->Set("u_normal_scale", m.normal_scale);
   program->Set("u_occlusion_strength", m.occlusion.texture >= 0 ? m.occlusion_strength : 0.0f);
-  program->Set("u_has_normal_texture", m.normal.texture >= 0 ? 1 : 0);
+  program->Set("u_has_normal_texture", m.normal.texture >= 0 && has_tangents ? 1 : 0);
   program->Set("u_has_base_color_texture", m.base_color.texture >= 0 ? 1 : 0);
   program->Set("u_has_metallic_roughness_texture", m.metallic_roughness.texture >= 0 ? 1 : 0);
   program->Set("u_has_occlusion_texture", m.occlusion.texture >= 0 ? 1 : 0);

@@ -31,8 +31,9 @@ class GpuModel {
   const std::vector<int>& drawn_nodes() const { return drawn_nodes_; }
 
   // Sets the material uniforms of `material` (-1: the default material) and binds its
-  // textures to units 0-4.
-  void BindMaterial(int material, const DefaultTextures& defaults, ShaderProgram* program) const;
+  // textures to units 0-4; the normal map applies only to meshes with tangents.
+  void BindMaterial(int material, bool has_tangents, const DefaultTextures& defaults,
+                    ShaderProgram* program) const;
 
  private:
   const GlTexture& Texture(const TextureSlot& slot, bool srgb, const DefaultTextures& d) const;

@@ -195,8 +195,8 @@ void Renderer::Impl::DrawItems() {
     pbr.Set("u_skinned", item.joints.empty() ? 0 : 1);
     if (!item.joints.empty())
       pbr.Set("u_joints", item.joints.data(), static_cast<int>(item.joints.size()));
-    item.model->BindMaterial(item.material, defaults, &pbr);
     const GlMesh& mesh = item.model->mesh(item.mesh, item.primitive);
+    item.model->BindMaterial(item.material, mesh.has(kTangentAttribute), defaults, &pbr);
     if (!mesh.has(kColorAttribute)) gl::VertexAttrib4f(kColorAttribute, 1, 1, 1, 1);
     if (!mesh.has(kUv0Attribute)) gl::VertexAttrib4f(kUv0Attribute, 0, 0, 0, 1);
     mesh.Draw();

@@ -71,13 +71,13 @@ TEST(GltfModel, LoadsTheBundledTeapot) {
   const GltfModel model = LoadGltf(DataPath("assets/models/teapot.glb"));
   ASSERT_EQ(model.meshes.size(), 1u);
   const GltfPrimitive& p = model.meshes[0].primitives[0];
-  const GltfPrimitive expected = TessellateTeapot(12, 1.0 / 30);
+  const GltfPrimitive expected = TessellateTeapot(8, 1.0 / 30);
   EXPECT_EQ(p.positions.size(), expected.positions.size());
   EXPECT_EQ(p.indices, expected.indices);
   EXPECT_NEAR(p.max.y - p.min.y, 3.15 / 30, 1e-4);  // the teapot's height, lid knob included
   ASSERT_EQ(model.textures.size(), 3u);
   EXPECT_EQ(model.textures[0].rgba.size(), cv::Size(256, 256));
-  EXPECT_EQ(model.textures[0].min_filter, 9987);  // LINEAR_MIPMAP_LINEAR
+  EXPECT_EQ(model.textures[0].min_filter, 9985);  // LINEAR_MIPMAP_NEAREST
   EXPECT_GE(model.materials[0].normal.texture, 0);
   EXPECT_TRUE(model.unsupported.empty());
 }

@@ -150,5 +150,37 @@ TEST_F(MaterialTest, LightingFollowsTheKeyLight) {
   EXPECT_GT(facing, grazing + 60);
 }
 
+TEST_F(MaterialTest, NormalMapsTiltTowardImageRightAndUp) {
+  // Tangent-space normals (0.6, 0, 0.8) and (0, 0.6, 0.8): glTF's +X is image-right
+  // and +Y image-up (texture rows run down). Each is brightest under the light it
+  // leans toward.
+  struct Case {
+    cv::Vec4b rgba;
+    cv::Vec3d toward, away;  // OpenCV camera frame: x right, y down, z forward
+  };
+  for (const Case& c : {Case{{204, 128, 230, 255}, {1, 0, -1}, {-1, 0, -1}},
+                        Case{{128, 204, 230, 255}, {0, -1, -1}, {0, 1, -1}}}) {
+    GltfMaterial rough;
+    rough.metallic_factor = 0;
+    rough.roughness_factor = 1;
+    GltfModel model = SquareModel(0.3, rough);
+    GltfTexture normal;
+    normal.rgba = cv::Mat(4, 4, CV_8UC4, cv::Scalar(c.rgba[0], c.rgba[1], c.rgba[2], c.rgba[3]));
+    normal.min_filter = 9729;
+    model.textures.push_back(normal);
+    model.materials[0].normal.texture = 0;
+    testing::ComputeSquareTangents(&model);
+    LightParams light;
+    light.ambient = 0;
+    light.toward_light = c.toward;
+    offscreen_.renderer->SetLight(light);
+    const int lit = At(Render(model), 80, 60)[1];
+    light.toward_light = c.away;
+    offscreen_.renderer->SetLight(light);
+    const int unlit = At(Render(model), 80, 60)[1];
+    EXPECT_GT(lit, unlit + 40) << "normal map " << c.rgba;
+  }
+}
+
 }  // namespace
 }  // namespace handar

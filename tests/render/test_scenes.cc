@@ -2,6 +2,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "render/gltf_mesh.h"
+
 namespace handar::testing {
 
 GltfModel SquareModel(double size, const GltfMaterial& material, bool indexed) {
@@ -35,6 +37,10 @@ GltfModel SquareModel(double size, const GltfMaterial& material, bool indexed) {
   model.nodes.push_back(node);
   model.roots = {0};
   return model;
+}
+
+void ComputeSquareTangents(GltfModel* model) {
+  ComputeTangents(&model->meshes[0].primitives[0]);
 }
 
 GltfMaterial EmissiveMaterial(const glm::vec3& rgb, AlphaMode mode, float alpha) {

@@ -15,6 +15,9 @@ namespace handar::testing {
 // normals toward -z (toward an OpenCV camera looking down +z), one material.
 GltfModel SquareModel(double size, const GltfMaterial& material, bool indexed = true);
 
+// Tangents for the square's normal map (as the loader computes them for files).
+void ComputeSquareTangents(GltfModel* model);
+
 // An unlit-looking material: black base, bright emissive `rgb` (linear).
 GltfMaterial EmissiveMaterial(const glm::vec3& rgb, AlphaMode mode = AlphaMode::kOpaque,
                               float alpha = 1.0f);

@@ -1,0 +1,13 @@
+// Renderer benchmarks, registered with Google Benchmark (shared by bench/ and
+// `handar bench`): one AR frame off-screen (OSMesa, llvmpipe on one thread) at
+// 640x480, the camera frame uploaded as background, a model drawn over it and the
+// colour buffer read back into a cv::Mat. Target: at most 8 ms per frame.
+#pragma once
+
+namespace handar {
+
+// Registers render_teapot/640x480 (the textured teapot) and render_skinned_hand/640x480
+// (the rigged hand, re-posed every frame), each run `repetitions` times.
+void RegisterRenderBenchmarks(int repetitions);
+
+}  // namespace handar
