@@ -154,8 +154,8 @@ cv::Point2f FingertipDetector::PreciseTip(const cv::Mat& region, const Hand& han
     for (int i = 0; i < kSections; ++i) {
       const float depth = (0.5f + 0.25f * i) * width;
       const cv::Point2f q = position - axis * depth;
-      const float left = Extent(region, hand, q, -across, 3 * width);
-      const float right = Extent(region, hand, q, across, 3 * width);
+      const float left = Extent(region, hand, q, -across, 3 * width, 0.5f);
+      const float right = Extent(region, hand, q, across, 3 * width, 0.5f);
       if (!Inside(region, hand, q) || left + right > 2.0f * width) return tip.position;
       const float offset = 0.5f * (right - left);
       sd += depth, so += offset, sdd += depth * depth, sdo += depth * offset;
@@ -175,11 +175,11 @@ bool FingertipDetector::Inside(const cv::Mat& region, const Hand& hand, cv::Poin
 }
 
 float FingertipDetector::Extent(const cv::Mat& region, const Hand& hand, cv::Point2f from,
-                                cv::Point2f step, float limit) const {
-  // Distance from `from` to the region's edge along `step` (a unit vector), in 0.5 px
-  // steps; a gap ends the march, so a separate finger across it does not count.
+                                cv::Point2f direction, float limit, float step) const {
+  // Distance from `from` to the region's edge along `direction` (a unit vector), in
+  // steps of `step` px; a gap ends the march, so a separate finger across it does not count.
   float s = 0;
-  while (s < limit && Inside(region, hand, from + step * (s + 0.5f))) s += 0.5f;
+  while (s < limit && Inside(region, hand, from + direction * (s + step))) s += step;
   return s;
 }
 
@@ -191,7 +191,8 @@ float FingertipDetector::MeasureWidth(const cv::Mat& region, const Hand& hand,
   if (!Inside(region, hand, centre)) return 0;
   const cv::Point2f across(-tip.direction.y, tip.direction.x);
   const float limit = 3.0f * hand.palm_radius;
-  return Extent(region, hand, centre, across, limit) + Extent(region, hand, centre, -across, limit);
+  return Extent(region, hand, centre, across, limit, 0.5f) +
+         Extent(region, hand, centre, -across, limit, 0.5f);
 }
 
 void FingertipDetector::FindFusedNeighbours(const cv::Mat& region, const Hand& hand, int step) {
@@ -201,7 +202,7 @@ void FingertipDetector::FindFusedNeighbours(const cv::Mat& region, const Hand& h
   const float expected = static_cast<float>(params_.finger_width) * hand.palm_radius;
   const float min_distance = static_cast<float>(params_.min_tip_distance) * hand.palm_radius;
   const float jump = static_cast<float>(params_.neighbour_jump) * expected;
-  const float limit = 3.0f * hand.palm_radius;
+  const float limit = 2.0f * hand.palm_radius;
   // A curled finger's knuckle makes a step too, but further down than a fused tip.
   const float max_depth = static_cast<float>(params_.neighbour_max_depth) * hand.palm_radius;
   // ... and lies nearer the palm than the tip of a fused (extended) finger does.
@@ -221,7 +222,8 @@ void FingertipDetector::FindFusedNeighbours(const cv::Mat& region, const Hand& h
       for (float depth = 0.5f * expected; depth < max_depth + expected; depth += 1.0f) {
         const cv::Point2f axis = tip.position - tip.direction * depth;
         if (!Inside(region, hand, axis)) break;
-        profile_.push_back(Extent(region, hand, axis, out, limit));
+        // 1 px steps resolve the jump (half a finger width) well enough.
+        profile_.push_back(Extent(region, hand, axis, out, limit, 1.0f));
       }
       float plateau = profile_.empty() ? 0 : profile_[0];
       const int m = static_cast<int>(profile_.size());

@@ -74,8 +74,8 @@ class FingertipDetector {
   Fingertip Refine(const Hand& hand, int index, int step) const;
   cv::Point2f PreciseTip(const cv::Mat& region, const Hand& hand, const Fingertip& tip) const;
   bool Inside(const cv::Mat& region, const Hand& hand, cv::Point2f p) const;
-  float Extent(const cv::Mat& region, const Hand& hand, cv::Point2f from, cv::Point2f step,
-               float limit) const;
+  float Extent(const cv::Mat& region, const Hand& hand, cv::Point2f from, cv::Point2f direction,
+               float limit, float step) const;
   float MeasureWidth(const cv::Mat& region, const Hand& hand, const Fingertip& tip) const;
   void SplitTouching(const Hand& hand, int step);
   void FindFusedNeighbours(const cv::Mat& region, const Hand& hand, int step);
