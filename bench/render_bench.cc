@@ -1,10 +1,10 @@
 #include "bench/render_bench.h"
 
 #include <benchmark/benchmark.h>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/paths.h"
 #include "render/renderer.h"
@@ -33,9 +33,9 @@ void RenderFrame(benchmark::State& state, const Model& m) {
   const GltfModel model = LoadGltf(DataPath(m.file));
   const auto gpu = renderer.Upload(model);
   ModelPose pose(model);
-  const std::vector<std::string> index = {
-      "index-finger-phalanx-proximal", "index-finger-phalanx-intermediate",
-      "index-finger-phalanx-distal", "index-finger-tip"};
+  const std::vector<std::string> index = {"index-finger-phalanx-proximal",
+                                          "index-finger-phalanx-intermediate",
+                                          "index-finger-phalanx-distal", "index-finger-tip"};
   cv::Mat frame;
   int frame_number = 0;
   const auto render = [&] {
@@ -60,8 +60,10 @@ void RenderFrame(benchmark::State& state, const Model& m) {
 }  // namespace
 
 void RegisterRenderBenchmarks(int repetitions) {
-  static const Model kTeapot = {"assets/models/teapot.glb", {2.7, -0.55, 0.1}, {0, 0.03, 0.36}, false};
-  static const Model kHand = {"assets/models/generic-hand-left.glb", {0, -M_PI / 2, 0}, {0, 0.03, 0.4}, true};
+  static const Model kTeapot = {
+      "assets/models/teapot.glb", {2.7, -0.55, 0.1}, {0, 0.03, 0.36}, false};
+  static const Model kHand = {
+      "assets/models/generic-hand-left.glb", {0, -M_PI / 2, 0}, {0, 0.03, 0.4}, true};
   for (const auto& [name, model] : {std::pair{"render_teapot/640x480", &kTeapot},
                                     std::pair{"render_skinned_hand/640x480", &kHand}}) {
     const Model* m = model;

@@ -17,11 +17,11 @@ int RunRenderSnapshots(const SnapshotOptions& options) {
       std::cout << "updated\n";
       continue;
     }
-    std::cout << (r.passed ? "ok    " : "FAILED") << std::fixed << std::setprecision(2)
-              << "  PSNR " << std::setw(6) << r.psnr_db << " dB (min " << r.min_psnr_db
-              << ")  max error " << std::setw(3) << std::setprecision(0) << r.max_pixel_error
-              << " (allowed " << r.allowed_pixel_error << ")"
-              << (r.problem.empty() ? "" : "  " + r.problem) << "\n";
+    std::cout << (r.passed ? "ok    " : "FAILED") << std::fixed << std::setprecision(2) << "  PSNR "
+              << std::setw(6) << r.psnr_db << " dB (min " << r.min_psnr_db << ")  max error "
+              << std::setw(3) << std::setprecision(0) << r.max_pixel_error << " (allowed "
+              << r.allowed_pixel_error << ")" << (r.problem.empty() ? "" : "  " + r.problem)
+              << "\n";
   }
   for (const std::string& u : report.unsupported) std::cout << "unsupported: " << u << "\n";
   if (!report.all_passed() && !options.report_dir.empty())

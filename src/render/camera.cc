@@ -9,8 +9,7 @@ namespace handar {
 glm::mat4 ProjectionFromIntrinsics(const CameraIntrinsics& k, double near, double far) {
   if (!(k.fx > 0 && k.fy > 0) || k.width <= 0 || k.height <= 0)
     throw InputError("render: camera intrinsics need positive fx, fy, width and height");
-  if (!(near > 0 && far > near))
-    throw InputError("render: camera clip planes need 0 < near < far");
+  if (!(near > 0 && far > near)) throw InputError("render: camera clip planes need 0 < near < far");
   const double w = k.width, h = k.height;
   glm::mat4 p(0.0f);  // column-major: p[column][row]
   p[0][0] = static_cast<float>(2 * k.fx / w);

@@ -12,10 +12,10 @@ HANDAR_GL_FUNCTIONS(HANDAR_GL_DEFINE)
 #undef HANDAR_GL_DEFINE
 
 void LoadFunctions(ProcAddressFn get_proc) {
-#define HANDAR_GL_LOAD(type, name)                                                       \
-  name = reinterpret_cast<type>(get_proc("gl" #name));                                   \
-  if (!name)                                                                             \
-    throw RuntimeFailure("render: the OpenGL implementation lacks gl" #name              \
+#define HANDAR_GL_LOAD(type, name)                                          \
+  name = reinterpret_cast<type>(get_proc("gl" #name));                      \
+  if (!name)                                                                \
+    throw RuntimeFailure("render: the OpenGL implementation lacks gl" #name \
                          " (OpenGL 3.3 core is required)");
   HANDAR_GL_FUNCTIONS(HANDAR_GL_LOAD)
 #undef HANDAR_GL_LOAD

@@ -15,8 +15,6 @@ namespace handar::gl {
 // X(type, name): `name` is the entry point "gl" #name. One line per function used.
 #define HANDAR_GL_FUNCTIONS(X)                                 \
   X(PFNGLGETERRORPROC, GetError)                               \
-  X(PFNGLGETSTRINGPROC, GetString)                             \
-  X(PFNGLGETINTEGERVPROC, GetIntegerv)                         \
   X(PFNGLCLEARPROC, Clear)                                     \
   X(PFNGLCLEARCOLORPROC, ClearColor)                           \
   X(PFNGLCLEARDEPTHPROC, ClearDepth)                           \
@@ -28,10 +26,8 @@ namespace handar::gl {
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                             \
   X(PFNGLCULLFACEPROC, CullFace)                               \
   X(PFNGLFRONTFACEPROC, FrontFace)                             \
-  X(PFNGLFINISHPROC, Finish)                                   \
   X(PFNGLPIXELSTOREIPROC, PixelStorei)                         \
   X(PFNGLREADPIXELSPROC, ReadPixels)                           \
-  X(PFNGLREADBUFFERPROC, ReadBuffer)                           \
   X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                 \
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                 \
   X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)           \
@@ -43,7 +39,6 @@ namespace handar::gl {
   X(PFNGLVERTEXATTRIBIPOINTERPROC, VertexAttribIPointer)       \
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray) \
   X(PFNGLVERTEXATTRIB4FPROC, VertexAttrib4f)                   \
-  X(PFNGLVERTEXATTRIBI4UIPROC, VertexAttribI4ui)               \
   X(PFNGLDRAWARRAYSPROC, DrawArrays)                           \
   X(PFNGLDRAWELEMENTSPROC, DrawElements)                       \
   X(PFNGLCREATESHADERPROC, CreateShader)                       \

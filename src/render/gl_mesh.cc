@@ -23,7 +23,8 @@ GLuint GlMesh::Buffer(int location, size_t bytes, const void* data) {
 
 void GlMesh::SetFloats(int location, int components, const float* data, size_t count) {
   Buffer(location, count * components * sizeof(float), data);
-  gl::VertexAttribPointer(static_cast<GLuint>(location), components, GL_FLOAT, GL_FALSE, 0, nullptr);
+  gl::VertexAttribPointer(static_cast<GLuint>(location), components, GL_FLOAT, GL_FALSE, 0,
+                          nullptr);
   vertices_ = location == kPositionAttribute ? count : vertices_;
   gl::BindVertexArray(0);
 }

@@ -13,7 +13,8 @@ void GlTexture::Upload(const cv::Mat& image, const TextureParams& params) {
     throw RuntimeFailure("render: textures must be 8-bit grey, BGR or RGBA images");
   const cv::Mat pixels = image.isContinuous() ? image : image.clone();
   static const GLenum kFormats[] = {0, GL_RED, 0, GL_BGR, GL_RGBA};
-  const GLenum format = params.bgra && pixels.channels() == 4 ? GL_BGRA : kFormats[pixels.channels()];
+  const GLenum format =
+      params.bgra && pixels.channels() == 4 ? GL_BGRA : kFormats[pixels.channels()];
   if (!id_) gl::GenTextures(1, &id_);
   gl::BindTexture(GL_TEXTURE_2D, id_);
   gl::PixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -22,8 +23,8 @@ void GlTexture::Upload(const cv::Mat& image, const TextureParams& params) {
                       pixels.data);
   } else {
     const GLint internal = pixels.channels() == 1 ? GL_R8
-                           : params.srgb          ? (pixels.channels() == 4 ? GL_SRGB8_ALPHA8 : GL_SRGB8)
-                                                  : (pixels.channels() == 4 ? GL_RGBA8 : GL_RGB8);
+                           : params.srgb ? (pixels.channels() == 4 ? GL_SRGB8_ALPHA8 : GL_SRGB8)
+                                         : (pixels.channels() == 4 ? GL_RGBA8 : GL_RGB8);
     gl::TexImage2D(GL_TEXTURE_2D, 0, internal, pixels.cols, pixels.rows, 0, format,
                    GL_UNSIGNED_BYTE, pixels.data);
     size_ = pixels.size();

@@ -50,8 +50,8 @@ class GlfwContext : public RenderContext {
     glfwWindowHint(GLFW_DEPTH_BITS, 24);
     window_ = glfwCreateWindow(size.width, size.height, title.c_str(), nullptr, nullptr);
     if (!window_)
-      throw RuntimeFailure("render: could not open a window with OpenGL 3.3 core (GLFW: " +
-                           LastGlfwError() + ")");
+      throw RuntimeFailure(
+          "render: could not open a window with OpenGL 3.3 core (GLFW: " + LastGlfwError() + ")");
     MakeCurrent();
     glfwSwapInterval(0);
   }

@@ -10,8 +10,10 @@ namespace {
 
 double ComponentValue(const unsigned char* p, int type) {
   switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE: return *reinterpret_cast<const int8_t*>(p);
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return *p;
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+      return *reinterpret_cast<const int8_t*>(p);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return *p;
     case TINYGLTF_COMPONENT_TYPE_SHORT: {
       int16_t v;
       std::memcpy(&v, p, 2);
@@ -37,11 +39,16 @@ double ComponentValue(const unsigned char* p, int type) {
 
 double Normalise(double value, int type) {
   switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE: return std::max(value / 127.0, -1.0);
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return value / 255.0;
-    case TINYGLTF_COMPONENT_TYPE_SHORT: return std::max(value / 32767.0, -1.0);
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return value / 65535.0;
-    default: return value;
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+      return std::max(value / 127.0, -1.0);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return value / 255.0;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+      return std::max(value / 32767.0, -1.0);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return value / 65535.0;
+    default:
+      return value;
   }
 }
 

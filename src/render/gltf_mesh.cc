@@ -88,7 +88,8 @@ void ComputeNormals(GltfPrimitive* p) {
   const auto vertex = [&](size_t k) { return p->indices.empty() ? k : p->indices[k]; };
   for (size_t k = 0; k + 2 < count; k += 3) {
     const size_t a = vertex(k), b = vertex(k + 1), c = vertex(k + 2);
-    const glm::vec3 n = glm::cross(p->positions[b] - p->positions[a], p->positions[c] - p->positions[a]);
+    const glm::vec3 n =
+        glm::cross(p->positions[b] - p->positions[a], p->positions[c] - p->positions[a]);
     for (size_t v : {a, b, c}) p->normals[v] += n;
   }
   for (glm::vec3& n : p->normals) {

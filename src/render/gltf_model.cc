@@ -46,8 +46,8 @@ GltfMaterial ConvertMaterial(const tinygltf::Material& m, Unsupported* unsupport
   out.base_color = Slot(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, unsupported);
   out.metallic_factor = static_cast<float>(pbr.metallicFactor);
   out.roughness_factor = static_cast<float>(pbr.roughnessFactor);
-  out.metallic_roughness = Slot(pbr.metallicRoughnessTexture.index,
-                                pbr.metallicRoughnessTexture.texCoord, unsupported);
+  out.metallic_roughness =
+      Slot(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord, unsupported);
   out.normal = Slot(m.normalTexture.index, m.normalTexture.texCoord, unsupported);
   out.normal_scale = static_cast<float>(m.normalTexture.scale);
   out.occlusion = Slot(m.occlusionTexture.index, m.occlusionTexture.texCoord, unsupported);
@@ -75,8 +75,8 @@ cv::Mat ImagePixels(const tinygltf::Model& model, int index, const GltfAccessorR
   const int channels = image.component;
   const int depth = image.bits == 16 ? CV_16U : CV_8U;
   if (channels < 1 || channels > 4 || (image.bits != 8 && image.bits != 16) ||
-      image.image.size() < static_cast<size_t>(image.width) * image.height * channels *
-                               (image.bits / 8))
+      image.image.size() <
+          static_cast<size_t>(image.width) * image.height * channels * (image.bits / 8))
     reader.Fail("texture image " + name + " has an unsupported pixel format");
   const cv::Mat wrapped(image.height, image.width, CV_MAKETYPE(depth, channels),
                         const_cast<unsigned char*>(image.image.data()));
@@ -128,7 +128,8 @@ void ConvertHierarchy(const tinygltf::Model& model, const GltfAccessorReader& re
   const int count = static_cast<int>(out->nodes.size());
   for (int i = 0; i < count; ++i) {
     for (int child : model.nodes[static_cast<size_t>(i)].children) {
-      if (child < 0 || child >= count || child == i || out->nodes[static_cast<size_t>(child)].parent >= 0)
+      if (child < 0 || child >= count || child == i ||
+          out->nodes[static_cast<size_t>(child)].parent >= 0)
         reader.Fail("node " + std::to_string(i) + " has an invalid child " + std::to_string(child));
       out->nodes[static_cast<size_t>(child)].parent = i;
       out->nodes[static_cast<size_t>(i)].children.push_back(child);
@@ -210,8 +211,8 @@ void ConvertAnimations(const tinygltf::Model& model, const GltfAccessorReader& r
           !std::is_sorted(channel.times.begin(), channel.times.end()))
         reader.Fail("animation " + a.name + " has inconsistent keys");
       for (size_t k = 0; k < v.size() / components; ++k)
-        channel.values.emplace_back(v[k * components], v[k * components + 1],
-                                    v[k * components + 2], components == 4 ? v[k * 4 + 3] : 0.0f);
+        channel.values.emplace_back(v[k * components], v[k * components + 1], v[k * components + 2],
+                                    components == 4 ? v[k * 4 + 3] : 0.0f);
       animation.duration = std::max(animation.duration, channel.times.back());
       animation.channels.push_back(std::move(channel));
     }
@@ -271,13 +272,13 @@ GltfModel LoadGltf(const std::string& path) {
   for (const tinygltf::Material& m : model.materials)
     out.materials.push_back(ConvertMaterial(m, &unsupported));
   for (const GltfMaterial& m : out.materials)
-    for (const TextureSlot* slot : {&m.base_color, &m.metallic_roughness, &m.normal, &m.occlusion,
-                                    &m.emissive})
+    for (const TextureSlot* slot :
+         {&m.base_color, &m.metallic_roughness, &m.normal, &m.occlusion, &m.emissive})
       if (slot->texture >= static_cast<int>(out.textures.size()))
         reader.Fail("material " + m.name + " refers to a missing texture");
   for (const tinygltf::Mesh& m : model.meshes)
-    out.meshes.push_back(ConvertMesh(m, reader, out.materials,
-                                     [&](const std::string& f) { unsupported.Add(f); }));
+    out.meshes.push_back(
+        ConvertMesh(m, reader, out.materials, [&](const std::string& f) { unsupported.Add(f); }));
   ConvertSkins(model, reader, &out);
   ConvertAnimations(model, reader, &unsupported, &out);
   out.unsupported = unsupported.Take();

@@ -5,11 +5,10 @@
 // name in `unsupported`, once each, so the caller can report them.
 #pragma once
 
+#include <cstdint>
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <opencv2/core.hpp>
-
-#include <cstdint>
 #include <string>
 #include <vector>
 

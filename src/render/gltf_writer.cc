@@ -39,8 +39,9 @@ class GlbBuilder {
     accessor.bufferView = View(values.data(), values.size() * sizeof(T), target);
     accessor.componentType = component_type;
     accessor.type = type;
-    accessor.count = values.size() / static_cast<size_t>(tinygltf::GetNumComponentsInType(
-                                         static_cast<uint32_t>(type)));
+    accessor.count =
+        values.size() /
+        static_cast<size_t>(tinygltf::GetNumComponentsInType(static_cast<uint32_t>(type)));
     model_.accessors.push_back(accessor);
     return static_cast<int>(model_.accessors.size()) - 1;
   }
@@ -131,8 +132,8 @@ tinygltf::Primitive AddPrimitive(const GltfPrimitive& p, GlbBuilder* builder) {
   std::vector<uint16_t> joints;
   for (const glm::u16vec4& j : p.joints) joints.insert(joints.end(), {j.x, j.y, j.z, j.w});
   if (!joints.empty())
-    out.attributes["JOINTS_0"] = builder->Accessor(
-        joints, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, kArray);
+    out.attributes["JOINTS_0"] = builder->Accessor(joints, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                                                   TINYGLTF_TYPE_VEC4, kArray);
   out.indices = builder->Accessor(p.indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
                                   TINYGLTF_TYPE_SCALAR, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
   return out;
@@ -180,7 +181,8 @@ void SaveGlb(const GltfModel& model, const std::string& path) {
   for (const GltfMesh& m : model.meshes) {
     tinygltf::Mesh mesh;
     mesh.name = m.name;
-    for (const GltfPrimitive& p : m.primitives) mesh.primitives.push_back(AddPrimitive(p, &builder));
+    for (const GltfPrimitive& p : m.primitives)
+      mesh.primitives.push_back(AddPrimitive(p, &builder));
     out.meshes.push_back(mesh);
   }
   AddNodes(model, &builder);

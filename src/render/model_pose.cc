@@ -1,9 +1,8 @@
 #include "render/model_pose.h"
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "core/errors.h"
 
@@ -28,8 +27,8 @@ glm::vec4 Sample(const GltfAnimationChannel& channel, float t) {
   const auto value = [&](size_t k) { return channel.values[cubic ? 3 * k + 1 : k]; };
   if (t <= times.front()) return value(0);
   if (t >= times.back()) return value(times.size() - 1);
-  const size_t k = static_cast<size_t>(std::upper_bound(times.begin(), times.end(), t) -
-                                       times.begin()) - 1;
+  const size_t k =
+      static_cast<size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
   const float dt = times[k + 1] - times[k];
   const float u = dt > 0 ? (t - times[k]) / dt : 0.0f;
   if (channel.interpolation == Interpolation::kStep) return value(k);
@@ -95,8 +94,8 @@ void ModelPose::Update() const {
   // Parents first: walk down from every root.
   std::vector<int> stack(model_.roots.rbegin(), model_.roots.rend());
   for (size_t i = 0; i < model_.nodes.size(); ++i)
-    if (model_.nodes[i].parent < 0 &&
-        std::find(model_.roots.begin(), model_.roots.end(), static_cast<int>(i)) == model_.roots.end())
+    if (model_.nodes[i].parent < 0 && std::find(model_.roots.begin(), model_.roots.end(),
+                                                static_cast<int>(i)) == model_.roots.end())
       stack.push_back(static_cast<int>(i));  // nodes outside the scene still get transforms
   while (!stack.empty()) {
     const size_t n = static_cast<size_t>(stack.back());
@@ -160,8 +159,8 @@ void BendChain(const std::vector<std::string>& joints, const std::vector<float>&
   bent = rest;
   for (size_t k = 0; k < nodes.size() && k < angles_rad.size(); ++k) {
     // Rotation about joint k's current origin, around its own axis.
-    const glm::mat4 turn = bent[k] * glm::rotate(glm::mat4(1.0f), angles_rad[k], axis) *
-                           glm::inverse(bent[k]);
+    const glm::mat4 turn =
+        bent[k] * glm::rotate(glm::mat4(1.0f), angles_rad[k], axis) * glm::inverse(bent[k]);
     for (size_t i = k; i < nodes.size(); ++i) bent[i] = turn * bent[i];
   }
   // world_i = parent_i * trs_i * delta_i must become bent_i, where the parent moved too
@@ -172,8 +171,8 @@ void BendChain(const std::vector<std::string>& joints, const std::vector<float>&
     if (parent >= 0) parent_rest = parent_bent = pose->NodeTransform(parent);
     for (size_t j = 0; j < i; ++j)
       if (nodes[j] == parent) parent_rest = rest[j], parent_bent = bent[j];
-    pose->SetJointOverride(joints[i],
-                           glm::inverse(rest[i]) * parent_rest * glm::inverse(parent_bent) * bent[i]);
+    pose->SetJointOverride(
+        joints[i], glm::inverse(rest[i]) * parent_rest * glm::inverse(parent_bent) * bent[i]);
   }
 }
 

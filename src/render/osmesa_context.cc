@@ -44,8 +44,7 @@ class OsmesaContext : public RenderContext {
   ~OsmesaContext() override { OSMesaDestroyContext(context_); }
 
   void MakeCurrent() override {
-    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, size_.width,
-                           size_.height))
+    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, size_.width, size_.height))
       throw RuntimeFailure("render: OSMesaMakeCurrent failed");
     UseProcAddress(&OsmesaProcAddress);
   }

@@ -1,10 +1,9 @@
 #include "render/overlay.h"
 
-#include <opencv2/calib3d.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace handar {
 namespace {
@@ -28,7 +27,8 @@ GlyphAtlas::GlyphAtlas() {
   int cell_w = 0;
   for (int c = kFirstGlyph; c <= kLastGlyph; ++c)
     cell_w = std::max(cell_w, cv::getTextSize(std::string(1, static_cast<char>(c)), kFont,
-                                              kFontScale, kFontThickness, &baseline).width);
+                                              kFontScale, kFontThickness, &baseline)
+                                  .width);
   cell_w += 2 * pad;
   const int count = kLastGlyph - kFirstGlyph + 1;
   const int rows = (count + kGlyphsPerRow - 1) / kGlyphsPerRow;
@@ -134,7 +134,7 @@ void Overlay::AddWidget(const OverlayWidget& widget) { widgets_.push_back(widget
 
 cv::Mat RenderWidgetFace(const OverlayWidget& widget, int width) {
   const int height = std::max(1, static_cast<int>(std::lround(width * widget.size.height /
-                                                               std::max(widget.size.width, 1e-6f))));
+                                                              std::max(widget.size.width, 1e-6f))));
   cv::Mat face(height, width, CV_8UC3, widget.background);
   int baseline = 0;
   const double scale = 0.6 * height / 30.0;

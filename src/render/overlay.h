@@ -7,7 +7,6 @@
 
 #include <glm/glm.hpp>
 #include <opencv2/core.hpp>
-
 #include <string>
 #include <vector>
 
@@ -22,13 +21,13 @@ class GlyphAtlas {
   static const GlyphAtlas& Default();
 
   struct Glyph {
-    cv::Rect cell;    // in the atlas
-    float advance;    // pen advance at the atlas' scale, pixels
+    cv::Rect cell;  // in the atlas
+    float advance;  // pen advance at the atlas' scale, pixels
   };
   const cv::Mat& coverage() const { return coverage_; }  // CV_8UC1
   const Glyph& glyph(char c) const;
-  float ascent() const { return ascent_; }   // baseline to cell top, atlas pixels
-  float height() const { return height_; }   // cell height, atlas pixels
+  float ascent() const { return ascent_; }  // baseline to cell top, atlas pixels
+  float height() const { return height_; }  // cell height, atlas pixels
 
  private:
   GlyphAtlas();

@@ -8,9 +8,8 @@
 // inside the driver (seen with Mesa 22.3, Debian 12).
 #pragma once
 
-#include <opencv2/core.hpp>
-
 #include <memory>
+#include <opencv2/core.hpp>
 #include <string>
 
 namespace handar {

@@ -1,11 +1,10 @@
 #include "render/renderer.h"
 
+#include <algorithm>
 #include <glm/gtc/matrix_transform.hpp>
+#include <map>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include <algorithm>
-#include <map>
 
 #include "core/errors.h"
 #include "core/paths.h"
@@ -46,7 +45,7 @@ struct Renderer::Impl {
         widget(dir + "/widget.vert", dir + "/textured.frag"),
         overlay(dir + "/overlay.vert", dir + "/overlay.frag") {
     fullscreen.set_vertex_count(3);
-    const float corners[] = {-0.5f, -0.5f, 0, 0.5f, -0.5f, 0, 0.5f, 0.5f, 0,
+    const float corners[] = {-0.5f, -0.5f, 0, 0.5f, -0.5f, 0, 0.5f,  0.5f, 0,
                              -0.5f, -0.5f, 0, 0.5f, 0.5f,  0, -0.5f, 0.5f, 0};
     const float uvs[] = {0, 0, 1, 0, 1, 1, 0, 0, 1, 1, 0, 1};
     widget_quad.SetFloats(kPositionAttribute, 3, corners, 6);
@@ -75,8 +74,8 @@ struct Renderer::Impl {
 
 Renderer::Renderer(RenderContext* context, const Options& options) : context_(context) {
   context_->MakeCurrent();
-  impl_ = std::make_unique<Impl>(options.shader_dir.empty() ? DataPath("shaders")
-                                                            : options.shader_dir);
+  impl_ =
+      std::make_unique<Impl>(options.shader_dir.empty() ? DataPath("shaders") : options.shader_dir);
   SetCamera(CameraIntrinsics{}, 0.01, 100);
 }
 
@@ -136,8 +135,9 @@ void Renderer::DrawModel(const GpuModel& gpu, const ModelPose& pose,
     const GltfMesh& mesh = model.meshes[static_cast<size_t>(n.mesh)];
     for (size_t k = 0; k < mesh.primitives.size(); ++k) {
       const GltfPrimitive& p = mesh.primitives[k];
-      DrawItem item{&gpu, n.mesh, static_cast<int>(k), p.material, view * pose.NodeTransform(node),
-                    {}, 0.0f, false, false};
+      DrawItem item{
+          &gpu,  n.mesh, static_cast<int>(k), p.material, view * pose.NodeTransform(node), {}, 0.0f,
+          false, false};
       if (n.skin >= 0 && !p.joints.empty()) item.joints = pose.JointMatrices(n.skin, node);
       const glm::vec4 centre = item.model_view * glm::vec4(0.5f * (p.min + p.max), 1.0f);
       item.eye_depth = -centre.z;
@@ -215,9 +215,10 @@ void Renderer::Impl::DrawWidgets() {
   widget.Use();
   widget.Set("u_texture", 0);
   for (const OverlayWidget& w : widgets) {
-    const std::string key = w.text + "|" + std::to_string(w.size.width / w.size.height) + "|" +
-                            std::to_string(w.background[0] + 256 * (w.background[1] + 256 * w.background[2])) +
-                            "|" + std::to_string(w.text_color[0] + 256 * (w.text_color[1] + 256 * w.text_color[2]));
+    const std::string key =
+        w.text + "|" + std::to_string(w.size.width / w.size.height) + "|" +
+        std::to_string(w.background[0] + 256 * (w.background[1] + 256 * w.background[2])) + "|" +
+        std::to_string(w.text_color[0] + 256 * (w.text_color[1] + 256 * w.text_color[2]));
     std::unique_ptr<GlTexture>& face = widget_faces[key];
     if (!face) {
       face = std::make_unique<GlTexture>();
@@ -225,8 +226,9 @@ void Renderer::Impl::DrawWidgets() {
       params.min_filter = GL_LINEAR_MIPMAP_LINEAR;
       face->Upload(RenderWidgetFace(w, 256), params);
     }
-    const glm::mat4 model_view = OpenCvToGlCamera() * ToGlm(PoseMatrix(w.rvec, w.tvec)) *
-                                 glm::scale(glm::mat4(1.0f), glm::vec3(w.size.width, w.size.height, 1));
+    const glm::mat4 model_view =
+        OpenCvToGlCamera() * ToGlm(PoseMatrix(w.rvec, w.tvec)) *
+        glm::scale(glm::mat4(1.0f), glm::vec3(w.size.width, w.size.height, 1));
     widget.Set("u_model_view_projection", projection * model_view);
     widget.Set("u_tint", glm::vec4(1, 1, 1, w.alpha));
     face->Bind(0);
@@ -281,9 +283,9 @@ void Renderer::ReadDepth(cv::Mat* metric_depth) {
 cv::Matx44d PoseMatrix(const cv::Vec3d& rvec, const cv::Vec3d& tvec, double scale) {
   cv::Matx33d r;
   cv::Rodrigues(rvec, r);
-  return cv::Matx44d(r(0, 0) * scale, r(0, 1) * scale, r(0, 2) * scale, tvec[0],
-                     r(1, 0) * scale, r(1, 1) * scale, r(1, 2) * scale, tvec[1],
-                     r(2, 0) * scale, r(2, 1) * scale, r(2, 2) * scale, tvec[2], 0, 0, 0, 1);
+  return cv::Matx44d(r(0, 0) * scale, r(0, 1) * scale, r(0, 2) * scale, tvec[0], r(1, 0) * scale,
+                     r(1, 1) * scale, r(1, 2) * scale, tvec[1], r(2, 0) * scale, r(2, 1) * scale,
+                     r(2, 2) * scale, tvec[2], 0, 0, 0, 1);
 }
 
 }  // namespace handar

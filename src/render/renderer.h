@@ -5,9 +5,8 @@
 // metallic-roughness materials (shaders/pbr.frag).
 #pragma once
 
-#include <opencv2/core.hpp>
-
 #include <memory>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 

@@ -140,8 +140,8 @@ SceneDescription ParseScene(const Fields& f) {
     f.Fail("needs a \"name\" without '/', '\\', '.' or spaces (it names the golden PNG)");
   const Fields k(f.at("intrinsics"), f.Path("intrinsics"));
   const std::vector<double> size = f.Numbers("size", 2);
-  s.camera = {k.Number("fx", 0), k.Number("fy", 0), k.Number("cx", 0), k.Number("cy", 0),
-              static_cast<int>(size[0]), static_cast<int>(size[1])};
+  s.camera = {k.Number("fx", 0), k.Number("fy", 0),         k.Number("cx", 0),
+              k.Number("cy", 0), static_cast<int>(size[0]), static_cast<int>(size[1])};
   s.near = f.Number("near", s.near);
   s.far = f.Number("far", s.far);
   s.background = f.String("background");
@@ -153,7 +153,8 @@ SceneDescription ParseScene(const Fields& f) {
     s.light.exposure = l.Number("exposure", s.light.exposure);
   }
   for (const Fields& m : f.Array("models")) s.models.push_back(ParseModel(m));
-  if (f.has("overlay")) ParseOverlay(Fields(f.at("overlay"), f.Path("overlay")), s.camera, &s.overlay);
+  if (f.has("overlay"))
+    ParseOverlay(Fields(f.at("overlay"), f.Path("overlay")), s.camera, &s.overlay);
   s.min_psnr_db = f.Number("min_psnr_db", 0);
   s.max_pixel_error = f.Number("max_pixel_error", 0);
   return s;
@@ -168,7 +169,8 @@ glm::quat EulerXyz(const cv::Vec3d& degrees) {
 }  // namespace
 
 std::vector<SceneDescription> ParseScenes(const json& scenes, const std::string& where) {
-  if (!scenes.is_array() || scenes.empty()) throw InputError(where + ": \"scenes\" must be a non-empty array");
+  if (!scenes.is_array() || scenes.empty())
+    throw InputError(where + ": \"scenes\" must be a non-empty array");
   std::vector<SceneDescription> out;
   for (size_t i = 0; i < scenes.size(); ++i)
     out.push_back(ParseScene(Fields(scenes[i], where + ": scenes[" + std::to_string(i) + "]")));
@@ -212,11 +214,13 @@ void SceneRenderer::Render(const SceneDescription& scene, cv::Mat* bgr,
     poses.emplace_back(*loaded.model);
     ModelPose& pose = poses.back();
     if (m.animation >= 0) pose.Animate(m.animation, m.animation_time);
-    for (const JointRotation& j : m.joints) pose.SetJointRotation(j.joint, EulerXyz(j.rotation_deg));
+    for (const JointRotation& j : m.joints)
+      pose.SetJointRotation(j.joint, EulerXyz(j.rotation_deg));
     for (const JointChain& c : m.chains) {
       std::vector<float> radians;
       for (double a : c.angles_deg) radians.push_back(static_cast<float>(a * M_PI / 180));
-      BendChain(c.joints, radians, glm::normalize(glm::vec3(c.axis[0], c.axis[1], c.axis[2])), &pose);
+      BendChain(c.joints, radians, glm::normalize(glm::vec3(c.axis[0], c.axis[1], c.axis[2])),
+                &pose);
     }
     renderer_->DrawModel(*loaded.gpu, pose, PoseMatrix(m.rvec, m.tvec, m.scale));
   }

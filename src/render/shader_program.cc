@@ -1,8 +1,7 @@
 #include "render/shader_program.h"
 
-#include <glm/gtc/type_ptr.hpp>
-
 #include <fstream>
+#include <glm/gtc/type_ptr.hpp>
 #include <sstream>
 #include <vector>
 
@@ -88,7 +87,8 @@ void ShaderProgram::Use() const { gl::UseProgram(program_); }
 
 GLint ShaderProgram::Location(const char* name) {
   auto it = locations_.find(name);
-  if (it == locations_.end()) it = locations_.emplace(name, gl::GetUniformLocation(program_, name)).first;
+  if (it == locations_.end())
+    it = locations_.emplace(name, gl::GetUniformLocation(program_, name)).first;
   return it->second;
 }
 

@@ -1,13 +1,12 @@
 #include "render/snapshots.h"
 
-#include <opencv2/imgcodecs.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "core/errors.h"
@@ -48,10 +47,13 @@ void WriteSummary(const SnapshotReport& report, const std::string& dir) {
          << " (PSNR " << r.psnr_db << " dB, min " << r.min_psnr_db << "; max pixel error "
          << r.max_pixel_error << ", allowed " << r.allowed_pixel_error << ")"
          << (r.problem.empty() ? "" : ": " + r.problem) << "\n";
-    json.push_back({{"name", r.name}, {"passed", r.passed},
+    json.push_back({{"name", r.name},
+                    {"passed", r.passed},
                     {"psnr_db", std::isfinite(r.psnr_db) ? r.psnr_db : 999.0},
-                    {"max_pixel_error", r.max_pixel_error}, {"min_psnr_db", r.min_psnr_db},
-                    {"allowed_pixel_error", r.allowed_pixel_error}, {"problem", r.problem}});
+                    {"max_pixel_error", r.max_pixel_error},
+                    {"min_psnr_db", r.min_psnr_db},
+                    {"allowed_pixel_error", r.allowed_pixel_error},
+                    {"problem", r.problem}});
   }
   for (const std::string& u : report.unsupported) text << "unsupported: " << u << "\n";
   std::ofstream(dir + "/summary.txt") << text.str();
@@ -76,8 +78,8 @@ void CompareImages(const cv::Mat& actual, const cv::Mat& expected, double* psnr_
   *max_pixel_error = max;
   const double mse = cv::norm(actual, expected, cv::NORM_L2SQR) /
                      static_cast<double>(actual.total() * actual.channels());
-  *psnr_db = mse == 0 ? std::numeric_limits<double>::infinity()
-                      : 10 * std::log10(255.0 * 255.0 / mse);
+  *psnr_db =
+      mse == 0 ? std::numeric_limits<double>::infinity() : 10 * std::log10(255.0 * 255.0 / mse);
 }
 
 void WritePngAtomically(const cv::Mat& image, const std::string& path) {
@@ -137,7 +139,8 @@ SnapshotReport RunSnapshots(const SnapshotOptions& options) {
       r.passed = r.psnr_db >= r.min_psnr_db && r.max_pixel_error <= r.allowed_pixel_error;
       if (!r.passed) r.problem = "differs from " + golden;
     }
-    if (!r.passed && !options.report_dir.empty()) WriteReport(r, actual, expected, options.report_dir);
+    if (!r.passed && !options.report_dir.empty())
+      WriteReport(r, actual, expected, options.report_dir);
     report.results.push_back(r);
   }
   if (!options.report_dir.empty()) WriteSummary(report, options.report_dir);

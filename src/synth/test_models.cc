@@ -1,8 +1,7 @@
 #include "synth/test_models.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "synth/teapot.h"
 
@@ -25,8 +24,8 @@ int AddTexture(const cv::Mat& rgba, const std::string& name, GltfModel* model, i
   return static_cast<int>(model->textures.size()) - 1;
 }
 
-int AddNode(const std::string& name, int mesh, const glm::vec3& translation, const glm::quat& rotation,
-            GltfModel* model) {
+int AddNode(const std::string& name, int mesh, const glm::vec3& translation,
+            const glm::quat& rotation, GltfModel* model) {
   GltfNode node;
   node.name = name;
   node.mesh = mesh;
@@ -49,7 +48,7 @@ void GlazeTextures(cv::Mat* base, cv::Mat* metallic_roughness, cv::Mat* normal) 
     for (int x = 0; x < size; ++x) {
       const int i = y / cell, j = x / cell;
       const bool gold = i % 4 == 3, blue = (i + j) % 2 == 0;
-      base->at<cv::Vec4b>(y, x) = gold ? cv::Vec4b(212, 175, 55, 255)
+      base->at<cv::Vec4b>(y, x) = gold   ? cv::Vec4b(212, 175, 55, 255)
                                   : blue ? cv::Vec4b(30, 60, 160, 255)
                                          : cv::Vec4b(235, 228, 210, 255);
       metallic_roughness->at<cv::Vec4b>(y, x) =
@@ -59,7 +58,9 @@ void GlazeTextures(cv::Mat* base, cv::Mat* metallic_roughness, cv::Mat* normal) 
       height.at<float>(y, x) = static_cast<float>(std::exp(-(dx * dx + dy * dy) / 40.0));
     }
   *normal = cv::Mat(size, size, CV_8UC4);
-  const auto h = [&](int y, int x) { return height.at<float>((y + size) % size, (x + size) % size); };
+  const auto h = [&](int y, int x) {
+    return height.at<float>((y + size) % size, (x + size) % size);
+  };
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) {
       // Central differences (the texture repeats); tangent space is +x right, +y
@@ -80,7 +81,8 @@ GltfPrimitive Quad(float width, float height, int material, bool coloured) {
   p.positions = {{-w, -h, 0}, {w, -h, 0}, {w, h, 0}, {-w, h, 0}};
   p.normals.assign(4, glm::vec3(0, 0, 1));
   p.uv0 = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};  // v = 0 at the top edge (glTF image rows)
-  if (coloured) p.colors = {{1, 0.2f, 0.2f, 1}, {0.2f, 1, 0.2f, 1}, {0.2f, 0.2f, 1, 1}, {1, 1, 1, 1}};
+  if (coloured)
+    p.colors = {{1, 0.2f, 0.2f, 1}, {0.2f, 1, 0.2f, 1}, {0.2f, 0.2f, 1, 1}, {1, 1, 1, 1}};
   p.indices = {0, 1, 2, 0, 2, 3};
   p.material = material;
   p.min = p.positions[0];
@@ -98,7 +100,8 @@ GltfModel MakeTeapotModel(int segments) {
   GltfMaterial glaze;
   glaze.name = "glaze";
   glaze.base_color.texture = AddTexture(base, "glaze base colour", &model);
-  glaze.metallic_roughness.texture = AddTexture(metallic_roughness, "glaze metallic-roughness", &model);
+  glaze.metallic_roughness.texture =
+      AddTexture(metallic_roughness, "glaze metallic-roughness", &model);
   glaze.normal.texture = AddTexture(normal, "glaze dimples", &model);
   model.materials.push_back(glaze);
   GltfPrimitive teapot = TessellateTeapot(segments, 1.0 / 30);
@@ -114,10 +117,12 @@ GltfModel MakePanelsModel() {
   // Lattice: alpha 0 in round holes, 1 elsewhere.
   cv::Mat lattice(128, 128, CV_8UC4, cv::Scalar(255, 255, 255, 255));
   for (int y = 16; y < 128; y += 32)
-    for (int x = 16; x < 128; x += 32) cv::circle(lattice, {x, y}, 11, cv::Scalar(255, 255, 255, 0), -1);
+    for (int x = 16; x < 128; x += 32)
+      cv::circle(lattice, {x, y}, 11, cv::Scalar(255, 255, 255, 0), -1);
   const int lattice_texture = AddTexture(lattice, "lattice", &model, kClamp);
 
-  const auto material = [&](const std::string& name, glm::vec4 colour, AlphaMode mode, bool two_sided) {
+  const auto material = [&](const std::string& name, glm::vec4 colour, AlphaMode mode,
+                            bool two_sided) {
     GltfMaterial m;
     m.name = name;
     m.base_color_factor = colour;

@@ -5,9 +5,9 @@
 #include "render/camera.h"
 
 #include <gtest/gtest.h>
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
-
 #include <random>
 
 #include "core/errors.h"
@@ -84,8 +84,8 @@ TEST(Camera, DrawnSquaresLandWhereProjectPointsPutsThem) {
 
 TEST(Camera, OverlayPointsLandOnTheirPixel) {
   Offscreen offscreen({320, 240});
-  for (const cv::Point2f p : {cv::Point2f(10, 10), cv::Point2f(100.25f, 57.5f),
-                              cv::Point2f(300.75f, 229.1f)}) {
+  for (const cv::Point2f p :
+       {cv::Point2f(10, 10), cv::Point2f(100.25f, 57.5f), cv::Point2f(300.75f, 229.1f)}) {
     Overlay overlay;
     overlay.AddPoint(p, 3.0f, cv::Scalar(255, 255, 255));
     offscreen.renderer->BeginFrame(cv::Mat());

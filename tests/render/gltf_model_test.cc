@@ -83,7 +83,8 @@ TEST(GltfModel, LoadsTheBundledTeapot) {
 }
 
 TEST(GltfModel, LoadsTheRiggedHands) {
-  for (const char* file : {"assets/models/generic-hand-left.glb", "assets/models/generic-hand-right.glb"}) {
+  for (const char* file :
+       {"assets/models/generic-hand-left.glb", "assets/models/generic-hand-right.glb"}) {
     const GltfModel model = LoadGltf(DataPath(file));
     ASSERT_EQ(model.skins.size(), 1u) << file;
     EXPECT_EQ(model.skins[0].joints.size(), 25u);
@@ -160,9 +161,9 @@ TEST(GltfModel, UnsupportedFeaturesAreListedOnceByName) {
   EXPECT_EQ(model.meshes[0].primitives[0].positions.size(), 3u);
   EXPECT_EQ(model.meshes[0].primitives[0].normals.size(), 3u);  // computed: flat triangle
   EXPECT_NEAR(model.meshes[0].primitives[0].normals[0].z, 1.0, 1e-6);
-  const std::vector<std::string> expected = {
-      "extension KHR_materials_clearcoat", "cameras (the calibrated camera is used)",
-      "material extension KHR_materials_clearcoat"};
+  const std::vector<std::string> expected = {"extension KHR_materials_clearcoat",
+                                             "cameras (the calibrated camera is used)",
+                                             "material extension KHR_materials_clearcoat"};
   EXPECT_EQ(model.unsupported, expected);
 }
 

@@ -34,7 +34,8 @@ class MaterialTest : public ::testing::Test {
     offscreen_.renderer->ReadColor(&frame);
     return frame;
   }
-  cv::Mat Render(const GltfModel& model, const cv::Matx44d& pose = PoseMatrix({0, 0, 0}, {0, 0, 1})) {
+  cv::Mat Render(const GltfModel& model,
+                 const cv::Matx44d& pose = PoseMatrix({0, 0, 0}, {0, 0, 1})) {
     return Render({{&model, pose}});
   }
 
@@ -47,7 +48,8 @@ cv::Vec3b At(const cv::Mat& frame, int x, int y) { return frame.at<cv::Vec3b>(y,
 constexpr int kLit = 231;
 
 TEST_F(MaterialTest, OpaqueIgnoresAlpha) {
-  const cv::Mat frame = Render(SquareModel(0.3, EmissiveMaterial({1, 0, 0}, AlphaMode::kOpaque, 0.2f)));
+  const cv::Mat frame =
+      Render(SquareModel(0.3, EmissiveMaterial({1, 0, 0}, AlphaMode::kOpaque, 0.2f)));
   EXPECT_NEAR(At(frame, 80, 60)[2], kLit, 2);
   EXPECT_EQ(At(frame, 80, 60)[0], 0);
   EXPECT_EQ(At(frame, 2, 2), cv::Vec3b(128, 128, 128));
@@ -93,12 +95,12 @@ TEST_F(MaterialTest, BlendedDrawsAfterOpaqueWithDepth) {
   // one behind the opaque square is hidden.
   const GltfModel glass = SquareModel(0.3, EmissiveMaterial({0, 0, 1}, AlphaMode::kBlend, 0.5f));
   const GltfModel wall = SquareModel(0.3, EmissiveMaterial({0, 1, 0}));
-  const cv::Mat in_front = Render({{&glass, PoseMatrix({0, 0, 0}, {0, 0, 0.9})},
-                                   {&wall, PoseMatrix({0, 0, 0}, {0, 0, 1.0})}});
+  const cv::Mat in_front = Render(
+      {{&glass, PoseMatrix({0, 0, 0}, {0, 0, 0.9})}, {&wall, PoseMatrix({0, 0, 0}, {0, 0, 1.0})}});
   EXPECT_NEAR(At(in_front, 80, 60)[0], 0.5 * kLit, 3);
   EXPECT_NEAR(At(in_front, 80, 60)[1], 0.5 * kLit, 3);
-  const cv::Mat behind = Render({{&glass, PoseMatrix({0, 0, 0}, {0, 0, 1.1})},
-                                 {&wall, PoseMatrix({0, 0, 0}, {0, 0, 1.0})}});
+  const cv::Mat behind = Render(
+      {{&glass, PoseMatrix({0, 0, 0}, {0, 0, 1.1})}, {&wall, PoseMatrix({0, 0, 0}, {0, 0, 1.0})}});
   EXPECT_EQ(At(behind, 80, 60)[0], 0);
   EXPECT_NEAR(At(behind, 80, 60)[1], kLit, 2);
 }

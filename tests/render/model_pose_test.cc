@@ -15,9 +15,9 @@
 namespace handar {
 namespace {
 
-const std::vector<std::string> kIndexChain = {
-    "index-finger-phalanx-proximal", "index-finger-phalanx-intermediate",
-    "index-finger-phalanx-distal", "index-finger-tip"};
+const std::vector<std::string> kIndexChain = {"index-finger-phalanx-proximal",
+                                              "index-finger-phalanx-intermediate",
+                                              "index-finger-phalanx-distal", "index-finger-tip"};
 
 const GltfModel& LeftHand() {
   static const GltfModel hand = LoadGltf(DataPath("assets/models/generic-hand-left.glb"));
@@ -28,7 +28,8 @@ const GltfModel& LeftHand() {
 float WeightOn(const GltfPrimitive& p, size_t v, const std::vector<int>& joints) {
   float w = 0;
   for (int k = 0; k < 4; ++k)
-    if (std::find(joints.begin(), joints.end(), p.joints[v][k]) != joints.end()) w += p.weights[v][k];
+    if (std::find(joints.begin(), joints.end(), p.joints[v][k]) != joints.end())
+      w += p.weights[v][k];
   return w;
 }
 
@@ -53,7 +54,8 @@ TEST(ModelPose, RestPoseSkinsToTheBindPose) {
   const std::vector<glm::vec3> skinned = ModelPose(hand).SkinnedPositions(node, 0);
   const std::vector<glm::vec3>& bind = hand.meshes[0].primitives[0].positions;
   double worst = 0;
-  for (size_t v = 0; v < bind.size(); ++v) worst = std::max(worst, double(glm::length(skinned[v] - bind[v])));
+  for (size_t v = 0; v < bind.size(); ++v)
+    worst = std::max(worst, double(glm::length(skinned[v] - bind[v])));
   EXPECT_LT(worst, 1e-4);  // metres
 }
 
@@ -112,7 +114,8 @@ TEST(ModelPose, PosedJointChangesOnlyNearbyPixels) {
   const GltfPrimitive& p = hand.meshes[0].primitives[0];
   const std::vector<int> index = SkinIndices(hand, kIndexChain);
   std::vector<cv::Point2f> finger;
-  for (const auto& positions : {ModelPose(hand).SkinnedPositions(node, 0), pose.SkinnedPositions(node, 0)})
+  for (const auto& positions :
+       {ModelPose(hand).SkinnedPositions(node, 0), pose.SkinnedPositions(node, 0)})
     for (size_t v = 0; v < positions.size(); ++v) {
       if (WeightOn(p, v, index) == 0) continue;
       const cv::Vec4d x = placement * cv::Vec4d(positions[v].x, positions[v].y, positions[v].z, 1);
@@ -132,7 +135,8 @@ TEST(ModelPose, PosedJointChangesOnlyNearbyPixels) {
 TEST(ModelPose, UnknownJointIsAnInputError) {
   ModelPose pose(LeftHand());
   EXPECT_THROW(pose.SetJointRotation("sixth-finger", glm::quat(1, 0, 0, 0)), Error);
-  EXPECT_THROW(BendChain({"wrist", "no-such-joint"}, {0.1f, 0.1f}, glm::vec3(1, 0, 0), &pose), Error);
+  EXPECT_THROW(BendChain({"wrist", "no-such-joint"}, {0.1f, 0.1f}, glm::vec3(1, 0, 0), &pose),
+               Error);
 }
 
 // Two nodes, the child offset by 1 along x; an animation drives the parent.

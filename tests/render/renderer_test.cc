@@ -27,7 +27,8 @@ std::string ShaderCopy(const std::string& name, const std::string& broken_file) 
   fs::create_directories(dir);
   for (const auto& entry : fs::directory_iterator(DataPath("shaders")))
     fs::copy_file(entry.path(), dir / entry.path().filename());
-  if (!broken_file.empty()) std::ofstream(dir / broken_file) << "#version 330 core\nvoid main() { oops }\n";
+  if (!broken_file.empty())
+    std::ofstream(dir / broken_file) << "#version 330 core\nvoid main() { oops }\n";
   return dir.string();
 }
 
@@ -107,7 +108,8 @@ TEST(Renderer, ScenesFileErrorsNameTheKey) {
                "models":[{"file":"x.glb","rvec":[0,0]}]}])");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("scenes[0].models[0].rvec"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("scenes[0].models[0].rvec"), std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(parse(R"([{"name":"bad/name","size":[64,64],"intrinsics":{}}])"), Error);
   EXPECT_THROW(parse("[]"), Error);
@@ -139,7 +141,8 @@ TEST(Renderer, SnapshotComparisonAndReport) {
   report = RunSnapshots(options);
   EXPECT_FALSE(report.all_passed());
   EXPECT_GT(report.results[0].max_pixel_error, 200);
-  for (const char* file : {"square.actual.png", "square.expected.png", "square.diff.png", "summary.txt"})
+  for (const char* file :
+       {"square.actual.png", "square.expected.png", "square.diff.png", "summary.txt"})
     EXPECT_TRUE(fs::exists(dir / "report" / file)) << file;
 }
 

@@ -39,9 +39,7 @@ GltfModel SquareModel(double size, const GltfMaterial& material, bool indexed) {
   return model;
 }
 
-void ComputeSquareTangents(GltfModel* model) {
-  ComputeTangents(&model->meshes[0].primitives[0]);
-}
+void ComputeSquareTangents(GltfModel* model) { ComputeTangents(&model->meshes[0].primitives[0]); }
 
 GltfMaterial EmissiveMaterial(const glm::vec3& rgb, AlphaMode mode, float alpha) {
   GltfMaterial m;
