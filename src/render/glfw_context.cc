@@ -55,9 +55,12 @@ class GlfwContext : public RenderContext {
     MakeCurrent();
     glfwSwapInterval(0);
   }
-  ~GlfwContext() override { glfwDestroyWindow(window_); }
+  ~GlfwContext() override {
+    Unbind();
+    glfwDestroyWindow(window_);
+  }
 
-  void MakeCurrent() override {
+  void Bind() override {
     glfwMakeContextCurrent(window_);
     UseProcAddress(&GlfwProcAddress);
   }

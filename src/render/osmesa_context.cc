@@ -41,9 +41,12 @@ class OsmesaContext : public RenderContext {
       throw RuntimeFailure("render: OSMesa could not create an OpenGL 3.3 core context");
     Resize(size);
   }
-  ~OsmesaContext() override { OSMesaDestroyContext(context_); }
+  ~OsmesaContext() override {
+    Unbind();
+    OSMesaDestroyContext(context_);
+  }
 
-  void MakeCurrent() override {
+  void Bind() override {
     if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, size_.width, size_.height))
       throw RuntimeFailure("render: OSMesaMakeCurrent failed");
     UseProcAddress(&OsmesaProcAddress);
@@ -53,6 +56,7 @@ class OsmesaContext : public RenderContext {
     CheckRenderSize(size, kMaxSide);
     size_ = size;
     buffer_.assign(static_cast<size_t>(size.width) * size.height * 4, 0);
+    Unbind();  // the buffer moved: bind it again
     MakeCurrent();
   }
   void Present() override {}

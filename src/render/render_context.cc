@@ -14,6 +14,20 @@ void RenderContext::UseProcAddress(void* (*get_proc)(const char*)) {
   loaded_from = get_proc;
 }
 
+namespace {
+thread_local const RenderContext* current_context = nullptr;
+}  // namespace
+
+void RenderContext::MakeCurrent() {
+  if (current_context == this) return;
+  Bind();
+  current_context = this;
+}
+
+void RenderContext::Unbind() {
+  if (current_context == this) current_context = nullptr;
+}
+
 void RenderContext::ReadColor(cv::Mat* bgr) {
   const cv::Size s = size();
   flipped_.create(s, CV_8UC3);

@@ -20,8 +20,9 @@ class RenderContext {
   RenderContext(const RenderContext&) = delete;
   RenderContext& operator=(const RenderContext&) = delete;
 
-  // Makes this context current on the calling thread and points the GL table at it.
-  virtual void MakeCurrent() = 0;
+  // Makes this context current on the calling thread and points the GL table at it;
+  // a no-op when it already is.
+  void MakeCurrent();
   // Size of the default framebuffer in pixels.
   virtual cv::Size size() const = 0;
   // Resizes the framebuffer; a zero or negative size is an InputError.
@@ -40,6 +41,12 @@ class RenderContext {
   RenderContext() = default;
   // Loads the GL table from `get_proc` unless it was last loaded from the same source.
   static void UseProcAddress(void* (*get_proc)(const char*));
+  // The backend's make-current; called by MakeCurrent when another context (or none)
+  // is current.
+  virtual void Bind() = 0;
+  // Forgets that this context is current, so the next MakeCurrent binds again (after
+  // the backend replaced its framebuffer, or before the context is destroyed).
+  void Unbind();
 
  private:
   cv::Mat flipped_;  // read-back scratch, reused frame to frame
