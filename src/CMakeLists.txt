@@ -18,6 +18,13 @@ add_library(handar_vision STATIC
   vision/hand_features.cc)
 target_link_libraries(handar_vision PUBLIC handar_core Eigen3::Eigen ${OpenCV_LIBS})
 
+add_library(handar_gesture STATIC
+  gesture/hand_template.cc
+  gesture/template_store.cc
+  gesture/gesture_classifier.cc
+  gesture/gesture_hand.cc)
+target_link_libraries(handar_gesture PUBLIC handar_core ${OpenCV_LIBS})
+
 add_library(handar_synth STATIC
   synth/silhouette.cc)
 target_link_libraries(handar_synth PUBLIC handar_core ${OpenCV_LIBS})
@@ -64,8 +71,10 @@ add_library(handar_app STATIC
   app/cmd_detect.cc
   app/cmd_config.cc
   app/cmd_bench.cc
+  app/cmd_gesture.cc
   app/cmd_render_snapshots.cc)
-target_link_libraries(handar_app PUBLIC handar_vision handar_render handar_bench_cases CLI11::CLI11)
+target_link_libraries(handar_app PUBLIC handar_vision handar_gesture handar_render handar_bench_cases
+                      CLI11::CLI11)
 
 add_executable(handar app/main.cc)
 target_link_libraries(handar PRIVATE handar_app)

@@ -37,5 +37,7 @@ void AddDetectCommand(CLI::App& app, int* exit_code);
 void AddConfigCommand(CLI::App& app, int* exit_code);
 void AddBenchCommand(CLI::App& app, int* exit_code);
 void AddRenderSnapshotsCommand(CLI::App& app, int* exit_code);
+void AddRecordTemplatesCommand(CLI::App& app, int* exit_code);
+void AddClassifyCommand(CLI::App& app, int* exit_code);
 
 }  // namespace handar

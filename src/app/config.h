@@ -7,6 +7,8 @@
 
 #include <string>
 
+#include "gesture/gesture_classifier.h"
+#include "gesture/hand_template.h"
 #include "vision/fingertip_tracker.h"
 #include "vision/hand_features.h"
 
@@ -15,6 +17,8 @@ namespace handar {
 struct Config {
   HandFeatureParams features;
   FingertipTrackerParams tracker;
+  HandTemplateParams hand_template;
+  GestureClassifierParams classifier;
 };
 
 // Visits (section name, Params&) for every section of the config, in file order.
@@ -26,6 +30,8 @@ void ForEachSection(Self& config, F&& f) {
   f("fingertips", config.features.fingertips);
   f("identity", config.features.identity);
   f("tracker", config.tracker);
+  f("template", config.hand_template);
+  f("classifier", config.classifier);
 }
 
 Config LoadConfig(const std::string& path);  // throws InputError

@@ -1,0 +1,55 @@
+// The gesture image of a hand (004 section 4.1): its segmented region normalised to
+// 80x80. Beyond the paper, position, scale and in-plane rotation are normalised too:
+// the window is centred on the palm, sized by the palm radius and turned so the wrist
+// points down, so one template serves a hand anywhere in the frame at any roll.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <string>
+#include <vector>
+
+#include "core/params.h"
+#include "core/types.h"
+
+namespace handar {
+
+struct HandTemplateParams {
+  int size = 80;                // side of the normalised image (paper: 80)
+  double window_radii = 5.2;    // window side, in palm radii
+  double window_shift = 0.9;    // window centre above the palm centre, in palm radii
+  double blur_sigma = 1.0;      // smoothing of the normalised mask, output pixels
+  bool align_rotation = false;  // turn the hand so the wrist points down
+
+  template <class Self, class V>
+  static void Fields(Self& self, V& v) {
+    v("size", self.size, IntRange{16, 256}, "side of the normalised hand image, px");
+    v("window_radii", self.window_radii, RealRange{1, 20}, "window side, palm radii");
+    v("window_shift", self.window_shift, RealRange{-5, 5},
+      "window centre above the palm centre, palm radii");
+    v("blur_sigma", self.blur_sigma, RealRange{0, 10}, "smoothing of the normalised image, px");
+    v("align_rotation", self.align_rotation, "turn each hand so its wrist points down");
+  }
+};
+
+class HandNormalizer {
+ public:
+  explicit HandNormalizer(const HandTemplateParams& params);
+
+  // The normalised image (CV_32F, size x size, 0..1) of `hand`, whose outline is in
+  // the pixel coordinates of a frame of `frame_size`.
+  void Process(const Hand& hand, cv::Mat* normalized);
+
+  const HandTemplateParams& params() const { return params_; }
+
+ private:
+  HandTemplateParams params_;
+  std::vector<cv::Point> outline_;
+  cv::Mat mask_;
+};
+
+// The zero-mean, unit-norm form of an image, as one row: Pearson's r of eq. 8 between
+// two images is then the dot product of their forms. Returns false for a flat image.
+bool PearsonForm(const cv::Mat& image, cv::Mat* form);
+
+}  // namespace handar

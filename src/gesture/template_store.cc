@@ -1,0 +1,114 @@
+#include "gesture/template_store.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/errors.h"
+
+namespace handar {
+namespace fs = std::filesystem;
+
+void WriteFileAtomically(const std::string& path, const std::string& data) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out.write(data.data(), static_cast<std::streamsize>(data.size()));
+    out.flush();
+    if (!out) {
+      std::error_code ignored;
+      fs::remove(temporary, ignored);
+      throw RuntimeFailure(path + ": cannot write (disk full or not writable?)");
+    }
+  }
+  std::error_code ec;
+  fs::rename(temporary, path, ec);
+  if (ec) {
+    fs::remove(temporary, ec);
+    throw RuntimeFailure(path + ": cannot write: " + ec.message());
+  }
+}
+
+TemplateStore TemplateStore::Empty(const std::string& dir, const HandTemplateParams& params) {
+  TemplateStore store;
+  store.dir_ = dir;
+  store.params_ = params;
+  return store;
+}
+
+TemplateStore TemplateStore::LoadOrEmpty(const std::string& dir, const HandTemplateParams& params) {
+  return fs::exists(fs::path(dir) / "index.json") ? Load(dir) : Empty(dir, params);
+}
+
+TemplateStore TemplateStore::Load(const std::string& dir) {
+  const std::string index_path = (fs::path(dir) / "index.json").string();
+  std::ifstream in(index_path);
+  if (!in) throw InputError(index_path + ": cannot open the template index");
+  nlohmann::json index;
+  try {
+    index = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(index_path + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
+  TemplateStore store;
+  store.dir_ = dir;
+  try {
+    if (index.contains("params")) ParamsFromJson(index.at("params"), "template", &store.params_);
+  } catch (const Error& e) {
+    throw InputError(index_path + ": " + e.what());
+  }
+  try {
+    for (const auto& entry : index.at("templates")) {
+      GestureTemplate t;
+      t.name = entry.at("name").get<std::string>();
+      t.file = entry.at("file").get<std::string>();
+      t.frames = entry.at("frames").get<int>();
+      if (t.name.empty() || t.file.empty() || t.file.find('/') != std::string::npos || t.frames < 1)
+        throw InputError(index_path + ": an entry has an empty name, a bad file name or no frames");
+      const std::string image_path = (fs::path(dir) / t.file).string();
+      const cv::Mat png = cv::imread(image_path, cv::IMREAD_GRAYSCALE);
+      if (png.empty()) throw InputError(image_path + ": missing or not an image");
+      if (png.rows != store.params_.size || png.cols != store.params_.size)
+        throw InputError(image_path + ": " + std::to_string(png.cols) + "x" +
+                         std::to_string(png.rows) + ", the index says " +
+                         std::to_string(store.params_.size));
+      png.convertTo(t.image, CV_32F, 1.0 / 255);
+      store.templates_.push_back(std::move(t));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(index_path + ": malformed template index (" + std::string(e.what()) + ")");
+  }
+  return store;
+}
+
+std::string TemplateStore::Add(const std::string& name, const cv::Mat& image, int frames) {
+  fs::create_directories(dir_);
+  std::string file;
+  for (int k = 1;; ++k) {
+    file = name + "_" + std::to_string(k) + ".png";
+    bool taken = fs::exists(fs::path(dir_) / file);
+    for (const GestureTemplate& t : templates_) taken = taken || t.file == file;
+    if (!taken) break;
+  }
+  cv::Mat png;
+  image.convertTo(png, CV_8U, 255);
+  std::vector<uchar> bytes;
+  cv::imencode(".png", png, bytes);
+  WriteFileAtomically((fs::path(dir_) / file).string(), std::string(bytes.begin(), bytes.end()));
+  templates_.push_back({name, file, frames, image.clone()});
+  WriteIndex();
+  return file;
+}
+
+void TemplateStore::WriteIndex() const {
+  nlohmann::ordered_json index;
+  index["params"] = ParamsToJson(params_);
+  index["templates"] = nlohmann::ordered_json::array();
+  for (const GestureTemplate& t : templates_)
+    index["templates"].push_back({{"name", t.name}, {"file", t.file}, {"frames", t.frames}});
+  WriteFileAtomically((fs::path(dir_) / "index.json").string(), index.dump(2) + "\n");
+}
+
+}  // namespace handar

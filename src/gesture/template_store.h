@@ -1,0 +1,53 @@
+// Gesture templates on disk: one 8-bit PNG per template (the averaged normalised hand
+// image) and index.json listing them with the command name, how many frames were
+// averaged and the normaliser's parameters. Adding a template for a name that exists
+// adds another; nothing is replaced. Writes go to a temporary file, then rename.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <string>
+#include <vector>
+
+#include "gesture/hand_template.h"
+
+namespace handar {
+
+struct GestureTemplate {
+  std::string name;   // the command, e.g. "zoom_in"
+  std::string file;   // PNG file name inside the store
+  int frames = 0;     // frames averaged into it
+  cv::Mat image;      // CV_32F, 0..1
+};
+
+class TemplateStore {
+ public:
+  // Reads DIR/index.json and every PNG it lists. Throws InputError naming the file
+  // when the index is missing or malformed or an image is missing or of another size.
+  static TemplateStore Load(const std::string& dir);
+
+  // An empty store for `dir` (the directory may not exist yet).
+  static TemplateStore Empty(const std::string& dir, const HandTemplateParams& params);
+
+  // Loads DIR when it has an index, else an empty store.
+  static TemplateStore LoadOrEmpty(const std::string& dir, const HandTemplateParams& params);
+
+  // Adds a template and writes its PNG and the index. Returns the file name used.
+  std::string Add(const std::string& name, const cv::Mat& image, int frames);
+
+  const std::vector<GestureTemplate>& templates() const { return templates_; }
+  const HandTemplateParams& params() const { return params_; }
+
+ private:
+  void WriteIndex() const;
+
+  std::string dir_;
+  HandTemplateParams params_;
+  std::vector<GestureTemplate> templates_;
+};
+
+// Writes `data` to `path` through a temporary file in the same directory and a rename,
+// so a reader never sees a half-written file. Throws RuntimeFailure on error.
+void WriteFileAtomically(const std::string& path, const std::string& data);
+
+}  // namespace handar

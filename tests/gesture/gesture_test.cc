@@ -1,0 +1,153 @@
+// Gesture templates, the store and the Pearson classifier, against hand-computed
+// values and the real sign-digit photos.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "core/errors.h"
+#include "gesture/gesture_classifier.h"
+#include "gesture/hand_template.h"
+#include "gesture/template_store.h"
+
+namespace handar {
+namespace {
+
+namespace fs = std::filesystem;
+
+cv::Mat Image(std::initializer_list<float> values) {
+  return cv::Mat(std::vector<float>(values), true).reshape(1, 2);
+}
+
+TEST(Pearson, HandComputedCorrelations) {
+  cv::Mat a, b;
+  ASSERT_TRUE(PearsonForm(Image({1, 2, 3, 4}), &a));
+  ASSERT_TRUE(PearsonForm(Image({2, 4, 6, 8}), &b));
+  EXPECT_NEAR(a.dot(b), 1.0, 1e-6);
+  ASSERT_TRUE(PearsonForm(Image({4, 3, 2, 1}), &b));
+  EXPECT_NEAR(a.dot(b), -1.0, 1e-6);
+  // Deviations (-1.5, -0.5, 0.5, 1.5) and (0.5, -0.5, -0.5, 0.5): products sum to 0.
+  ASSERT_TRUE(PearsonForm(Image({1, 0, 0, 1}), &b));
+  EXPECT_NEAR(a.dot(b), 0.0, 1e-6);
+  // (1, 2, 3, 4) against (1, 3, 2, 4): sum of products 4, both norms sqrt(5).
+  ASSERT_TRUE(PearsonForm(Image({1, 3, 2, 4}), &b));
+  EXPECT_NEAR(a.dot(b), 0.8, 1e-6);
+  EXPECT_FALSE(PearsonForm(Image({5, 5, 5, 5}), &b));
+}
+
+class Store : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("handar_store_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(Store, AddingANameTwiceKeepsBothAndRoundTrips) {
+  HandTemplateParams params;
+  params.size = 16;
+  TemplateStore store = TemplateStore::Empty(dir_.string(), params);
+  cv::Mat open(16, 16, CV_32F, cv::Scalar(0)), fist(16, 16, CV_32F, cv::Scalar(0));
+  open(cv::Rect(2, 2, 8, 12)).setTo(1);
+  fist(cv::Rect(4, 6, 8, 6)).setTo(1);
+  EXPECT_EQ(store.Add("zoom_in", open, 6), "zoom_in_1.png");
+  EXPECT_EQ(store.Add("zoom_in", open, 3), "zoom_in_2.png");
+  EXPECT_EQ(store.Add("zoom_out", fist, 6), "zoom_out_1.png");
+  const TemplateStore loaded = TemplateStore::Load(dir_.string());
+  ASSERT_EQ(loaded.templates().size(), 3u);
+  EXPECT_EQ(loaded.templates()[1].frames, 3);
+  EXPECT_EQ(loaded.params().size, 16);
+
+  GestureClassifier classifier(GestureClassifierParams{}, loaded);
+  GestureScores scores;
+  classifier.Classify(fist, &scores);
+  ASSERT_TRUE(scores.label.has_value());
+  EXPECT_EQ(*scores.label, "zoom_out");
+  EXPECT_NEAR(scores.score, 1.0, 1e-4);
+  ASSERT_EQ(scores.by_command.size(), 2u);  // one score per command, not per template
+  cv::Mat noise(16, 16, CV_32F);
+  cv::randu(noise, 0, 1);
+  classifier.Classify(noise, &scores);
+  EXPECT_FALSE(scores.label.has_value()) << "r = " << scores.score;
+}
+
+TEST_F(Store, MalformedIndexNamesTheFile) {
+  fs::create_directories(dir_);
+  std::ofstream(dir_ / "index.json") << "{\"templates\": [{\"name\": \"zoom_in\"}]}";
+  try {
+    TemplateStore::Load(dir_.string());
+    FAIL() << "accepted an entry without a file";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::kBadInput);
+    EXPECT_NE(std::string(e.what()).find("index.json"), std::string::npos) << e.what();
+  }
+  std::ofstream(dir_ / "index.json") << "{\"templates\": [{\"name\": \"a\", \"file\": \"a.png\", \"frames\": 1}]}";
+  EXPECT_THROW(TemplateStore::Load(dir_.string()), Error);  // the PNG is missing
+  std::ofstream(dir_ / "index.json") << "not json";
+  EXPECT_THROW(TemplateStore::Load(dir_.string()), Error);
+}
+
+TEST(Debouncer, CommandsStartAfterKStableFramesAndEndCleanly) {
+  GestureDebouncer debounce(3);
+  const std::optional<std::string> none, open = "zoom_in", fist = "zoom_out";
+  EXPECT_FALSE(debounce.Process(open).started);
+  EXPECT_FALSE(debounce.Process(open).started);
+  const auto third = debounce.Process(open);
+  ASSERT_TRUE(third.started.has_value());
+  EXPECT_EQ(*third.started, "zoom_in");
+  EXPECT_FALSE(debounce.Process(fist).ended);  // one odd frame does not end it
+  EXPECT_FALSE(debounce.Process(open).ended);
+  debounce.Process(none);
+  debounce.Process(none);
+  const auto gone = debounce.Process(none);
+  ASSERT_TRUE(gone.ended.has_value());
+  EXPECT_EQ(*gone.ended, "zoom_in");
+  EXPECT_FALSE(gone.started.has_value());
+  EXPECT_FALSE(debounce.active().has_value());
+}
+
+// The tool end to end: record templates from photos with the binary, classify others.
+TEST(RecordAndClassify, HeldOutPhotosGetTheirGesture) {
+  const fs::path dir = fs::temp_directory_path() / "handar_record_classify";
+  fs::remove_all(dir);
+  const std::string digits = std::string(HANDAR_TEST_DATA) + "/sign-digits/";
+  auto photos = [&](int digit, int first, int count) {
+    std::vector<std::string> files;
+    for (const auto& e : fs::directory_iterator(digits + std::to_string(digit)))
+      files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    std::string list;
+    for (int i = first; i < first + count && i < static_cast<int>(files.size()); ++i)
+      list += " " + files[i];
+    return list;
+  };
+  const std::string handar = HANDAR_BINARY;
+  for (const auto& [digit, name] : {std::pair{5, "zoom_in"}, std::pair{0, "zoom_out"}}) {
+    const std::string record = handar + " record-templates --name " + name + " --out " +
+                               dir.string() + " --images" + photos(digit, 0, 6) + " > /dev/null";
+    ASSERT_EQ(std::system(record.c_str()), 0) << record;
+  }
+  const fs::path out = dir / "labels.jsonl";
+  const std::string classify = handar + " classify --json --templates " + dir.string() +
+                               photos(5, 6, 5) + photos(0, 6, 5) + " > " + out.string();
+  ASSERT_EQ(std::system(classify.c_str()), 0) << classify;
+  std::ifstream in(out);
+  std::string line;
+  int lines = 0, zoom_in = 0, zoom_out = 0;
+  while (std::getline(in, line)) {
+    ++lines;
+    zoom_in += line.find("\"label\":\"zoom_in\"") != std::string::npos && lines <= 5;
+    zoom_out += line.find("\"label\":\"zoom_out\"") != std::string::npos && lines > 5;
+  }
+  EXPECT_EQ(lines, 10);
+  EXPECT_GE(zoom_in, 4);
+  EXPECT_GE(zoom_out, 4);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace handar
