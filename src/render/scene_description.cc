@@ -3,6 +3,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <set>
 
 #include "core/errors.h"
 #include "core/paths.h"
@@ -21,7 +22,15 @@ class Fields {
   [[noreturn]] void Fail(const std::string& message) const {
     throw InputError(where_ + " " + message);
   }
-  bool has(const char* key) const { return object_.contains(key); }
+  bool has(const char* key) const {
+    asked_.insert(key);
+    return object_.contains(key);
+  }
+  // A key nobody asked for is a typo or a feature this version lacks: say so.
+  void RejectUnknownKeys() const {
+    for (const auto& item : object_.items())
+      if (!asked_.count(item.key())) Fail("has an unknown key \"" + item.key() + "\"");
+  }
   const json& at(const char* key) const {
     if (!has(key)) Fail("needs \"" + std::string(key) + "\"");
     return object_.at(key);
@@ -71,6 +80,7 @@ class Fields {
  private:
   const json& object_;
   std::string where_;
+  mutable std::set<std::string> asked_;
 };
 
 SceneModel ParseModel(const Fields& f) {
@@ -80,17 +90,25 @@ SceneModel ParseModel(const Fields& f) {
   m.rvec = f.Vec3("rvec", {0, 0, 0});
   m.tvec = f.Vec3("tvec", {0, 0, 0.5});
   m.scale = f.Number("scale", 1.0);
-  for (const Fields& j : f.Array("joints"))
+  for (const Fields& j : f.Array("joints")) {
     m.joints.push_back({j.String("name"), j.Vec3("rotation_deg", {0, 0, 0})});
+    j.RejectUnknownKeys();
+  }
   for (const Fields& c : f.Array("chains")) {
     JointChain chain;
-    for (const json& name : c.at("joints")) chain.joints.push_back(name.get<std::string>());
+    if (!c.at("joints").is_array()) c.Fail("needs \"joints\": an array of joint names");
+    for (const json& name : c.at("joints")) {
+      if (!name.is_string()) c.Fail("needs \"joints\": an array of joint names");
+      chain.joints.push_back(name.get<std::string>());
+    }
     chain.axis = c.Vec3("axis", {1, 0, 0});
     chain.angles_deg = c.Numbers("angles_deg", 0);
+    c.RejectUnknownKeys();
     m.chains.push_back(chain);
   }
   m.animation = static_cast<int>(f.Number("animation", -1));
   m.animation_time = f.Number("animation_time", 0);
+  f.RejectUnknownKeys();
   return m;
 }
 
@@ -101,9 +119,11 @@ cv::Scalar Color(const Fields& f, const cv::Scalar& fallback) {
 }
 
 void ParseOverlay(const Fields& f, const CameraIntrinsics& camera, Overlay* overlay) {
-  for (const Fields& p : f.Array("points"))
+  for (const Fields& p : f.Array("points")) {
     overlay->AddPoint(p.Point("at"), static_cast<float>(p.Number("radius", 4)),
                       Color(p, {0, 255, 255}), static_cast<float>(p.Number("alpha", 1)));
+    p.RejectUnknownKeys();
+  }
   for (const Fields& p : f.Array("polylines")) {
     std::vector<cv::Point2f> points;
     const std::vector<double> xy = p.Numbers("points", 0);
@@ -112,14 +132,19 @@ void ParseOverlay(const Fields& f, const CameraIntrinsics& camera, Overlay* over
     overlay->AddPolyline(points, p.Number("closed", 0) != 0,
                          static_cast<float>(p.Number("thickness", 2)), Color(p, {0, 255, 0}),
                          static_cast<float>(p.Number("alpha", 1)));
+    p.RejectUnknownKeys();
   }
-  for (const Fields& t : f.Array("texts"))
+  for (const Fields& t : f.Array("texts")) {
     overlay->AddText(t.Point("at"), t.String("text"), static_cast<float>(t.Number("height", 20)),
                      Color(t, {255, 255, 255}), static_cast<float>(t.Number("alpha", 1)));
-  for (const Fields& a : f.Array("axes"))
+    t.RejectUnknownKeys();
+  }
+  for (const Fields& a : f.Array("axes")) {
     overlay->AddAxes(camera, a.Vec3("rvec", {0, 0, 0}), a.Vec3("tvec", {0, 0, 0.5}),
                      static_cast<float>(a.Number("length", 0.05)),
                      static_cast<float>(a.Number("thickness", 3)));
+    a.RejectUnknownKeys();
+  }
   for (const Fields& w : f.Array("widgets")) {
     OverlayWidget widget;
     widget.rvec = w.Vec3("rvec", {0, 0, 0});
@@ -129,8 +154,10 @@ void ParseOverlay(const Fields& f, const CameraIntrinsics& camera, Overlay* over
     widget.text = w.String("text");
     widget.background = Color(w, widget.background);
     widget.alpha = static_cast<float>(w.Number("alpha", widget.alpha));
+    w.RejectUnknownKeys();
     overlay->AddWidget(widget);
   }
+  f.RejectUnknownKeys();
 }
 
 SceneDescription ParseScene(const Fields& f) {
@@ -142,6 +169,7 @@ SceneDescription ParseScene(const Fields& f) {
   const std::vector<double> size = f.Numbers("size", 2);
   s.camera = {k.Number("fx", 0), k.Number("fy", 0),         k.Number("cx", 0),
               k.Number("cy", 0), static_cast<int>(size[0]), static_cast<int>(size[1])};
+  k.RejectUnknownKeys();
   s.near = f.Number("near", s.near);
   s.far = f.Number("far", s.far);
   s.background = f.String("background");
@@ -151,12 +179,14 @@ SceneDescription ParseScene(const Fields& f) {
     s.light.intensity = l.Number("intensity", s.light.intensity);
     s.light.ambient = l.Number("ambient", s.light.ambient);
     s.light.exposure = l.Number("exposure", s.light.exposure);
+    l.RejectUnknownKeys();
   }
   for (const Fields& m : f.Array("models")) s.models.push_back(ParseModel(m));
   if (f.has("overlay"))
     ParseOverlay(Fields(f.at("overlay"), f.Path("overlay")), s.camera, &s.overlay);
   s.min_psnr_db = f.Number("min_psnr_db", 0);
   s.max_pixel_error = f.Number("max_pixel_error", 0);
+  f.RejectUnknownKeys();
   return s;
 }
 

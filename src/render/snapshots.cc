@@ -100,6 +100,9 @@ SnapshotReport RunSnapshots(const SnapshotOptions& options) {
       options.scenes_file.empty() ? DataPath("render_snapshots/scenes.json") : options.scenes_file;
   const nlohmann::json root = ReadJson(file);
   if (!root.is_object()) throw InputError("render-snapshots: " + file + " must hold an object");
+  for (const auto& item : root.items())
+    if (item.key() != "min_psnr_db" && item.key() != "max_pixel_error" && item.key() != "scenes")
+      throw InputError("render-snapshots: " + file + " has an unknown key \"" + item.key() + "\"");
   const double default_psnr = root.value("min_psnr_db", 40.0);
   const double default_error = root.value("max_pixel_error", 64.0);
   const std::vector<SceneDescription> scenes =

@@ -111,6 +111,15 @@ TEST(Renderer, ScenesFileErrorsNameTheKey) {
     EXPECT_NE(std::string(e.what()).find("scenes[0].models[0].rvec"), std::string::npos)
         << e.what();
   }
+  try {  // a typo is not silently a default
+    parse(R"([{"name":"a","size":[64,64],"intrinsics":{"fx":50,"fy":50,"cx":31.5,"cy":31.5},
+               "models":[{"file":"x.glb","tvex":[0,0,1]}]}])");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("scenes[0].models[0] has an unknown key \"tvex\""),
+              std::string::npos)
+        << e.what();
+  }
   EXPECT_THROW(parse(R"([{"name":"bad/name","size":[64,64],"intrinsics":{}}])"), Error);
   EXPECT_THROW(parse("[]"), Error);
 }
