@@ -32,7 +32,7 @@ int RunRecord(const RecordOptions& options, const Config& config) {
       std::cerr << "handar: skipping " << path << ": " << *why << "\n";
       continue;
     }
-    normalizer.Process(*hand, &normalized);
+    normalizer.Process(*hand, image, &normalized);
     if (sum.empty()) sum = cv::Mat::zeros(normalized.size(), CV_32F);
     sum += normalized;
     ++used;
@@ -66,7 +66,7 @@ int RunClassify(const ClassifyOptions& options, const Config& config) {
       extractor.Process(image, &hands);
       const Hand* hand = GestureHand(hands);
       if (hand) {
-        normalizer.Process(*hand, &normalized);
+        normalizer.Process(*hand, image, &normalized);
         classifier.Classify(normalized, &scores);
       } else {
         scores = GestureScores{};

@@ -10,7 +10,7 @@ HandNormalizer::HandNormalizer(const HandTemplateParams& params) : params_(param
   ValidateParams(params_, "template");
 }
 
-void HandNormalizer::Process(const Hand& hand, cv::Mat* normalized) {
+void HandNormalizer::Process(const Hand& hand, const cv::Mat& bgr, cv::Mat* normalized) {
   const int size = params_.size;
   const double r = std::max(1.0f, hand.palm_radius);
   // Turn so the wrist points down the image (+y), scale the window to `size`.
@@ -38,6 +38,16 @@ void HandNormalizer::Process(const Hand& hand, cv::Mat* normalized) {
   const int count = static_cast<int>(outline.size());
   cv::fillPoly(mask_, &points, &count, 1, 255, cv::LINE_AA, 4);
   mask_.convertTo(*normalized, CV_32F, 1.0 / 255);
+  if (params_.grey_levels) {
+    // Luminance in the same window, stretched to 0..1 over the hand, inside the mask.
+    cv::cvtColor(bgr, grey_, cv::COLOR_BGR2GRAY);
+    cv::warpAffine(grey_, warped_, cv::Mat(to_window), cv::Size(size, size), cv::INTER_AREA);
+    warped_.convertTo(warped_, CV_32F, 1.0 / 255);
+    double low = 0, high = 1;
+    cv::minMaxLoc(warped_, &low, &high, nullptr, nullptr, mask_);
+    warped_ = (warped_ - low) * (1.0 / std::max(1e-3, high - low));
+    cv::multiply(*normalized, warped_, *normalized);
+  }
   if (params_.blur_sigma > 0) cv::GaussianBlur(*normalized, *normalized, cv::Size(), params_.blur_sigma);
 }
 

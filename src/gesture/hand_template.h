@@ -20,6 +20,7 @@ struct HandTemplateParams {
   double window_shift = 0.9;    // window centre above the palm centre, in palm radii
   double blur_sigma = 1.0;      // smoothing of the normalised mask, output pixels
   bool align_rotation = false;  // turn the hand so the wrist points down
+  bool grey_levels = false;     // the hand's luminance inside the mask, not the mask alone
 
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
@@ -29,6 +30,7 @@ struct HandTemplateParams {
       "window centre above the palm centre, palm radii");
     v("blur_sigma", self.blur_sigma, RealRange{0, 10}, "smoothing of the normalised image, px");
     v("align_rotation", self.align_rotation, "turn each hand so its wrist points down");
+    v("grey_levels", self.grey_levels, "use the hand's grey levels inside its mask");
   }
 };
 
@@ -36,16 +38,15 @@ class HandNormalizer {
  public:
   explicit HandNormalizer(const HandTemplateParams& params);
 
-  // The normalised image (CV_32F, size x size, 0..1) of `hand`, whose outline is in
-  // the pixel coordinates of a frame of `frame_size`.
-  void Process(const Hand& hand, cv::Mat* normalized);
+  // The normalised image (CV_32F, size x size, 0..1) of `hand` found in `bgr`.
+  void Process(const Hand& hand, const cv::Mat& bgr, cv::Mat* normalized);
 
   const HandTemplateParams& params() const { return params_; }
 
  private:
   HandTemplateParams params_;
   std::vector<cv::Point> outline_;
-  cv::Mat mask_;
+  cv::Mat mask_, grey_, warped_;
 };
 
 // The zero-mean, unit-norm form of an image, as one row: Pearson's r of eq. 8 between
