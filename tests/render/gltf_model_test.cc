@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <random>
 
 #include "core/errors.h"
 #include "core/paths.h"
@@ -130,6 +131,32 @@ TEST(GltfModel, CorruptGlbIsAnInputError) {
   const std::string empty = TempPath("empty.glb");
   WriteFile(empty, "");
   ExpectLoadError(empty, "not a valid glTF");
+}
+
+TEST(GltfModel, DamagedFilesLoadOrFailCleanly) {
+  // Bytes flipped at random (JSON chunk, binary chunk, headers): every variant either
+  // loads or is an InputError; none crashes.
+  const std::string glb = ReadFile(DataPath("assets/models/panels.glb"));
+  std::mt19937 rng(11);
+  int failed = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    std::string damaged = glb;
+    const int flips = 1 + trial % 4;
+    for (int k = 0; k < flips; ++k) {
+      const size_t at =
+          trial % 2 ? rng() % std::min<size_t>(damaged.size(), 2000) : rng() % damaged.size();
+      damaged[at] = static_cast<char>(rng());
+    }
+    const std::string path = TempPath("damaged.glb");
+    WriteFile(path, damaged);
+    try {
+      LoadGltf(path);
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ExitCode::kBadInput) << e.what();
+      ++failed;
+    }
+  }
+  EXPECT_GT(failed, 10);
 }
 
 TEST(GltfModel, AccessorPastItsBufferIsAnInputError) {
