@@ -13,6 +13,7 @@
 #include "core/errors.h"
 #include "core/paths.h"
 #include "render/gltf_writer.h"
+#include "render/model_pose.h"
 #include "synth/teapot.h"
 #include "synth/test_models.h"
 
@@ -174,6 +175,38 @@ TEST(GltfModel, MissingTextureFileIsAnInputErrorNamingIt) {
     "textures":[{"source":0}],"images":[{"uri":"no-such-texture.png"}])"),
                                ",\"material\":0"));
   ExpectLoadError(path, "no-such-texture.png");
+}
+
+TEST(GltfModel, AnimationsAreReadAndSampled) {
+  // Node 0 moves from (0, 0, 0) to (0, 4, 0) in 2 s; a weights channel is listed as
+  // unsupported (no morph targets).
+  const std::string path = TempPath("animated.gltf");
+  // The triangle's 9 floats, the key times {0, 2} and the translations.
+  const std::string buffer =
+      "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"
+      "AAAAAAAAAEAAAAAAAAAAAAAAAAAAAAAAAACAQAAAAAA=";
+  WriteFile(path, R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
+    "nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+    "buffers":[{"byteLength":68,"uri":")" +
+                      buffer + R"("}],
+    "bufferViews":[{"buffer":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":8},
+                   {"buffer":0,"byteOffset":44,"byteLength":24}],
+    "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3",
+                  "min":[0,0,0],"max":[1,1,0]},
+                 {"bufferView":1,"componentType":5126,"count":2,"type":"SCALAR",
+                  "min":[0],"max":[2]},
+                 {"bufferView":2,"componentType":5126,"count":2,"type":"VEC3"}],
+    "animations":[{"name":"rise","samplers":[{"input":1,"output":2,"interpolation":"LINEAR"}],
+                   "channels":[{"sampler":0,"target":{"node":0,"path":"translation"}},
+                               {"sampler":0,"target":{"node":0,"path":"weights"}}]}]})");
+  const GltfModel model = LoadGltf(path);
+  ASSERT_EQ(model.animations.size(), 1u);
+  EXPECT_EQ(model.animations[0].name, "rise");
+  EXPECT_FLOAT_EQ(model.animations[0].duration, 2.0f);
+  ModelPose pose(model);
+  pose.Animate(0, 1.5);
+  EXPECT_NEAR(pose.NodeTransform(0)[3].y, 3.0, 1e-5);
+  EXPECT_EQ(model.unsupported, std::vector<std::string>{"morph target weight animation"});
 }
 
 TEST(GltfModel, UnsupportedFeaturesAreListedOnceByName) {
