@@ -28,23 +28,23 @@ void RenderContext::Unbind() {
   if (current_context == this) current_context = nullptr;
 }
 
-void RenderContext::ReadColor(cv::Mat* bgr) {
+void RenderContext::ReadBuffer(unsigned format, unsigned type, int cv_type, const char* what,
+                               cv::Mat* out) {
   const cv::Size s = size();
-  flipped_.create(s, CV_8UC3);
+  flipped_.create(s, cv_type);
   gl::PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl::ReadPixels(0, 0, s.width, s.height, GL_BGR, GL_UNSIGNED_BYTE, flipped_.data);
-  gl::CheckError("reading the colour buffer");
+  gl::ReadPixels(0, 0, s.width, s.height, format, type, flipped_.data);
+  gl::CheckError(what);
   // GL rows run bottom to top, image rows top to bottom.
-  cv::flip(flipped_, *bgr, 0);
+  cv::flip(flipped_, *out, 0);
+}
+
+void RenderContext::ReadColor(cv::Mat* bgr) {
+  ReadBuffer(GL_BGR, GL_UNSIGNED_BYTE, CV_8UC3, "reading the colour buffer", bgr);
 }
 
 void RenderContext::ReadDepth(cv::Mat* depth) {
-  const cv::Size s = size();
-  flipped_.create(s, CV_32FC1);
-  gl::PixelStorei(GL_PACK_ALIGNMENT, 4);
-  gl::ReadPixels(0, 0, s.width, s.height, GL_DEPTH_COMPONENT, GL_FLOAT, flipped_.data);
-  gl::CheckError("reading the depth buffer");
-  cv::flip(flipped_, *depth, 0);
+  ReadBuffer(GL_DEPTH_COMPONENT, GL_FLOAT, CV_32FC1, "reading the depth buffer", depth);
 }
 
 void CheckRenderSize(cv::Size size, int max_side) {

@@ -49,6 +49,10 @@ class RenderContext {
   void Unbind();
 
  private:
+  // glReadPixels of the whole frame in `format`/`type` into `out` (`cv_type`), flipped
+  // to top row first; `what` names the read in a GL error.
+  void ReadBuffer(unsigned format, unsigned type, int cv_type, const char* what, cv::Mat* out);
+
   cv::Mat flipped_;  // read-back scratch, reused frame to frame
 };
 
