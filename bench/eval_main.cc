@@ -13,12 +13,16 @@ int main(int argc, char** argv) {
   std::string root = handar::DataPath("tests/data/sign-digits"), config_path;
   bool misses = false;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--config") && i + 1 < argc) config_path = argv[++i];
-    else if (!std::strcmp(argv[i], "--misses")) misses = true;
-    else root = argv[i];
+    if (!std::strcmp(argv[i], "--config") && i + 1 < argc)
+      config_path = argv[++i];
+    else if (!std::strcmp(argv[i], "--misses"))
+      misses = true;
+    else
+      root = argv[i];
   }
   try {
-    const handar::Config config = config_path.empty() ? handar::Config{} : handar::LoadConfig(config_path);
+    const handar::Config config =
+        config_path.empty() ? handar::Config{} : handar::LoadConfig(config_path);
     const auto counts = handar::EvaluateFingerCounts(root, config.features);
     std::cout << "extended-finger count on " << root << "\n"
               << "digit  fingers  exact   rate   found 0..5, 6+, none\n";

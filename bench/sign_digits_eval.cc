@@ -1,9 +1,8 @@
 #include "bench/sign_digits_eval.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <filesystem>
+#include <opencv2/imgproc.hpp>
 
 #include "io/image_io.h"
 
@@ -27,12 +26,14 @@ void Chroma(const cv::Vec3b& bgr, double* cb, double* cr) {
   *cr = 128 + 0.5 * r - 0.41869 * g - 0.081313 * b;
 }
 
-std::array<double, 5> Percentiles(std::vector<double>* values, const std::array<double, 5>& levels) {
+std::array<double, 5> Percentiles(std::vector<double>* values,
+                                  const std::array<double, 5>& levels) {
   std::array<double, 5> out{};
   if (values->empty()) return out;
   std::sort(values->begin(), values->end());
   for (size_t i = 0; i < levels.size(); ++i)
-    out[i] = (*values)[std::min(values->size() - 1, static_cast<size_t>(levels[i] * values->size()))];
+    out[i] =
+        (*values)[std::min(values->size() - 1, static_cast<size_t>(levels[i] * values->size()))];
   return out;
 }
 
@@ -98,8 +99,9 @@ ChromaPercentiles MeasureChroma(const std::string& root, const HandFeatureParams
                        cv::FILLED);
       cv::distanceTransform(hand_mask, distance, cv::DIST_L2, cv::DIST_MASK_5);
       const int grow = std::max(1, static_cast<int>(hands[0].palm_radius));
-      cv::dilate(hand_mask, grown, cv::getStructuringElement(cv::MORPH_ELLIPSE,
-                                                             cv::Size(2 * grow + 1, 2 * grow + 1)));
+      cv::dilate(
+          hand_mask, grown,
+          cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * grow + 1, 2 * grow + 1)));
       for (int y = 0; y < image.rows; ++y)
         for (int x = 0; x < image.cols; ++x) {
           double cb, cr;

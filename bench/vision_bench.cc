@@ -1,6 +1,7 @@
 #include "bench/vision_bench.h"
 
 #include <benchmark/benchmark.h>
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -15,7 +16,8 @@ namespace {
 // with sensor noise over a real room photo.
 cv::Mat BenchFrame(cv::Size size) {
   const cv::Mat background = cv::imread(DataPath("assets/backgrounds/building.jpg"));
-  if (background.empty()) throw std::runtime_error("bench: assets/backgrounds/building.jpg missing");
+  if (background.empty())
+    throw std::runtime_error("bench: assets/backgrounds/building.jpg missing");
   SilhouetteSpec spec;
   spec.size = size;
   spec.palm_radius = size.height / 9.0;
@@ -63,7 +65,8 @@ void RegisterVisionBenchmarks(const HandFeatureParams& params, int repetitions) 
   // One core: the targets are per-core figures, and OpenCV's worker threads would
   // otherwise spin on the second core.
   cv::setNumThreads(1);
-  const std::pair<const char*, cv::Size> sizes[] = {{"640x480", {640, 480}}, {"1280x720", {1280, 720}}};
+  const std::pair<const char*, cv::Size> sizes[] = {{"640x480", {640, 480}},
+                                                    {"1280x720", {1280, 720}}};
   for (const auto& [name, size] : sizes) {
     const cv::Size s = size;
     for (auto [stage, fn] : {std::pair{"reference_cvtcolor", &Reference},

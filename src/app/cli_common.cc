@@ -1,8 +1,7 @@
 #include "app/cli_common.h"
 
-#include <opencv2/core.hpp>
-
 #include <iostream>
+#include <opencv2/core.hpp>
 
 namespace handar {
 
@@ -35,7 +34,8 @@ int RunGuarded(const std::function<int()>& body) {
 CLI::App* AddCommand(CLI::App& app, const std::string& name, const std::string& description,
                      std::shared_ptr<CommonOptions> common, int* exit_code, CommandBody body) {
   CLI::App* command = app.add_subcommand(name, description);
-  command->add_option("--config", common->config_path, "JSON config file (see `handar config --dump`)")
+  command
+      ->add_option("--config", common->config_path, "JSON config file (see `handar config --dump`)")
       ->check(CLI::ExistingFile);
   command->callback([common, exit_code, body] {
     *exit_code = RunGuarded([&] { return body(common->LoadConfig()); });

@@ -56,18 +56,22 @@ int RunBench(const BenchOptions& options, const Config& config) {
   for (const auto& [name, ms] : collector.medians) {
     const std::string size = name.substr(name.find('/') + 1);
     const double ratio = reference.count(size) ? ms / reference[size] : 0;
-    out.push_back({{"name", name}, {"median_ms", RoundTo(ms, 0.0001)},
-                   {"x_reference", RoundTo(ratio, 0.01)}, {"repetitions", options.repetitions}});
+    out.push_back({{"name", name},
+                   {"median_ms", RoundTo(ms, 0.0001)},
+                   {"x_reference", RoundTo(ratio, 0.01)},
+                   {"repetitions", options.repetitions}});
   }
   if (options.json) {
     std::cout << nlohmann::ordered_json{{"benchmarks", out}}.dump() << std::endl;
   } else {
     std::cout << std::left << std::setw(32) << "stage/frame" << std::right << std::setw(12)
-              << "median ms" << std::setw(14) << "x reference" << "\n";
+              << "median ms" << std::setw(14) << "x reference"
+              << "\n";
     for (const auto& row : out)
       std::cout << std::left << std::setw(32) << row["name"].get<std::string>() << std::right
-                << std::setw(12) << std::fixed << std::setprecision(3) << row["median_ms"].get<double>()
-                << std::setw(14) << std::setprecision(2) << row["x_reference"].get<double>() << "\n";
+                << std::setw(12) << std::fixed << std::setprecision(3)
+                << row["median_ms"].get<double>() << std::setw(14) << std::setprecision(2)
+                << row["x_reference"].get<double>() << "\n";
     std::cout << "(medians of " << options.repetitions
               << " repetitions; reference = one cvtColor BGR->YCrCb pass over the same frame)\n";
   }
@@ -79,8 +83,9 @@ int RunBench(const BenchOptions& options, const Config& config) {
 void AddBenchCommand(CLI::App& app, int* exit_code) {
   auto common = std::make_shared<CommonOptions>();
   auto options = std::make_shared<BenchOptions>();
-  CLI::App* command = AddCommand(app, "bench", "per-stage timings (medians over repetitions)",
-                                 common, exit_code, [options](const Config& config) { return RunBench(*options, config); });
+  CLI::App* command =
+      AddCommand(app, "bench", "per-stage timings (medians over repetitions)", common, exit_code,
+                 [options](const Config& config) { return RunBench(*options, config); });
   command->add_flag("--json", options->json, "print the results as one JSON object");
   command->add_option("--repetitions", options->repetitions, "repetitions per benchmark")
       ->check(CLI::Range(1, 100));

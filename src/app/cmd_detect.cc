@@ -35,11 +35,14 @@ int RunDetect(const DetectOptions& options, const Config& config) {
       const auto start = std::chrono::steady_clock::now();
       extractor.Process(image, &hands);
       const double ms =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
       if (options.json) {
-        nlohmann::ordered_json line = {{"image", path},      {"width", image.cols},
-                               {"height", image.rows}, {"ms", RoundTo(ms, 0.001)},
-                               {"hands", nlohmann::ordered_json::array()}};
+        nlohmann::ordered_json line = {{"image", path},
+                                       {"width", image.cols},
+                                       {"height", image.rows},
+                                       {"ms", RoundTo(ms, 0.001)},
+                                       {"hands", nlohmann::ordered_json::array()}};
         for (const Hand& hand : hands) line["hands"].push_back(HandJson(hand));
         std::cout << line.dump() << "\n";
       } else {
@@ -58,9 +61,9 @@ int RunDetect(const DetectOptions& options, const Config& config) {
 void AddDetectCommand(CLI::App& app, int* exit_code) {
   auto common = std::make_shared<CommonOptions>();
   auto options = std::make_shared<DetectOptions>();
-  CLI::App* command = AddCommand(app, "detect", "hand features (palm, fingertips, side) per image",
-                                 common, exit_code,
-                                 [options](const Config& config) { return RunDetect(*options, config); });
+  CLI::App* command = AddCommand(
+      app, "detect", "hand features (palm, fingertips, side) per image", common, exit_code,
+      [options](const Config& config) { return RunDetect(*options, config); });
   command->add_flag("--json", options->json, "one JSON line per image instead of a summary");
   command->add_option("images", options->images, "image files")->required();
 }

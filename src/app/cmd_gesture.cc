@@ -37,8 +37,9 @@ int RunRecord(const RecordOptions& options, const Config& config) {
     sum += normalized;
     ++used;
   }
-  if (used == 0) throw InputError("no usable hand in any of the " +
-                                  std::to_string(options.images.size()) + " image(s)");
+  if (used == 0)
+    throw InputError("no usable hand in any of the " + std::to_string(options.images.size()) +
+                     " image(s)");
   const std::string file = store.Add(options.name, sum / used, used);
   std::cout << options.out << "/" << file << ": template '" << options.name << "' from " << used
             << " of " << options.images.size() << " image(s)\n";
@@ -95,8 +96,8 @@ void AddRecordTemplatesCommand(CLI::App& app, int* exit_code) {
   auto common = std::make_shared<CommonOptions>();
   auto options = std::make_shared<RecordOptions>();
   CLI::App* command = AddCommand(
-      app, "record-templates", "average photos of one gesture into a template in a store",
-      common, exit_code, [options](const Config& config) { return RunRecord(*options, config); });
+      app, "record-templates", "average photos of one gesture into a template in a store", common,
+      exit_code, [options](const Config& config) { return RunRecord(*options, config); });
   command->add_option("--name", options->name, "the command the gesture gives, e.g. zoom_in")
       ->required();
   command->add_option("--out", options->out, "template store directory (created if missing)")

@@ -7,9 +7,8 @@ namespace handar {
 
 nlohmann::json ConfigToJson(const Config& config) {
   nlohmann::json out = nlohmann::json::object();
-  ForEachSection(config, [&](const char* name, const auto& params) {
-    out[name] = ParamsToJson(params);
-  });
+  ForEachSection(config,
+                 [&](const char* name, const auto& params) { out[name] = ParamsToJson(params); });
   return out;
 }
 

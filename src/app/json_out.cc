@@ -17,13 +17,15 @@ double RoundTo(double value, double step) {
 nlohmann::ordered_json PointJson(cv::Point2f p) { return {RoundTo(p.x), RoundTo(p.y)}; }
 
 nlohmann::ordered_json HandJson(const Hand& hand) {
-  nlohmann::ordered_json tips = nlohmann::ordered_json::array(), names = nlohmann::ordered_json::array(),
-                 ids = nlohmann::ordered_json::array();
+  nlohmann::ordered_json tips = nlohmann::ordered_json::array(),
+                         names = nlohmann::ordered_json::array(),
+                         ids = nlohmann::ordered_json::array();
   for (const Fingertip& tip : hand.fingertips) {
     tips.push_back(PointJson(tip.position));
-    names.push_back(tip.finger == Finger::kUnknown
-                        ? nlohmann::ordered_json(nullptr)
-                        : nlohmann::ordered_json(std::string(kFingerNames[static_cast<int>(tip.finger)])));
+    names.push_back(
+        tip.finger == Finger::kUnknown
+            ? nlohmann::ordered_json(nullptr)
+            : nlohmann::ordered_json(std::string(kFingerNames[static_cast<int>(tip.finger)])));
     if (tip.id >= 0) ids.push_back(tip.id);
   }
   nlohmann::ordered_json out = {

@@ -23,8 +23,8 @@ int main(int argc, char** argv) {
     const bool known = option ? (first == "-h" || first == "--help" || first == "--version")
                               : !app.get_subcommands(named).empty();
     if (!known) {
-      handar::PrintError("unknown " + std::string(option ? "option" : "subcommand") + " '" +
-                         first + "' (see --help)");
+      handar::PrintError("unknown " + std::string(option ? "option" : "subcommand") + " '" + first +
+                         "' (see --help)");
       return static_cast<int>(handar::ExitCode::kBadInput);
     }
   }

@@ -7,8 +7,7 @@
 namespace handar::params_detail {
 
 void FailRange(const std::string& key, const std::string& value, const std::string& allowed) {
-  throw InputError("config: " + key + " = " + value + " is out of range (allowed " + allowed +
-                   ")");
+  throw InputError("config: " + key + " = " + value + " is out of range (allowed " + allowed + ")");
 }
 
 std::string FormatReal(double value) {

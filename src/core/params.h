@@ -4,9 +4,8 @@
 // field is added in one place.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 

@@ -3,9 +3,8 @@
 // later stages uses Eigen.
 #pragma once
 
-#include <opencv2/core.hpp>
-
 #include <array>
+#include <opencv2/core.hpp>
 #include <string_view>
 #include <vector>
 
@@ -16,8 +15,8 @@ std::string_view HandSideName(HandSide side);
 
 // Finger names in the thumb→little order used everywhere in handar.
 enum class Finger : int { kUnknown = -1, kThumb = 0, kIndex, kMiddle, kRing, kLittle };
-inline constexpr std::array<std::string_view, 5> kFingerNames = {"thumb", "index", "middle",
-                                                                  "ring", "little"};
+inline constexpr std::array<std::string_view, 5> kFingerNames = {"thumb", "index", "middle", "ring",
+                                                                 "little"};
 
 // More candidate tips than this in one hand are noise; the farthest from the palm are kept.
 inline constexpr int kMaxFingertips = 8;
@@ -36,8 +35,8 @@ struct Hand {
   cv::Rect bbox;
   double area = 0;  // pixels inside the contour
   cv::Point2f palm_center;
-  float palm_radius = 0;  // distance-transform maximum (eq. 3)
-  cv::Point2f wrist_direction;  // unit vector from the palm centre toward the wrist
+  float palm_radius = 0;              // distance-transform maximum (eq. 3)
+  cv::Point2f wrist_direction;        // unit vector from the palm centre toward the wrist
   std::vector<Fingertip> fingertips;  // extended fingers, thumb→little once identified
   HandSide side = HandSide::kUnknown;
   float side_confidence = 0;  // 0 = a guess, 1 = certain

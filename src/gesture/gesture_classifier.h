@@ -6,7 +6,6 @@
 #pragma once
 
 #include <opencv2/core.hpp>
-
 #include <optional>
 #include <string>
 #include <utility>
@@ -30,8 +29,8 @@ struct GestureClassifierParams {
 };
 
 struct GestureScores {
-  std::optional<std::string> label;  // none when rejected
-  double score = 0;                  // the best command's correlation
+  std::optional<std::string> label;                        // none when rejected
+  double score = 0;                                        // the best command's correlation
   std::vector<std::pair<std::string, double>> by_command;  // best per command, store order
 };
 
@@ -44,9 +43,9 @@ class GestureClassifier {
 
  private:
   GestureClassifierParams params_;
-  std::vector<std::string> commands_;   // distinct names, store order
-  std::vector<int> command_of_;         // template -> command index
-  cv::Mat forms_;                       // one Pearson form per row
+  std::vector<std::string> commands_;  // distinct names, store order
+  std::vector<int> command_of_;        // template -> command index
+  cv::Mat forms_;                      // one Pearson form per row
   cv::Mat form_, products_;
 };
 

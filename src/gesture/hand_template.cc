@@ -1,8 +1,7 @@
 #include "gesture/hand_template.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 namespace handar {
 
@@ -29,8 +28,9 @@ void HandNormalizer::Process(const Hand& hand, const cv::Mat& bgr, cv::Mat* norm
   for (size_t i = 0; i < outline.size(); ++i) {
     const cv::Point2d p = hand.contour[i];
     // 4 fractional bits for fillPoly: the outline keeps its sub-pixel shape.
-    outline[i] = cv::Point(cvRound(16 * (to_window(0, 0) * p.x + to_window(0, 1) * p.y + to_window(0, 2))),
-                           cvRound(16 * (to_window(1, 0) * p.x + to_window(1, 1) * p.y + to_window(1, 2))));
+    outline[i] =
+        cv::Point(cvRound(16 * (to_window(0, 0) * p.x + to_window(0, 1) * p.y + to_window(0, 2))),
+                  cvRound(16 * (to_window(1, 0) * p.x + to_window(1, 1) * p.y + to_window(1, 2))));
   }
   mask_.create(size, size, CV_8UC1);
   mask_.setTo(0);
@@ -48,7 +48,8 @@ void HandNormalizer::Process(const Hand& hand, const cv::Mat& bgr, cv::Mat* norm
     warped_ = (warped_ - low) * (1.0 / std::max(1e-3, high - low));
     cv::multiply(*normalized, warped_, *normalized);
   }
-  if (params_.blur_sigma > 0) cv::GaussianBlur(*normalized, *normalized, cv::Size(), params_.blur_sigma);
+  if (params_.blur_sigma > 0)
+    cv::GaussianBlur(*normalized, *normalized, cv::Size(), params_.blur_sigma);
 }
 
 bool PearsonForm(const cv::Mat& image, cv::Mat* form) {

@@ -1,10 +1,9 @@
 #include "gesture/template_store.h"
 
-#include <opencv2/imgcodecs.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "core/errors.h"
 

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <opencv2/core.hpp>
-
 #include <string>
 #include <vector>
 
@@ -14,10 +13,10 @@
 namespace handar {
 
 struct GestureTemplate {
-  std::string name;   // the command, e.g. "zoom_in"
-  std::string file;   // PNG file name inside the store
-  int frames = 0;     // frames averaged into it
-  cv::Mat image;      // CV_32F, 0..1
+  std::string name;  // the command, e.g. "zoom_in"
+  std::string file;  // PNG file name inside the store
+  int frames = 0;    // frames averaged into it
+  cv::Mat image;     // CV_32F, 0..1
 };
 
 class TemplateStore {

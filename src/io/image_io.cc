@@ -1,10 +1,9 @@
 #include "io/image_io.h"
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/errors.h"
 
@@ -46,7 +45,8 @@ cv::Mat LoadBgrImage(const std::string& path) {
   } catch (const cv::Exception&) {
     image.release();
   }
-  if (image.empty()) throw InputError(path + ": not a readable image (unknown format or truncated)");
+  if (image.empty())
+    throw InputError(path + ": not a readable image (unknown format or truncated)");
   if (image.depth() != CV_8U)
     throw InputError(path + ": " + std::to_string(8 * image.elemSize1()) +
                      "-bit image, expected 8-bit colour");

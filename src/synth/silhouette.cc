@@ -1,8 +1,7 @@
 #include "synth/silhouette.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 namespace handar {
 namespace {
@@ -32,21 +31,25 @@ cv::Point Fixed(cv::Point2d p) { return cv::Point(cvRound(p.x * kOne), cvRound(p
 }  // namespace
 
 SilhouetteTruth DrawHandSilhouette(const SilhouetteSpec& spec, cv::Mat* mask) {
-  if (mask->size() != spec.size || mask->type() != CV_8UC1) *mask = cv::Mat::zeros(spec.size, CV_8UC1);
+  if (mask->size() != spec.size || mask->type() != CV_8UC1)
+    *mask = cv::Mat::zeros(spec.size, CV_8UC1);
   const double r = spec.palm_radius;
   const double a = spec.rotation_deg * M_PI / 180.0;
   const double mirror = spec.side == HandSide::kRight ? 1.0 : -1.0;
   // Hand-local (x toward the thumb, y toward the fingers) to image pixels.
   auto to_image = [&](cv::Point2d local) {
     const double x = mirror * local.x * r, y = -local.y * r;
-    return spec.palm_center + cv::Point2d(x * std::cos(a) - y * std::sin(a), x * std::sin(a) + y * std::cos(a));
+    return spec.palm_center +
+           cv::Point2d(x * std::cos(a) - y * std::sin(a), x * std::sin(a) + y * std::cos(a));
   };
   auto capsule = [&](cv::Point2d from, cv::Point2d to, double width) {
     const cv::Point2d p = to_image(from), q = to_image(to);
     const int thickness = std::max(1, cvRound(width * r));
     cv::line(*mask, Fixed(p), Fixed(q), 255, thickness, cv::LINE_8, kShift);
-    cv::circle(*mask, Fixed(q), cvRound(width * r * 0.5 * kOne), 255, cv::FILLED, cv::LINE_8, kShift);
-    cv::circle(*mask, Fixed(p), cvRound(width * r * 0.5 * kOne), 255, cv::FILLED, cv::LINE_8, kShift);
+    cv::circle(*mask, Fixed(q), cvRound(width * r * 0.5 * kOne), 255, cv::FILLED, cv::LINE_8,
+               kShift);
+    cv::circle(*mask, Fixed(p), cvRound(width * r * 0.5 * kOne), 255, cv::FILLED, cv::LINE_8,
+               kShift);
   };
 
   SilhouetteTruth truth;

@@ -4,9 +4,8 @@
 // fingertip tests and benchmarks run on these; posed 3D renders come later (src/synth).
 #pragma once
 
-#include <opencv2/core.hpp>
-
 #include <array>
+#include <opencv2/core.hpp>
 #include <vector>
 
 #include "core/types.h"
@@ -16,8 +15,8 @@ namespace handar {
 struct SilhouetteSpec {
   cv::Size size{640, 480};
   cv::Point2d palm_center{320, 300};
-  double palm_radius = 50;      // px; the other dimensions follow from it
-  double rotation_deg = 0;      // 0: fingers up; positive turns the hand clockwise on screen
+  double palm_radius = 50;           // px; the other dimensions follow from it
+  double rotation_deg = 0;           // 0: fingers up; positive turns the hand clockwise on screen
   HandSide side = HandSide::kRight;  // palm toward the camera: a right hand's thumb is on the right
   std::array<bool, 5> extended = {true, true, true, true, true};  // thumb→little
   std::array<double, 5> spread_deg = {0, 0, 0, 0, 0};  // extra angle per finger, toward the thumb

@@ -96,7 +96,7 @@ int FingerIdentifier::FindThumbEnd(const float* angle, const float* height, cons
   // (a folded ring finger) is higher. With five fingers one end must be the thumb.
   if (n == 1)
     return std::abs(angle[order[0]]) > params_.thumb_min_angle_deg ? (angle[order[0]] > 0 ? 0 : 1)
-                                                                    : -1;
+                                                                   : -1;
   const float top = std::max(1e-3f, *std::max_element(height, height + n));
   int thumb_end = -1;
   float best_score = -1e30f;

@@ -1,9 +1,9 @@
 // Finger identity and handedness. Tips are ordered by their angle about the palm
 // centre, measured from the hand's up direction (away from the wrist); the thumb is the
 // end finger set apart by an angular gap whose tip stays low (near the palm centre's
-// height, where the other fingertips reach far above it); the other fingers take the names whose typical angles fit them in
-// order. The thumb's side gives handedness, given whether the palm faces the camera
-// and whether the image is mirrored. With two hands in a frame they are told apart
+// height, where the other fingertips reach far above it); the other fingers take the names whose
+// typical angles fit them in order. The thumb's side gives handedness, given whether the palm faces
+// the camera and whether the image is mirrored. With two hands in a frame they are told apart
 // together: the surer hand decides, and without any thumb their image positions do.
 #pragma once
 
@@ -16,9 +16,9 @@
 namespace handar {
 
 struct FingerIdentityParams {
-  bool palm_faces_camera = true;  // the hands show their palms to the camera
-  bool mirrored = false;          // the image is mirrored (a selfie view)
-  double thumb_min_gap_deg = 24;  // least angular gap that sets the thumb apart
+  bool palm_faces_camera = true;    // the hands show their palms to the camera
+  bool mirrored = false;            // the image is mirrored (a selfie view)
+  double thumb_min_gap_deg = 24;    // least angular gap that sets the thumb apart
   double thumb_min_angle_deg = 45;  // a lone finger this far from "up" is the thumb
   double thumb_max_height = 0.5;    // thumb tip height over the palm centre / highest tip's
   double thumb_side_height = 0.6;   // ... or this, when thumb_min_angle_deg to the side

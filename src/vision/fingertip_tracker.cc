@@ -67,7 +67,10 @@ void FingertipTracker::Process(double t, Hand* hand) {
     Fingertip& tip = hand->fingertips[k];
     if (match[k] < 0) {  // birth
       if (tracks_.size() >= 2 * kMaxTips) continue;
-      tracks_.push_back({next_id_++, {}, 0, OneEuroFilter(params_.one_euro()),
+      tracks_.push_back({next_id_++,
+                         {},
+                         0,
+                         OneEuroFilter(params_.one_euro()),
                          OneEuroFilter(params_.one_euro())});
       match[k] = static_cast<int>(tracks_.size()) - 1;
     }
@@ -102,11 +105,13 @@ void HandTracker::Process(double t, std::vector<Hand>* hands) {
       if (hand.side != HandSide::kUnknown && h.side != HandSide::kUnknown && h.side != hand.side)
         continue;
       const float d = Distance(h.palm_center, hand.palm_center);
-      if (d < best_distance && d < params_.hand_max_jump * std::max(h.palm_radius, hand.palm_radius))
+      if (d < best_distance &&
+          d < params_.hand_max_jump * std::max(h.palm_radius, hand.palm_radius))
         best = &h, best_distance = d;
     }
     if (!best) {
-      hands_.push_back({hand.palm_center, hand.palm_radius, hand.side, FingertipTracker(params_), false});
+      hands_.push_back(
+          {hand.palm_center, hand.palm_radius, hand.side, FingertipTracker(params_), false});
       best = &hands_.back();
     }
     best->seen = true;
@@ -115,8 +120,9 @@ void HandTracker::Process(double t, std::vector<Hand>* hands) {
     if (hand.side != HandSide::kUnknown) best->side = hand.side;
     best->fingertips.Process(t, &hand);
   }
-  hands_.erase(std::remove_if(hands_.begin(), hands_.end(), [](const TrackedHand& h) { return !h.seen; }),
-               hands_.end());
+  hands_.erase(
+      std::remove_if(hands_.begin(), hands_.end(), [](const TrackedHand& h) { return !h.seen; }),
+      hands_.end());
 }
 
 }  // namespace handar

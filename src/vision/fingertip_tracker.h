@@ -6,9 +6,8 @@
 // Output positions pass a One Euro filter against jitter.
 #pragma once
 
-#include <opencv2/core.hpp>
-
 #include <array>
+#include <opencv2/core.hpp>
 #include <vector>
 
 #include "core/params.h"

@@ -106,8 +106,8 @@ void FingertipDetector::FindPeaks(const cv::Size& frame, const Hand& hand, int s
   }
   // One peak per run of candidates: the point farthest from the palm centre.
   peaks_.clear();
-  const int start = static_cast<int>(std::find(candidate.begin(), candidate.end(), 0) -
-                                     candidate.begin());
+  const int start =
+      static_cast<int>(std::find(candidate.begin(), candidate.end(), 0) - candidate.begin());
   if (start == n) return;  // every point a candidate: not a hand
   int best = -1;
   float best_distance = 0;
@@ -231,7 +231,8 @@ void FingertipDetector::FindFusedNeighbours(const cv::Mat& region, const Hand& h
         plateau = std::min(plateau, profile_[k - rise]);
         // A fingertip beside the finger: an abrupt step (within `rise` px of depth)
         // that stays (a finger follows it), not the gradual widening toward the palm.
-        const bool step_up = profile_[k] - profile_[k - rise] >= jump && profile_[k] - plateau >= jump;
+        const bool step_up =
+            profile_[k] - profile_[k - rise] >= jump && profile_[k] - plateau >= jump;
         const bool stays = profile_[k + rise] - plateau >= jump;
         if (!step_up || !stays) continue;
         const float depth = 0.5f * expected + static_cast<float>(k);
@@ -246,7 +247,8 @@ void FingertipDetector::FindFusedNeighbours(const cv::Mat& region, const Hand& h
           const float along = Dot(d, tip.direction);
           // Beyond the finger's own edge, within the neighbour's width.
           const float lateral = Dot(d, out);
-          if (lateral < -0.25f * expected || lateral > 0.5f * expected || std::abs(along) > expected)
+          if (lateral < -0.25f * expected || lateral > 0.5f * expected ||
+              std::abs(along) > expected)
             continue;
           if (along > best_along) best_along = along, best = j;
         }

@@ -10,7 +10,6 @@
 #pragma once
 
 #include <opencv2/core.hpp>
-
 #include <string>
 #include <vector>
 
@@ -20,18 +19,18 @@
 namespace handar {
 
 struct FingertipParams {
-  double l_fraction = 0.85;        // l, in contour points, per pixel of palm radius
-  double wide_scale = 1.7;         // the second, longer l, as a multiple of the first
-  double max_angle_deg = 65;       // peak when the angle at p_i is below this
-  double min_tip_distance = 1.45;  // tip to palm centre, in palm radii
-  double wrist_exclusion_deg = 75; // no finger points within this angle of the wrist
-  double border_margin = 3;        // px at 480 lines: tips this near the border are cut arms
-  double merge_distance = 0.3;     // tips nearer than this (palm radii) are one
-  double finger_width = 0.38;      // expected width of one finger, in palm radii
-  bool split_touching = true;      // split a peak as wide as several fingers
-  double split_ratio = 1.6;        // a peak this many finger widths wide is split
-  double neighbour_jump = 0.5;     // a side step this many finger widths is a fused finger
-  double neighbour_max_depth = 1.4;  // ... when at most this far below the tip, palm radii
+  double l_fraction = 0.85;             // l, in contour points, per pixel of palm radius
+  double wide_scale = 1.7;              // the second, longer l, as a multiple of the first
+  double max_angle_deg = 65;            // peak when the angle at p_i is below this
+  double min_tip_distance = 1.45;       // tip to palm centre, in palm radii
+  double wrist_exclusion_deg = 75;      // no finger points within this angle of the wrist
+  double border_margin = 3;             // px at 480 lines: tips this near the border are cut arms
+  double merge_distance = 0.3;          // tips nearer than this (palm radii) are one
+  double finger_width = 0.38;           // expected width of one finger, in palm radii
+  bool split_touching = true;           // split a peak as wide as several fingers
+  double split_ratio = 1.6;             // a peak this many finger widths wide is split
+  double neighbour_jump = 0.5;          // a side step this many finger widths is a fused finger
+  double neighbour_max_depth = 1.4;     // ... when at most this far below the tip, palm radii
   double neighbour_min_distance = 2.6;  // ... and this far from the palm centre, palm radii
 
   template <class Self, class V>

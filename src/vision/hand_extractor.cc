@@ -1,10 +1,9 @@
 #include "vision/hand_extractor.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <opencv2/imgproc.hpp>
 
 namespace handar {
 namespace {
@@ -67,7 +66,8 @@ void HandExtractor::FindPalm(int index, Hand* hand) {
   // shrunk to at most distance_max_side pixels with no visible loss, at a fraction of
   // the cost.
   const int longest = std::max(region.cols, region.rows);
-  const int shrink = std::max(1, (longest + params_.distance_max_side - 1) / params_.distance_max_side);
+  const int shrink =
+      std::max(1, (longest + params_.distance_max_side - 1) / params_.distance_max_side);
   distance_shrink_[index] = shrink;
   const cv::Mat* source = &region;
   if (shrink > 1) {
@@ -103,8 +103,8 @@ void HandExtractor::FindPalm(int index, Hand* hand) {
   }
   // Both grids have a 1 px margin; inside it, pixel centres map as (x + 0.5) * f - 0.5
   // (only approximately at the last, partial cell).
-  const cv::Point2f at = (sw > 0 ? cv::Point2f(sx / sw, sy / sw) : cv::Point2f(max_at)) -
-                         cv::Point2f(1, 1);
+  const cv::Point2f at =
+      (sw > 0 ? cv::Point2f(sx / sw, sy / sw) : cv::Point2f(max_at)) - cv::Point2f(1, 1);
   const float f = static_cast<float>(shrink);
   const cv::Point2f local = (at + cv::Point2f(0.5f, 0.5f)) * f - cv::Point2f(0.5f, 0.5f);
   hand->palm_center = local + cv::Point2f(box.x, box.y);

@@ -1,8 +1,7 @@
 #include "vision/hand_features.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 namespace handar {
 
@@ -41,10 +40,14 @@ void HandFeatureExtractor::ToInputCoordinates(Hand* hand) const {
   if (scale_ == 1) return;
   const float s = static_cast<float>(1 / scale_);
   // Pixel centres map as (x + 0.5) / s - 0.5 between integer scalings.
-  auto map = [&](cv::Point2f p) { return (p + cv::Point2f(0.5f, 0.5f)) * s - cv::Point2f(0.5f, 0.5f); };
-  for (cv::Point& p : hand->contour) p = cv::Point(cvRound((p.x + 0.5f) * s - 0.5f), cvRound((p.y + 0.5f) * s - 0.5f));
+  auto map = [&](cv::Point2f p) {
+    return (p + cv::Point2f(0.5f, 0.5f)) * s - cv::Point2f(0.5f, 0.5f);
+  };
+  for (cv::Point& p : hand->contour)
+    p = cv::Point(cvRound((p.x + 0.5f) * s - 0.5f), cvRound((p.y + 0.5f) * s - 0.5f));
   hand->bbox = cv::Rect(cvRound(hand->bbox.x * s), cvRound(hand->bbox.y * s),
-                        std::max(1, cvRound(hand->bbox.width * s)), std::max(1, cvRound(hand->bbox.height * s)));
+                        std::max(1, cvRound(hand->bbox.width * s)),
+                        std::max(1, cvRound(hand->bbox.height * s)));
   hand->area *= s * s;
   hand->palm_center = map(hand->palm_center);
   hand->palm_radius *= s;

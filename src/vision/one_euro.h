@@ -31,7 +31,8 @@ class OneEuroFilter {
     const double dt = t - t_;
     if (!(dt > 0)) return value_;
     t_ = t;
-    derivative_ = Blend(derivative_, (value - value_) / dt, Alpha(params_.derivative_cutoff_hz, dt));
+    derivative_ =
+        Blend(derivative_, (value - value_) / dt, Alpha(params_.derivative_cutoff_hz, dt));
     const double cutoff = params_.min_cutoff_hz + params_.beta * std::abs(derivative_);
     value_ = Blend(value_, value, Alpha(cutoff, dt));
     return value_;

@@ -1,10 +1,9 @@
 #include "vision/skin_segmenter.h"
 
-#include <opencv2/core/hal/intrin.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <opencv2/core/hal/intrin.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace handar {
 namespace {
@@ -19,8 +18,12 @@ constexpr int kOffset = (128 << kFix) + (1 << (kFix - 1));
 static_assert(kCbR + kCbG + kCbB == 0 && kCrR + kCrG + kCrB == 0, "grey must map to 128");
 static_assert(kCbB == 1 << 14 && kCrR == 1 << 14, "the vector path multiplies these by a shift");
 
-inline int ChromaCb(int b, int g, int r) { return (kCbR * r + kCbG * g + kCbB * b + kOffset) >> kFix; }
-inline int ChromaCr(int b, int g, int r) { return (kCrR * r + kCrG * g + kCrB * b + kOffset) >> kFix; }
+inline int ChromaCb(int b, int g, int r) {
+  return (kCbR * r + kCbG * g + kCbB * b + kOffset) >> kFix;
+}
+inline int ChromaCr(int b, int g, int r) {
+  return (kCrR * r + kCrG * g + kCrB * b + kOffset) >> kFix;
+}
 
 // Square structuring elements: separable, so opening and closing cost O(1) per pixel
 // whatever the radius (a disc would cost O(r^2)).
@@ -98,10 +101,10 @@ int SkinSegmenter::ClassifyRowSimd(const uint8_t* in, int cols, uint8_t* out) co
     cv::v_zip(first, second, pair_lo, pair_hi);
     cv::v_uint32x4 h_lo, h_hi;
     cv::v_expand(halved, h_lo, h_hi);
-    const cv::v_int32x4 lo = cv::v_dotprod(pair_lo, coefficients) +
-                             (cv::v_reinterpret_as_s32(h_lo) << 14) + offset;
-    const cv::v_int32x4 hi = cv::v_dotprod(pair_hi, coefficients) +
-                             (cv::v_reinterpret_as_s32(h_hi) << 14) + offset;
+    const cv::v_int32x4 lo =
+        cv::v_dotprod(pair_lo, coefficients) + (cv::v_reinterpret_as_s32(h_lo) << 14) + offset;
+    const cv::v_int32x4 hi =
+        cv::v_dotprod(pair_hi, coefficients) + (cv::v_reinterpret_as_s32(h_hi) << 14) + offset;
     return cv::v_pack(lo >> kFix, hi >> kFix);
   };
   auto half = [&](const cv::v_uint16x8& b, const cv::v_uint16x8& g, const cv::v_uint16x8& r) {

@@ -8,10 +8,9 @@
 // so it follows changing light at the same cost per pixel.
 #pragma once
 
-#include <opencv2/core.hpp>
-
 #include <array>
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <string>
 
 #include "core/params.h"

@@ -39,7 +39,8 @@ TEST(Config, OutOfRangeAndWrongTypesAreNamed) {
   ExpectInputError(R"({"skin":{"cb_min":300}})", "skin.cb_min");
   ExpectInputError(R"({"fingertips":{"max_angle_deg":-1}})", "fingertips.max_angle_deg");
   ExpectInputError(R"({"skin":{"adaptive":"yes"}})", "skin.adaptive");
-  ExpectInputError(R"({"identity":{"left_hand_image_side":"up"}})", "identity.left_hand_image_side");
+  ExpectInputError(R"({"identity":{"left_hand_image_side":"up"}})",
+                   "identity.left_hand_image_side");
   ExpectInputError(R"({"skin":{"cb_min":200,"cb_max":100}})", "skin.cb_min");
   ExpectInputError(R"({"skin":[]})", "skin");
   ExpectInputError(R"({"tracker":{"max_missed_frames":1e12}})", "tracker.max_missed_frames");

@@ -40,7 +40,8 @@ class Store : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("handar_store_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("handar_store_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -85,7 +86,8 @@ TEST_F(Store, MalformedIndexNamesTheFile) {
     EXPECT_EQ(e.code(), ExitCode::kBadInput);
     EXPECT_NE(std::string(e.what()).find("index.json"), std::string::npos) << e.what();
   }
-  std::ofstream(dir_ / "index.json") << "{\"templates\": [{\"name\": \"a\", \"file\": \"a.png\", \"frames\": 1}]}";
+  std::ofstream(dir_ / "index.json")
+      << "{\"templates\": [{\"name\": \"a\", \"file\": \"a.png\", \"frames\": 1}]}";
   EXPECT_THROW(TemplateStore::Load(dir_.string()), Error);  // the PNG is missing
   std::ofstream(dir_ / "index.json") << "not json";
   EXPECT_THROW(TemplateStore::Load(dir_.string()), Error);

@@ -255,9 +255,7 @@ void CheckScalesThroughColourChain(bool small) {
 
 TEST(Fingertips, PalmRadiiThroughColourChain) { CheckScalesThroughColourChain(false); }
 
-TEST(Fingertips, SmallFramesThroughColourChain) {
-  CheckScalesThroughColourChain(true);
-}
+TEST(Fingertips, SmallFramesThroughColourChain) { CheckScalesThroughColourChain(true); }
 
 TEST(Fingertips, FingerSubsetsOnMask) {
   for (const Extended& extended : kSubsets)
@@ -273,13 +271,9 @@ TEST(Fingertips, FingerSubsetsThroughColourChain) {
         CheckOneHand(Chain::kColour, Spec(kReferenceScale, rotation, side, extended));
 }
 
-TEST(Fingertips, TipsWithin2PxOnMask) {
-  CheckTipPrecision(Chain::kMask);
-}
+TEST(Fingertips, TipsWithin2PxOnMask) { CheckTipPrecision(Chain::kMask); }
 
-TEST(Fingertips, TipsWithin2PxThroughColourChain) {
-  CheckTipPrecision(Chain::kColour);
-}
+TEST(Fingertips, TipsWithin2PxThroughColourChain) { CheckTipPrecision(Chain::kColour); }
 
 TEST(Fingertips, SideFollowsPalmAndMirrorConventions) {
   // A right hand showing its palm, fingers up, has its thumb on the image right; the
@@ -362,9 +356,7 @@ void CheckTwoHands(std::initializer_list<double> rotations) {
 
 TEST(Fingertips, TwoHandsInOneFrame) { CheckTwoHands({0.0, 15.0}); }
 
-TEST(Fingertips, TwoHandsWithArmsFromTheCorners) {
-  CheckTwoHands({30.0});
-}
+TEST(Fingertips, TwoHandsWithArmsFromTheCorners) { CheckTwoHands({30.0}); }
 
 TEST(Fingertips, ArmLeavingThroughACorner) {
   // A hand leaning 30 deg whose forearm leaves the frame through the bottom-left corner.
