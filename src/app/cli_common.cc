@@ -3,6 +3,8 @@
 #include <iostream>
 #include <opencv2/core.hpp>
 
+#include "io/image_io.h"
+
 namespace handar {
 
 Config CommonOptions::LoadConfig() const {
@@ -29,6 +31,20 @@ int RunGuarded(const std::function<int()>& body) {
     PrintError(e.what());
     return static_cast<int>(ExitCode::kRuntimeFailure);
   }
+}
+
+int ForEachImage(const std::vector<std::string>& paths,
+                 const std::function<void(const std::string& path, const cv::Mat& image)>& body) {
+  int exit_code = 0;
+  for (const std::string& path : paths) {
+    const int code = RunGuarded([&] {
+      body(path, LoadBgrImage(path));
+      return 0;
+    });
+    if (code != 0 && exit_code == 0) exit_code = code;
+  }
+  std::cout.flush();
+  return exit_code;
 }
 
 CLI::App* AddCommand(CLI::App& app, const std::string& name, const std::string& description,

@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/config.h"
 
@@ -31,6 +32,11 @@ void PrintError(const std::string& message);
 // Runs `body`, mapping handar::Error, cv::Exception and std::exception to an error
 // line and exit code.
 int RunGuarded(const std::function<int()>& body);
+
+// Loads each image and runs `body` on it inside the error boundary: a bad image gets its
+// error line and the rest still run. Returns the first non-zero exit code, else 0.
+int ForEachImage(const std::vector<std::string>& paths,
+                 const std::function<void(const std::string& path, const cv::Mat& image)>& body);
 
 void AddDetectCommand(CLI::App& app, int* exit_code);
 void AddConfigCommand(CLI::App& app, int* exit_code);

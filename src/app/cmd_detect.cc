@@ -6,7 +6,6 @@
 
 #include "app/cli_common.h"
 #include "app/json_out.h"
-#include "io/image_io.h"
 
 namespace handar {
 namespace {
@@ -28,32 +27,23 @@ void PrintSummary(const std::string& path, const std::vector<Hand>& hands, doubl
 int RunDetect(const DetectOptions& options, const Config& config) {
   HandFeatureExtractor extractor(config.features);
   std::vector<Hand> hands;
-  int exit_code = 0;
-  for (const std::string& path : options.images) {
-    const int code = RunGuarded([&] {
-      const cv::Mat image = LoadBgrImage(path);
-      const auto start = std::chrono::steady_clock::now();
-      extractor.Process(image, &hands);
-      const double ms =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-              .count();
-      if (options.json) {
-        nlohmann::ordered_json line = {{"image", path},
-                                       {"width", image.cols},
-                                       {"height", image.rows},
-                                       {"ms", RoundTo(ms, 0.001)},
-                                       {"hands", nlohmann::ordered_json::array()}};
-        for (const Hand& hand : hands) line["hands"].push_back(HandJson(hand));
-        std::cout << line.dump() << "\n";
-      } else {
-        PrintSummary(path, hands, ms);
-      }
-      return 0;
-    });
-    if (code != 0 && exit_code == 0) exit_code = code;
-  }
-  std::cout.flush();
-  return exit_code;
+  return ForEachImage(options.images, [&](const std::string& path, const cv::Mat& image) {
+    const auto start = std::chrono::steady_clock::now();
+    extractor.Process(image, &hands);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (options.json) {
+      nlohmann::ordered_json line = {{"image", path},
+                                     {"width", image.cols},
+                                     {"height", image.rows},
+                                     {"ms", RoundTo(ms, 0.001)},
+                                     {"hands", nlohmann::ordered_json::array()}};
+      for (const Hand& hand : hands) line["hands"].push_back(HandJson(hand));
+      std::cout << line.dump() << "\n";
+    } else {
+      PrintSummary(path, hands, ms);
+    }
+  });
 }
 
 }  // namespace

@@ -60,34 +60,27 @@ int RunClassify(const ClassifyOptions& options, const Config& config) {
   std::vector<Hand> hands;
   cv::Mat normalized;
   GestureScores scores;
-  int exit_code = 0;
-  for (const std::string& path : options.images) {
-    const int code = RunGuarded([&] {
-      const cv::Mat image = LoadBgrImage(path);
-      extractor.Process(image, &hands);
-      const Hand* hand = GestureHand(hands);
-      if (hand) {
-        normalizer.Process(*hand, image, &normalized);
-        classifier.Classify(normalized, &scores);
-      } else {
-        scores = GestureScores{};
-      }
-      nlohmann::ordered_json line = {{"image", path}};
-      line["label"] = scores.label ? nlohmann::ordered_json(*scores.label) : nullptr;
-      line["score"] = RoundTo(scores.score, 0.0001);
-      line["scores"] = nlohmann::ordered_json::object();
-      for (const auto& [name, r] : scores.by_command) line["scores"][name] = RoundTo(r, 0.0001);
-      if (options.json) {
-        std::cout << line.dump() << "\n";
-      } else {
-        std::cout << path << ": " << (scores.label ? *scores.label : std::string("(none)"))
-                  << " r=" << RoundTo(scores.score, 0.001) << (hand ? "" : " (no hand)") << "\n";
-      }
-      return 0;
-    });
-    if (code != 0 && exit_code == 0) exit_code = code;
-  }
-  return exit_code;
+  return ForEachImage(options.images, [&](const std::string& path, const cv::Mat& image) {
+    extractor.Process(image, &hands);
+    const Hand* hand = GestureHand(hands);
+    if (hand) {
+      normalizer.Process(*hand, image, &normalized);
+      classifier.Classify(normalized, &scores);
+    } else {
+      scores = GestureScores{};
+    }
+    nlohmann::ordered_json line = {{"image", path}};
+    line["label"] = scores.label ? nlohmann::ordered_json(*scores.label) : nullptr;
+    line["score"] = RoundTo(scores.score, 0.0001);
+    line["scores"] = nlohmann::ordered_json::object();
+    for (const auto& [name, r] : scores.by_command) line["scores"][name] = RoundTo(r, 0.0001);
+    if (options.json) {
+      std::cout << line.dump() << "\n";
+    } else {
+      std::cout << path << ": " << (scores.label ? *scores.label : std::string("(none)"))
+                << " r=" << RoundTo(scores.score, 0.001) << (hand ? "" : " (no hand)") << "\n";
+    }
+  });
 }
 
 }  // namespace
