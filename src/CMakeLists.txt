@@ -1,6 +1,7 @@
 configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/core/version.h @ONLY)
 
 add_library(handar_core STATIC
+  core/atomic_file.cc
   core/json_params.cc
   core/paths.cc
   core/types.cc
