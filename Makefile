@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: all deps configure build demo test bench eval clean
+.PHONY: all deps configure build demo test bench eval eval-gestures clean
 
 all: build
 
@@ -29,6 +29,10 @@ bench: build
 # Accuracy on real photos: finger counts and skin chrominance of the sign-digit set.
 eval: build
 	$(BUILD)/bench/eval_sign_digits
+
+# The five default gestures on the sign-digit photos: paper protocol and leave-one-out.
+eval-gestures: build
+	$(BUILD)/bench/eval_gestures
 
 clean:
 	rm -rf $(BUILD)

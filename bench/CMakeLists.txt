@@ -1,6 +1,7 @@
-add_library(handar_bench_cases STATIC vision_bench.cc render_bench.cc sign_digits_eval.cc)
+add_library(handar_bench_cases STATIC vision_bench.cc render_bench.cc sign_digits_eval.cc
+  gesture_eval.cc)
 target_include_directories(handar_bench_cases PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(handar_bench_cases PUBLIC handar_vision handar_synth handar_render
+target_link_libraries(handar_bench_cases PUBLIC handar_vision handar_gesture handar_synth handar_render
   benchmark::benchmark)
 
 add_executable(handar_bench main.cc)
@@ -8,3 +9,6 @@ target_link_libraries(handar_bench PRIVATE handar_bench_cases)
 
 add_executable(eval_sign_digits eval_main.cc)
 target_link_libraries(eval_sign_digits PRIVATE handar_app)
+
+add_executable(eval_gestures eval_gestures_main.cc)
+target_link_libraries(eval_gestures PRIVATE handar_app)

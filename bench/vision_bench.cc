@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/paths.h"
+#include "gesture/gesture_classifier.h"
 #include "synth/silhouette.h"
 #include "vision/hand_features.h"
 
@@ -59,6 +60,40 @@ void HandFeatures(benchmark::State& state, cv::Size size, const HandFeatureParam
     state.SkipWithError("the bench frame's hand was not detected with five fingers");
 }
 
+// The gesture stage of one frame: normalise the hand found in it (unless `scores_only`)
+// and score it against 50 templates (the default store's 25, each also shifted a pixel).
+void Gesture(benchmark::State& state, cv::Size size, const HandFeatureParams& params,
+             bool scores_only) {
+  const cv::Mat frame = BenchFrame(size);
+  HandFeatureExtractor extractor(params);
+  std::vector<Hand> hands;
+  extractor.Process(frame, &hands);
+  const TemplateStore store = TemplateStore::Load(DataPath("templates"));
+  std::vector<GestureTemplate> templates = store.templates();
+  for (const GestureTemplate& t : store.templates()) {
+    GestureTemplate shifted = t;
+    const cv::Matx23d one_right(1, 0, 1, 0, 1, 0);
+    cv::warpAffine(t.image, shifted.image, one_right, t.image.size());
+    templates.push_back(shifted);
+  }
+  if (hands.empty() || templates.size() != 50) {
+    state.SkipWithError("no hand in the bench frame, or the default store is not 25 templates");
+    return;
+  }
+  HandNormalizer normalizer(store.params());
+  GestureClassifier classifier(GestureClassifierParams{}, templates);
+  cv::Mat normalized;
+  GestureScores scores;
+  normalizer.Process(hands[0], frame, &normalized);
+  for (auto _ : state) {
+    if (!scores_only) normalizer.Process(hands[0], frame, &normalized);
+    classifier.Classify(normalized, static_cast<int>(hands[0].fingertips.size()), &scores);
+    benchmark::DoNotOptimize(scores.score);
+  }
+  if (!scores.label || *scores.label != "zoom_in")
+    state.SkipWithError("the bench frame's open hand was not classified zoom_in");
+}
+
 }  // namespace
 
 void RegisterVisionBenchmarks(const HandFeatureParams& params, int repetitions) {
@@ -80,6 +115,15 @@ void RegisterVisionBenchmarks(const HandFeatureParams& params, int repetitions) 
           ->MinTime(0.2);
     }
   }
+  const cv::Size vga(640, 480);
+  for (const bool scores_only : {true, false})
+    benchmark::RegisterBenchmark(
+        scores_only ? "gesture_scores_50_templates/640x480" : "gesture_stage_50_templates/640x480",
+        [vga, params, scores_only](benchmark::State& st) { Gesture(st, vga, params, scores_only); })
+        ->Unit(benchmark::kMillisecond)
+        ->Repetitions(repetitions)
+        ->ReportAggregatesOnly(true)
+        ->MinTime(0.2);
 }
 
 }  // namespace handar

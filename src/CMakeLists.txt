@@ -24,7 +24,7 @@ add_library(handar_gesture STATIC
   gesture/template_store.cc
   gesture/gesture_classifier.cc
   gesture/gesture_hand.cc)
-target_link_libraries(handar_gesture PUBLIC handar_core ${OpenCV_LIBS})
+target_link_libraries(handar_gesture PUBLIC handar_core Eigen3::Eigen ${OpenCV_LIBS})
 
 add_library(handar_synth STATIC
   synth/silhouette.cc)

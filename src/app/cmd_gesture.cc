@@ -23,6 +23,7 @@ int RunRecord(const RecordOptions& options, const Config& config) {
   HandNormalizer normalizer(store.params());
   std::vector<Hand> hands;
   cv::Mat normalized, sum;
+  std::vector<int> finger_counts;
   int used = 0;
   for (const std::string& path : options.images) {
     const cv::Mat image = LoadBgrImage(path);
@@ -35,12 +36,14 @@ int RunRecord(const RecordOptions& options, const Config& config) {
     normalizer.Process(*hand, image, &normalized);
     if (sum.empty()) sum = cv::Mat::zeros(normalized.size(), CV_32F);
     sum += normalized;
+    finger_counts.push_back(static_cast<int>(hand->fingertips.size()));
     ++used;
   }
   if (used == 0)
     throw InputError("no usable hand in any of the " + std::to_string(options.images.size()) +
                      " image(s)");
-  const std::string file = store.Add(options.name, sum / used, used);
+  const std::string file =
+      store.Add(options.name, sum / used, used, TypicalFingerCount(finger_counts));
   std::cout << options.out << "/" << file << ": template '" << options.name << "' from " << used
             << " of " << options.images.size() << " image(s)\n";
   return 0;
@@ -65,7 +68,7 @@ int RunClassify(const ClassifyOptions& options, const Config& config) {
     const Hand* hand = GestureHand(hands);
     if (hand) {
       normalizer.Process(*hand, image, &normalized);
-      classifier.Classify(normalized, &scores);
+      classifier.Classify(normalized, static_cast<int>(hand->fingertips.size()), &scores);
     } else {
       scores = GestureScores{};
     }

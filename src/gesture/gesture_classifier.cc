@@ -1,18 +1,22 @@
 #include "gesture/gesture_classifier.h"
 
+#include <Eigen/Core>
 #include <algorithm>
+
+#include "core/errors.h"
 
 namespace handar {
 
 GestureClassifier::GestureClassifier(const GestureClassifierParams& params,
-                                     const TemplateStore& store)
+                                     const std::vector<GestureTemplate>& templates)
     : params_(params) {
   ValidateParams(params_, "classifier");
-  const auto& templates = store.templates();
   if (templates.empty()) throw InputError("the template store holds no templates");
-  const int size = store.params().size;
-  forms_.create(static_cast<int>(templates.size()), size * size, CV_32F);
+  forms_.create(static_cast<int>(templates.size()), static_cast<int>(templates[0].image.total()),
+                CV_32F);
   for (size_t i = 0; i < templates.size(); ++i) {
+    if (templates[i].image.total() != static_cast<size_t>(forms_.cols))
+      throw InputError("template " + templates[i].file + " differs in size from the first");
     cv::Mat row = forms_.row(static_cast<int>(i));
     if (!PearsonForm(templates[i].image, &form_))
       throw InputError("template " + templates[i].file + " is flat (one grey level)");
@@ -20,21 +24,29 @@ GestureClassifier::GestureClassifier(const GestureClassifierParams& params,
     auto it = std::find(commands_.begin(), commands_.end(), templates[i].name);
     if (it == commands_.end()) it = commands_.insert(commands_.end(), templates[i].name);
     command_of_.push_back(static_cast<int>(it - commands_.begin()));
+    fingers_.push_back(templates[i].fingers);
   }
+  products_.create(forms_.rows, 1, CV_32F);
 }
 
-void GestureClassifier::Classify(const cv::Mat& normalized, GestureScores* scores) {
+void GestureClassifier::Classify(const cv::Mat& normalized, int fingers, GestureScores* scores) {
   scores->by_command.resize(commands_.size());
   for (size_t c = 0; c < commands_.size(); ++c) scores->by_command[c] = {commands_[c], -1.0};
   scores->label.reset();
   scores->score = -1;
   if (normalized.total() != static_cast<size_t>(forms_.cols) || !PearsonForm(normalized, &form_))
     return;
-  // r = dot(form, template form) for every template at once (eq. 8).
-  cv::gemm(forms_, form_, 1.0, cv::noArray(), 0.0, products_, cv::GEMM_2_T);
+  // r = dot(form, template form) for every template at once (eq. 8): one vectorised
+  // matrix-vector product over the pre-normalised rows.
+  using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const Eigen::Map<const RowMajor> forms(forms_.ptr<float>(), forms_.rows, forms_.cols);
+  const Eigen::Map<const Eigen::VectorXf> form(form_.ptr<float>(), form_.cols);
+  Eigen::Map<Eigen::VectorXf>(products_.ptr<float>(), forms_.rows).noalias() = forms * form;
   for (int t = 0; t < forms_.rows; ++t) {
+    double score = products_.at<float>(t);
+    if (fingers >= 0 && fingers_[t] >= 0) score -= params_.finger_penalty * std::abs(fingers - fingers_[t]);
     double& best = scores->by_command[command_of_[t]].second;
-    best = std::max(best, static_cast<double>(products_.at<float>(t, 0)));
+    best = std::max(best, std::max(-1.0, score));
   }
   for (const auto& [name, r] : scores->by_command)
     if (r > scores->score) scores->score = r, scores->label = name;

@@ -36,7 +36,7 @@ void HandNormalizer::Process(const Hand& hand, const cv::Mat& bgr, cv::Mat* norm
   mask_.setTo(0);
   const cv::Point* points = outline.data();
   const int count = static_cast<int>(outline.size());
-  cv::fillPoly(mask_, &points, &count, 1, 255, cv::LINE_AA, 4);
+  cv::fillPoly(mask_, &points, &count, 1, 255, cv::LINE_8, 4);
   mask_.convertTo(*normalized, CV_32F, 1.0 / 255);
   if (params_.grey_levels) {
     // Luminance in the same window, stretched to 0..1 over the hand, inside the mask.
@@ -47,6 +47,22 @@ void HandNormalizer::Process(const Hand& hand, const cv::Mat& bgr, cv::Mat* norm
     cv::minMaxLoc(warped_, &low, &high, nullptr, nullptr, mask_);
     warped_ = (warped_ - low) * (1.0 / std::max(1e-3, high - low));
     cv::multiply(*normalized, warped_, *normalized);
+  }
+  if (params_.tip_weight > 0) {
+    // The fingers tell the gestures apart, the palm mostly does not: a disc at every
+    // extended fingertip weighs them up.
+    tips_.create(size, size, CV_32F);
+    tips_.setTo(0);
+    const double radius = params_.tip_radius * r * scale;
+    for (const Fingertip& tip : hand.fingertips) {
+      const cv::Point2d p = tip.position;
+      const cv::Point mark(
+          cvRound(16 * (to_window(0, 0) * p.x + to_window(0, 1) * p.y + to_window(0, 2))),
+          cvRound(16 * (to_window(1, 0) * p.x + to_window(1, 1) * p.y + to_window(1, 2))));
+      cv::circle(tips_, mark, cvRound(16 * radius), 1.0, cv::FILLED, cv::LINE_8, 4);
+    }
+    cv::scaleAdd(tips_, params_.tip_weight, *normalized, *normalized);
+    *normalized *= 1.0 / (1.0 + params_.tip_weight);
   }
   if (params_.blur_sigma > 0)
     cv::GaussianBlur(*normalized, *normalized, cv::Size(), params_.blur_sigma);

@@ -1,7 +1,8 @@
 // The gesture image of a hand (004 section 4.1): its segmented region normalised to
-// 80x80. Beyond the paper, position, scale and in-plane rotation are normalised too:
-// the window is centred on the palm, sized by the palm radius and turned so the wrist
-// points down, so one template serves a hand anywhere in the frame at any roll.
+// 80x80. Beyond the paper, position and scale are normalised too (the window is centred
+// above the palm, sized by the palm radius), the in-plane rotation optionally (wrist
+// down), and a disc at every extended fingertip weighs up the fingers, which tell the
+// gestures apart while the palm dominates the bare silhouette.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -15,11 +16,13 @@ namespace handar {
 
 struct HandTemplateParams {
   int size = 80;                // side of the normalised image (paper: 80)
-  double window_radii = 5.2;    // window side, in palm radii
-  double window_shift = 0.9;    // window centre above the palm centre, in palm radii
+  double window_radii = 6.0;    // window side, in palm radii
+  double window_shift = 1.3;    // window centre above the palm centre, in palm radii
   double blur_sigma = 1.0;      // smoothing of the normalised mask, output pixels
   bool align_rotation = false;  // turn the hand so the wrist points down
   bool grey_levels = false;     // the hand's luminance inside the mask, not the mask alone
+  double tip_weight = 0.5;      // weight of the fingertip marks added to the silhouette
+  double tip_radius = 1.0;      // fingertip mark radius, palm radii
 
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
@@ -30,6 +33,9 @@ struct HandTemplateParams {
     v("blur_sigma", self.blur_sigma, RealRange{0, 10}, "smoothing of the normalised image, px");
     v("align_rotation", self.align_rotation, "turn each hand so its wrist points down");
     v("grey_levels", self.grey_levels, "use the hand's grey levels inside its mask");
+    v("tip_weight", self.tip_weight, RealRange{0, 10},
+      "weight of a mark at each extended fingertip, relative to the silhouette");
+    v("tip_radius", self.tip_radius, RealRange{0.05, 2}, "fingertip mark radius, palm radii");
   }
 };
 
@@ -45,7 +51,7 @@ class HandNormalizer {
  private:
   HandTemplateParams params_;
   std::vector<cv::Point> outline_;
-  cv::Mat mask_, grey_, warped_;
+  cv::Mat mask_, grey_, warped_, tips_;
 };
 
 // The zero-mean, unit-norm form of an image, as one row: Pearson's r of eq. 8 between

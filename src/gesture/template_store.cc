@@ -1,5 +1,6 @@
 #include "gesture/template_store.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -45,8 +46,12 @@ TemplateStore TemplateStore::Load(const std::string& dir) {
       t.name = entry.at("name").get<std::string>();
       t.file = entry.at("file").get<std::string>();
       t.frames = entry.at("frames").get<int>();
+      if (entry.contains("fingers")) t.fingers = entry.at("fingers").get<int>();
       if (t.name.empty() || t.file.empty() || t.file.find('/') != std::string::npos || t.frames < 1)
         throw InputError(index_path + ": an entry has an empty name, a bad file name or no frames");
+      if (t.fingers < -1 || t.fingers > kMaxFingertips)
+        throw InputError(index_path + ": " + t.file + ": fingers must be 0.." +
+                         std::to_string(kMaxFingertips));
       const std::string image_path = (fs::path(dir) / t.file).string();
       const cv::Mat png = cv::imread(image_path, cv::IMREAD_GRAYSCALE);
       if (png.empty()) throw InputError(image_path + ": missing or not an image");
@@ -63,7 +68,14 @@ TemplateStore TemplateStore::Load(const std::string& dir) {
   return store;
 }
 
-std::string TemplateStore::Add(const std::string& name, const cv::Mat& image, int frames) {
+int TypicalFingerCount(std::vector<int> counts) {
+  if (counts.empty()) return -1;
+  std::nth_element(counts.begin(), counts.begin() + counts.size() / 2, counts.end());
+  return counts[counts.size() / 2];
+}
+
+std::string TemplateStore::Add(const std::string& name, const cv::Mat& image, int frames,
+                               int fingers) {
   fs::create_directories(dir_);
   std::string file;
   for (int k = 1;; ++k) {
@@ -77,7 +89,7 @@ std::string TemplateStore::Add(const std::string& name, const cv::Mat& image, in
   std::vector<uchar> bytes;
   cv::imencode(".png", png, bytes);
   WriteFileAtomically((fs::path(dir_) / file).string(), std::string(bytes.begin(), bytes.end()));
-  templates_.push_back({name, file, frames, image.clone()});
+  templates_.push_back({name, file, frames, image.clone(), fingers});
   WriteIndex();
   return file;
 }
@@ -86,8 +98,11 @@ void TemplateStore::WriteIndex() const {
   nlohmann::ordered_json index;
   index["params"] = ParamsToJson(params_);
   index["templates"] = nlohmann::ordered_json::array();
-  for (const GestureTemplate& t : templates_)
-    index["templates"].push_back({{"name", t.name}, {"file", t.file}, {"frames", t.frames}});
+  for (const GestureTemplate& t : templates_) {
+    nlohmann::ordered_json entry = {{"name", t.name}, {"file", t.file}, {"frames", t.frames}};
+    if (t.fingers >= 0) entry["fingers"] = t.fingers;
+    index["templates"].push_back(entry);
+  }
   WriteFileAtomically((fs::path(dir_) / "index.json").string(), index.dump(2) + "\n");
 }
 

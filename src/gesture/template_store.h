@@ -17,7 +17,11 @@ struct GestureTemplate {
   std::string file;  // PNG file name inside the store
   int frames = 0;    // frames averaged into it
   cv::Mat image;     // CV_32F, 0..1
+  int fingers = -1;  // extended fingers typical of the gesture (median of its frames), -1 unknown
 };
+
+// The finger count typical of a gesture's frames: their median (-1 for no frames).
+int TypicalFingerCount(std::vector<int> counts);
 
 class TemplateStore {
  public:
@@ -32,7 +36,7 @@ class TemplateStore {
   static TemplateStore LoadOrEmpty(const std::string& dir, const HandTemplateParams& params);
 
   // Adds a template and writes its PNG and the index. Returns the file name used.
-  std::string Add(const std::string& name, const cv::Mat& image, int frames);
+  std::string Add(const std::string& name, const cv::Mat& image, int frames, int fingers = -1);
 
   const std::vector<GestureTemplate>& templates() const { return templates_; }
   const HandTemplateParams& params() const { return params_; }

@@ -6,7 +6,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "app/config.h"
+#include "bench/gesture_eval.h"
 #include "core/errors.h"
+#include "core/paths.h"
 #include "gesture/gesture_classifier.h"
 #include "gesture/hand_template.h"
 #include "gesture/template_store.h"
@@ -65,15 +68,85 @@ TEST_F(Store, AddingANameTwiceKeepsBothAndRoundTrips) {
 
   GestureClassifier classifier(GestureClassifierParams{}, loaded);
   GestureScores scores;
-  classifier.Classify(fist, &scores);
+  classifier.Classify(fist, -1, &scores);
   ASSERT_TRUE(scores.label.has_value());
   EXPECT_EQ(*scores.label, "zoom_out");
   EXPECT_NEAR(scores.score, 1.0, 1e-4);
   ASSERT_EQ(scores.by_command.size(), 2u);  // one score per command, not per template
   cv::Mat noise(16, 16, CV_32F);
   cv::randu(noise, 0, 1);
-  classifier.Classify(noise, &scores);
+  classifier.Classify(noise, -1, &scores);
   EXPECT_FALSE(scores.label.has_value()) << "r = " << scores.score;
+}
+
+TEST_F(Store, FingerCountsRoundTripAndAreChecked) {
+  HandTemplateParams params;
+  params.size = 16;
+  TemplateStore store = TemplateStore::Empty(dir_.string(), params);
+  cv::Mat image(16, 16, CV_32F, cv::Scalar(0));
+  image(cv::Rect(2, 2, 8, 12)).setTo(1);
+  store.Add("rotate_y", image, 6, 2);
+  store.Add("zoom_out", image, 6);
+  const TemplateStore loaded = TemplateStore::Load(dir_.string());
+  EXPECT_EQ(loaded.templates()[0].fingers, 2);
+  EXPECT_EQ(loaded.templates()[1].fingers, -1);
+  std::ofstream(dir_ / "index.json")
+      << "{\"templates\": [{\"name\": \"a\", \"file\": \"rotate_y_1.png\", \"frames\": 1, "
+         "\"fingers\": 99}]}";
+  EXPECT_THROW(TemplateStore::Load(dir_.string()), Error);
+}
+
+TEST(FingerTerm, ScoresAreCorrelationLessThePenaltyPerFinger) {
+  // Templates (1, 2, 3, 4) and (1, 3, 2, 4); the frame is (1, 2, 3, 4): r = 1 and 0.8.
+  const std::vector<GestureTemplate> templates = {{"two", "two.png", 1, Image({1, 2, 3, 4}), 2},
+                                                  {"three", "three.png", 1, Image({1, 3, 2, 4}), 3}};
+  GestureClassifierParams params;
+  params.finger_penalty = 0.25;
+  GestureClassifier classifier(params, templates);
+  GestureScores scores;
+  classifier.Classify(Image({1, 2, 3, 4}), -1, &scores);  // count unknown: r alone
+  EXPECT_EQ(*scores.label, "two");
+  EXPECT_NEAR(scores.by_command[1].second, 0.8, 1e-5);
+  classifier.Classify(Image({1, 2, 3, 4}), 2, &scores);  // 1 - 0 against 0.8 - 0.25
+  EXPECT_EQ(*scores.label, "two");
+  EXPECT_NEAR(scores.by_command[1].second, 0.55, 1e-5);
+  classifier.Classify(Image({1, 2, 3, 4}), 3, &scores);  // 1 - 0.25 against 0.8 - 0
+  EXPECT_EQ(*scores.label, "three");
+  EXPECT_NEAR(scores.score, 0.8, 1e-5);
+  EXPECT_NEAR(scores.by_command[0].second, 0.75, 1e-5);
+}
+
+TEST(DefaultGestures, PaperProtocolAndLeaveOneOutOnTheDevPhotos) {
+  const Config config;
+  const auto samples = LoadGestureSamples(std::string(HANDAR_TEST_DATA) + "/sign-digits",
+                                          config.features, config.hand_template);
+  ASSERT_EQ(samples.size(), 156u);
+  // The floors: 90 % by the paper's protocol, 95 % leave-one-out (measured: 120/126
+  // and 152/156 with the defaults).
+  const Confusion paper = PaperProtocol(samples, 6, config.classifier);
+  EXPECT_EQ(paper.total(), 126);
+  EXPECT_GE(paper.rate(), 0.90) << paper.Table();
+  const Confusion loo = LeaveOneOut(samples, 6, config.classifier);
+  EXPECT_EQ(loo.total(), 156);
+  EXPECT_GE(loo.rate(), 0.95) << loo.Table();
+}
+
+TEST(DefaultGestures, TheShippedStoreKnowsEveryCommand) {
+  const TemplateStore store = TemplateStore::Load(DataPath("templates"));
+  const Config config;
+  ASSERT_EQ(store.templates().size(), 25u);
+  GestureClassifier classifier(config.classifier, store);
+  const auto samples = LoadGestureSamples(std::string(HANDAR_TEST_DATA) + "/sign-digits",
+                                          config.features, store.params());
+  int correct = 0;
+  GestureScores scores;
+  for (const GestureSample& s : samples) {
+    if (s.normalized.empty()) continue;
+    classifier.Classify(s.normalized, s.fingers, &scores);
+    correct += scores.label && *scores.label == DefaultGestures()[s.command].command;
+  }
+  // These photos made the store (measured 153/156), so this checks the store, not the method.
+  EXPECT_GE(correct, 150);
 }
 
 TEST_F(Store, MalformedIndexNamesTheFile) {

@@ -1,0 +1,53 @@
+// `make eval-gestures`: the five default gestures on the sign-digit photos, by the
+// paper's protocol and by leave-one-out, with confusion matrices.
+//   eval_gestures [DIR] [--config FILE] [--per-template N] [--misses] [--mosaic PNG]
+#include <cstring>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <string>
+
+#include "app/config.h"
+#include "bench/gesture_eval.h"
+#include "core/errors.h"
+#include "core/paths.h"
+
+int main(int argc, char** argv) {
+  std::string root = handar::DataPath("tests/data/sign-digits"), config_path, mosaic;
+  bool misses = false;
+  int per_template = 6;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--config") && i + 1 < argc)
+      config_path = argv[++i];
+    else if (!std::strcmp(argv[i], "--per-template") && i + 1 < argc)
+      per_template = std::stoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--mosaic") && i + 1 < argc)
+      mosaic = argv[++i];
+    else if (!std::strcmp(argv[i], "--misses"))
+      misses = true;
+    else
+      root = argv[i];
+  }
+  try {
+    const handar::Config config =
+        config_path.empty() ? handar::Config{} : handar::LoadConfig(config_path);
+    const auto samples =
+        handar::LoadGestureSamples(root, config.features, config.hand_template);
+    if (!mosaic.empty()) cv::imwrite(mosaic, handar::SampleMosaic(samples));
+    const auto paper = handar::PaperProtocol(samples, per_template, config.classifier);
+    std::cout << "paper protocol: templates from the first " << per_template
+              << " photos of each command, the rest classified\n"
+              << paper.Table();
+    if (misses)
+      for (const auto& m : paper.misses) std::cout << "  miss " << m << "\n";
+    const auto loo = handar::LeaveOneOut(samples, per_template, config.classifier);
+    std::cout << "\nleave-one-out: templates of " << per_template
+              << " photos each from all other photos\n"
+              << loo.Table();
+    if (misses)
+      for (const auto& m : loo.misses) std::cout << "  miss " << m << "\n";
+  } catch (const handar::Error& e) {
+    std::cerr << "eval: error: " << e.what() << "\n";
+    return static_cast<int>(e.code());
+  }
+  return 0;
+}

@@ -1,0 +1,61 @@
+// The hand mouse on the sign-digit photos: digits 5, 0, 1, 2, 3 are the five default
+// gestures (zoom_in, zoom_out, rotate_x, rotate_y, rotate_z). Two protocols: the
+// paper's (templates averaged from the first photos of each command, the rest
+// classified) and leave-one-out (each photo against templates made from all others).
+// Shared by the test suite and `make eval-gestures`.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "gesture/gesture_classifier.h"
+#include "gesture/hand_template.h"
+#include "vision/hand_features.h"
+
+namespace handar {
+
+// The default gestures: command name and the sign digit that shows it.
+struct DefaultGesture {
+  const char* command;
+  int digit;
+};
+const std::vector<DefaultGesture>& DefaultGestures();
+
+struct GestureSample {
+  std::string path;
+  int command = 0;       // index into DefaultGestures()
+  cv::Mat normalized;    // empty when no usable hand was found
+  int fingers = -1;      // extended fingers found
+};
+
+// Every photo of the five digits under root/<digit>/, sorted by name within a command.
+std::vector<GestureSample> LoadGestureSamples(const std::string& root,
+                                              const HandFeatureParams& features,
+                                              const HandTemplateParams& normalizer);
+
+// Every sample's normalised image, 16 a line, each command on its own lines (black: no hand).
+cv::Mat SampleMosaic(const std::vector<GestureSample>& samples);
+
+// rows: true command; columns: predicted command, the last one "none" (rejected or no hand).
+struct Confusion {
+  std::vector<std::vector<int>> counts;
+  std::vector<std::string> misses;  // "path: true -> predicted (r)"
+  int correct() const;
+  int total() const;
+  double rate() const { return total() ? double(correct()) / total() : 0; }
+  std::string Table() const;
+};
+
+// The paper's protocol: each command's template is the mean of its first `per_template`
+// photos; the others are classified.
+Confusion PaperProtocol(const std::vector<GestureSample>& samples, int per_template,
+                        const GestureClassifierParams& params);
+
+// Leave-one-out: each photo is classified against templates made from all other photos,
+// each command's photos split (in name order) into groups of `per_template` averaged into
+// one template each, so every command has several.
+Confusion LeaveOneOut(const std::vector<GestureSample>& samples, int per_template,
+                      const GestureClassifierParams& params);
+
+}  // namespace handar
