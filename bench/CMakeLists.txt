@@ -1,7 +1,8 @@
-add_library(handar_bench_cases STATIC vision_bench.cc render_bench.cc sign_digits_eval.cc)
+add_library(handar_bench_cases STATIC vision_bench.cc render_bench.cc sign_digits_eval.cc
+  capture_bench.cc)
 target_include_directories(handar_bench_cases PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(handar_bench_cases PUBLIC handar_vision handar_synth handar_render
-  benchmark::benchmark)
+  handar_io benchmark::benchmark)
 
 add_executable(handar_bench main.cc)
 target_link_libraries(handar_bench PRIVATE handar_bench_cases)

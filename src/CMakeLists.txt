@@ -10,6 +10,22 @@ target_include_directories(handar_core PUBLIC ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(handar_core PRIVATE HANDAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(handar_core PUBLIC nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 
+# Frame sources (src/io/): V4L2 capture against the kernel API, frame converters, video
+# files and image folders through OpenCV.
+find_package(Threads REQUIRED)
+add_library(handar_io STATIC
+  io/camera_source.cc
+  io/frame_convert.cc
+  io/image_folder_source.cc
+  io/latest_frame_source.cc
+  io/open_frame_source.cc
+  io/v4l2_device.cc
+  io/v4l2_query.cc
+  io/v4l2_stream.cc
+  io/video_capture_source.cc)
+# videoio: VideoCapture for files and the camera fallback (imported by OpenCV's config).
+target_link_libraries(handar_io PUBLIC handar_core ${OpenCV_LIBS} opencv_videoio Threads::Threads)
+
 add_library(handar_vision STATIC
   vision/skin_segmenter.cc
   vision/hand_extractor.cc
@@ -73,9 +89,10 @@ add_library(handar_app STATIC
   app/cmd_config.cc
   app/cmd_bench.cc
   app/cmd_gesture.cc
-  app/cmd_render_snapshots.cc)
+  app/cmd_render_snapshots.cc
+  app/cmd_devices.cc)
 target_link_libraries(handar_app PUBLIC handar_vision handar_gesture handar_render handar_bench_cases
-                      CLI11::CLI11)
+                      handar_io CLI11::CLI11)
 
 add_executable(handar app/main.cc)
 target_link_libraries(handar PRIVATE handar_app)

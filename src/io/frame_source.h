@@ -25,6 +25,12 @@ class FrameSource {
   virtual std::string EndReason() const { return {}; }
   // What the source is, for messages: a device path, a file or a folder.
   virtual std::string Name() const = 0;
+  // One line on what is being read, e.g. "/dev/video0 (USB Camera): YUYV 640x480 at 30
+  // fps"; by default Name().
+  virtual std::string Describe() const { return Name(); }
+  // Called from another thread: makes a Read blocked on a device return false soon (a
+  // normal end, empty EndReason). Sources whose Read never blocks long ignore it.
+  virtual void RequestStop() {}
 };
 
 }  // namespace handar
