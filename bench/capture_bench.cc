@@ -86,9 +86,8 @@ void RegisterCaptureBenchmarks(int repetitions) {
   for (const auto& c : cases) {
     const PixelFormat format = c.format;
     const bool strip = c.strip;
-    benchmark::RegisterBenchmark(c.name, [format, strip](benchmark::State& st) {
-      ConvertBench(st, format, strip);
-    })
+    benchmark::RegisterBenchmark(
+        c.name, [format, strip](benchmark::State& st) { ConvertBench(st, format, strip); })
         ->Unit(benchmark::kMillisecond)
         ->Repetitions(repetitions)
         ->ReportAggregatesOnly(true)

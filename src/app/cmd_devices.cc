@@ -20,16 +20,17 @@ nlohmann::ordered_json DeviceJson(const DeviceInfo& info) {
   for (const FormatInfo& f : info.formats) {
     nlohmann::ordered_json sizes = nlohmann::ordered_json::array();
     for (const FrameSizeInfo& s : f.sizes)
-      sizes.push_back({{"width", s.width}, {"height", s.height}, {"fps", s.fps}, {"fps_range", s.fps_range}});
+      sizes.push_back(
+          {{"width", s.width}, {"height", s.height}, {"fps", s.fps}, {"fps_range", s.fps_range}});
     formats.push_back({{"fourcc", FourccToString(f.fourcc)},
                        {"description", f.description},
                        {"compressed", f.compressed},
                        {"converted", PixelFormatOfFourcc(f.fourcc).has_value()},
                        {"sizes", sizes}});
   }
-  return {{"device", info.path},    {"driver", info.driver},       {"card", info.card},
-          {"bus", info.bus},        {"capture", info.capture},     {"streaming", info.streaming},
-          {"error", nullptr},       {"formats", formats}};
+  return {{"device", info.path}, {"driver", info.driver},   {"card", info.card},
+          {"bus", info.bus},     {"capture", info.capture}, {"streaming", info.streaming},
+          {"error", nullptr},    {"formats", formats}};
 }
 
 // Prints one device; returns whether it is a camera handar can capture from.
@@ -44,11 +45,13 @@ bool ReportDevice(const std::string& path, bool json) {
     problem = e.what();
   }
   if (json) {
-    nlohmann::ordered_json line = info.path.empty() ? nlohmann::ordered_json{{"device", path}} : DeviceJson(info);
-    line["error"] = problem.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(problem);
+    nlohmann::ordered_json line =
+        info.path.empty() ? nlohmann::ordered_json{{"device", path}} : DeviceJson(info);
+    line["error"] =
+        problem.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(problem);
     std::cout << line.dump() << "\n";
-  } else if (!problem.empty()) {
-    std::cout << path << ": " << problem << "\n";
+  } else if (!problem.empty()) {  // the messages name the device already, mostly
+    std::cout << (problem.find(path) == std::string::npos ? path + ": " : "") << problem << "\n";
   } else {
     std::cout << path << ": " << info.card << " (" << info.driver << ", " << info.bus << ")\n";
     for (const std::string& line : DescribeFormats(info)) std::cout << "  " << line << "\n";
@@ -75,9 +78,9 @@ int ListDevices(const DevicesOptions& options) {
 void AddDevicesCommand(CLI::App& app, int* exit_code) {
   auto common = std::make_shared<CommonOptions>();
   auto options = std::make_shared<DevicesOptions>();
-  CLI::App* command = AddCommand(app, "devices", "list the cameras (V4L2 devices) with their formats",
-                                 common, exit_code,
-                                 [options](const Config&) { return ListDevices(*options); });
+  CLI::App* command =
+      AddCommand(app, "devices", "list the cameras (V4L2 devices) with their formats", common,
+                 exit_code, [options](const Config&) { return ListDevices(*options); });
   command->add_flag("--json", options->json, "one JSON object per device");
   command->add_option("--dev-dir", options->dev_dir, "directory holding the video device nodes")
       ->capture_default_str();

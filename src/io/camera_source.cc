@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "core/errors.h"
+#include "io/capture_params.h"
 #include "io/latest_frame_source.h"
 #include "io/video_capture_source.h"
 
@@ -17,7 +18,8 @@ bool OffersAnyOf(const DeviceInfo& info, const std::vector<PixelFormat>& formats
   });
 }
 
-std::unique_ptr<FrameSource> Wrap(std::unique_ptr<FrameSource> source, const CameraOptions& options) {
+std::unique_ptr<FrameSource> Wrap(std::unique_ptr<FrameSource> source,
+                                  const CameraOptions& options) {
   if (!options.latest_frame) return source;
   return std::make_unique<LatestFrameSource>(std::move(source));
 }
@@ -31,16 +33,30 @@ V4l2Source::V4l2Source(std::unique_ptr<V4l2Device> device, const DeviceInfo& inf
   mode_ = ChooseCaptureMode(info_, request);
   stream_ = std::make_unique<V4l2Stream>(std::move(device), mode_, options);
   const FrameLayout& set = stream_->layout();
-  description_ = info_.path + (info_.card.empty() ? "" : " (" + info_.card + ")") + ": " +
-                 mode_.description;
+  description_ =
+      info_.path + (info_.card.empty() ? "" : " (" + info_.card + ")") + ": " + mode_.description;
   if (set.width != mode_.width || set.height != mode_.height)
-    description_ += "; the driver set " + std::to_string(set.width) + "x" +
-                    std::to_string(set.height);
+    description_ +=
+        "; the driver set " + std::to_string(set.width) + "x" + std::to_string(set.height);
   char rate[48];
-  if (stream_->fps() > 0 && std::abs(stream_->fps() - mode_.fps) > 0.01 * std::max(1.0, mode_.fps)) {
+  if (stream_->fps() > 0 &&
+      std::abs(stream_->fps() - mode_.fps) > 0.01 * std::max(1.0, mode_.fps)) {
     std::snprintf(rate, sizeof(rate), "; the driver set %.3g fps", stream_->fps());
     description_ += rate;
   }
+}
+
+CameraOptions ToCameraOptions(const CaptureParams& params) {
+  ValidateParams(params, "camera");
+  CameraOptions options;
+  options.request.width = params.width;
+  options.request.height = params.height;
+  options.request.fps = params.fps;
+  if (params.format == "yuyv") options.request.formats = {PixelFormat::kYuyv};
+  if (params.format == "mjpeg") options.request.formats = {PixelFormat::kMjpeg};
+  options.stream.timeout_ms = params.timeout_ms;
+  options.stream.buffer_count = params.buffers;
+  return options;
 }
 
 CameraOptions ThermalCameraOptions() {
@@ -51,18 +67,21 @@ CameraOptions ThermalCameraOptions() {
 }
 
 std::string CameraPathOfSpec(const std::string& spec) {
-  const bool index = !spec.empty() && spec.size() < 4 &&
-                     std::all_of(spec.begin(), spec.end(), [](unsigned char c) { return std::isdigit(c); });
+  const bool index =
+      !spec.empty() && spec.size() < 4 &&
+      std::all_of(spec.begin(), spec.end(), [](unsigned char c) { return std::isdigit(c); });
   if (index) return "/dev/video" + spec;
   if (spec.rfind("/dev/", 0) == 0) return spec;
   return {};
 }
 
-std::unique_ptr<FrameSource> OpenCameraSource(const std::string& path, const CameraOptions& options) {
+std::unique_ptr<FrameSource> OpenCameraSource(const std::string& path,
+                                              const CameraOptions& options) {
   std::unique_ptr<V4l2Device> device = OpenV4l2Device(path);
   const DeviceInfo info = QueryDevice(*device);
   CheckCaptureDevice(info);
-  if (options.opencv_fallback && !info.formats.empty() && !OffersAnyOf(info, options.request.formats)) {
+  if (options.opencv_fallback && !info.formats.empty() &&
+      !OffersAnyOf(info, options.request.formats)) {
     device.reset();  // OpenCV opens the node itself
     try {
       const CaptureRequest& r = options.request;
@@ -73,15 +92,17 @@ std::unique_ptr<FrameSource> OpenCameraSource(const std::string& path, const Cam
       throw;
     }
   }
-  return Wrap(std::make_unique<V4l2Source>(std::move(device), info, options.request, options.stream),
-              options);
+  return Wrap(
+      std::make_unique<V4l2Source>(std::move(device), info, options.request, options.stream),
+      options);
 }
 
 std::unique_ptr<FrameSource> OpenCameraSource(std::unique_ptr<V4l2Device> device,
                                               const CameraOptions& options) {
   const DeviceInfo info = QueryDevice(*device);
-  return Wrap(std::make_unique<V4l2Source>(std::move(device), info, options.request, options.stream),
-              options);
+  return Wrap(
+      std::make_unique<V4l2Source>(std::move(device), info, options.request, options.stream),
+      options);
 }
 
 }  // namespace handar

@@ -134,8 +134,8 @@ JpegHeader ParseJpegHeader(std::span<const uint8_t> jpeg) {
       break;
     }
     if (marker == 0xC4) header.has_huffman_tables = true;
-    const bool frame_header = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 &&
-                              marker != 0xC8 && marker != 0xCC;
+    const bool frame_header =
+        marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
     if (frame_header) {
       if (length < 8) BadJpeg("corrupt frame header");
       header.height = (jpeg[pos + 3] << 8) | jpeg[pos + 4];

@@ -9,8 +9,9 @@
 namespace handar {
 
 struct Frame {
-  cv::Mat image;      // CV_8UC3 BGR for visible sources; CV_16UC1 centikelvin for thermal ones
-  double t = 0.0;     // capture time in seconds: monotonic clock for cameras, file times for recordings
+  cv::Mat image;  // CV_8UC3 BGR for visible sources; CV_16UC1 centikelvin for thermal ones
+  double t =
+      0.0;  // capture time in seconds: monotonic clock for cameras, file times for recordings
   int64_t index = 0;  // frame number counted from the start of the source
 };
 

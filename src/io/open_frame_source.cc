@@ -8,7 +8,8 @@
 
 namespace handar {
 
-std::unique_ptr<FrameSource> OpenFrameSource(const std::string& spec, const SourceOptions& options) {
+std::unique_ptr<FrameSource> OpenFrameSource(const std::string& spec,
+                                             const SourceOptions& options) {
   if (spec.empty()) throw InputError("no input given (a camera, a video file or a folder)");
   const std::string camera = CameraPathOfSpec(spec);
   if (!camera.empty()) return OpenCameraSource(camera, options.camera);

@@ -11,7 +11,7 @@
 namespace handar {
 
 struct SourceOptions {
-  CameraOptions camera;   // for device paths and indices
+  CameraOptions camera;    // for device paths and indices
   double folder_fps = 30;  // frame times of image folders
 };
 

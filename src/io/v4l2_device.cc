@@ -73,8 +73,7 @@ std::unique_ptr<V4l2Device> OpenV4l2Device(const std::string& path) {
       throw InputError("no camera found at " + path + " (no such device)");
     throw InputError(path + ": " + std::strerror(errno));
   }
-  if (!S_ISCHR(st.st_mode))
-    throw InputError(path + " is not a camera (not a device node)");
+  if (!S_ISCHR(st.st_mode)) throw InputError(path + " is not a camera (not a device node)");
   const int fd = ::open(path.c_str(), O_RDWR | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
     const int error = errno;
@@ -92,11 +91,14 @@ std::unique_ptr<V4l2Device> OpenV4l2Device(const std::string& path) {
 std::vector<std::string> ListVideoDeviceNodes(const std::string& dev_dir) {
   std::vector<std::pair<int, std::string>> nodes;
   std::error_code ec;
-  for (std::filesystem::directory_iterator it(dev_dir, ec), end; !ec && it != end; it.increment(ec)) {
+  for (std::filesystem::directory_iterator it(dev_dir, ec), end; !ec && it != end;
+       it.increment(ec)) {
     const std::string name = it->path().filename().string();
     if (name.size() <= 5 || name.rfind("video", 0) != 0) continue;
     const std::string number = name.substr(5);
-    if (number.size() > 6 || !std::all_of(number.begin(), number.end(), [](unsigned char c) { return c >= '0' && c <= '9'; })) continue;
+    if (number.size() > 6 || !std::all_of(number.begin(), number.end(),
+                                          [](unsigned char c) { return c >= '0' && c <= '9'; }))
+      continue;
     nodes.emplace_back(std::stoi(number), it->path().string());
   }
   std::sort(nodes.begin(), nodes.end());

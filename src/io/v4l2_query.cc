@@ -19,7 +19,8 @@ namespace {
 constexpr uint32_t kMaxEnumerated = 256;
 
 std::string CString(const uint8_t* text, size_t size) {
-  return std::string(reinterpret_cast<const char*>(text), strnlen(reinterpret_cast<const char*>(text), size));
+  return std::string(reinterpret_cast<const char*>(text),
+                     strnlen(reinterpret_cast<const char*>(text), size));
 }
 
 // An enumeration ioctl: true for an entry, false at the end of the list (EINVAL, or any
@@ -68,9 +69,8 @@ std::vector<std::pair<int, int>> SizesInRange(const v4l2_frmsize_stepwise& range
            (h - range.min_height) % sh == 0;
   };
   std::vector<std::pair<int, int>> sizes;
-  const std::pair<uint32_t, uint32_t> common[] = {{160, 120},  {320, 240},  {640, 480},
-                                                  {800, 600},  {1024, 768}, {1280, 720},
-                                                  {1920, 1080}};
+  const std::pair<uint32_t, uint32_t> common[] = {{160, 120},  {320, 240},  {640, 480},  {800, 600},
+                                                  {1024, 768}, {1280, 720}, {1920, 1080}};
   sizes.emplace_back(range.min_width, range.min_height);
   for (const auto& [w, h] : common)
     if (fits(w, h)) sizes.emplace_back(w, h);
@@ -122,13 +122,14 @@ DeviceInfo QueryDevice(V4l2Device& device) {
   const int error = device.Ioctl(VIDIOC_QUERYCAP, &cap);
   if (error == ENOTTY || error == EINVAL)
     throw InputError(info.path + " is not a camera (not a V4L2 device)");
-  if (error == ENODEV) throw InputError("no camera found at " + info.path + " (device not present)");
-  if (error != 0)
-    throw RuntimeFailure("cannot query " + info.path + ": " + std::strerror(error));
+  if (error == ENODEV)
+    throw InputError("no camera found at " + info.path + " (device not present)");
+  if (error != 0) throw RuntimeFailure("cannot query " + info.path + ": " + std::strerror(error));
   info.driver = CString(cap.driver, sizeof(cap.driver));
   info.card = CString(cap.card, sizeof(cap.card));
   info.bus = CString(cap.bus_info, sizeof(cap.bus_info));
-  info.capabilities = (cap.capabilities & V4L2_CAP_DEVICE_CAPS) ? cap.device_caps : cap.capabilities;
+  info.capabilities =
+      (cap.capabilities & V4L2_CAP_DEVICE_CAPS) ? cap.device_caps : cap.capabilities;
   info.capture = info.capabilities & V4L2_CAP_VIDEO_CAPTURE;
   info.streaming = info.capabilities & V4L2_CAP_STREAMING;
   if (!info.capture) return info;
@@ -236,7 +237,8 @@ CaptureMode ChooseCaptureMode(const DeviceInfo& info, const CaptureRequest& requ
   }
   if (!best_cost) {
     std::string wanted;
-    for (PixelFormat f : request.formats) wanted += (wanted.empty() ? "" : ", ") + PixelFormatName(f);
+    for (PixelFormat f : request.formats)
+      wanted += (wanted.empty() ? "" : ", ") + PixelFormatName(f);
     if (offered.empty()) throw InputError(info.path + " lists no capture formats");
     throw InputError(info.path + " offers no format handar reads here (it has " + offered +
                      "; wanted " + wanted + ")");

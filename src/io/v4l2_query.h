@@ -35,8 +35,8 @@ struct DeviceInfo {
   std::string path;
   std::string driver, card, bus;
   uint32_t capabilities = 0;  // the node's V4L2_CAP_* (device_caps when the driver sets them)
-  bool capture = false;    // single-planar video capture
-  bool streaming = false;  // mmap streaming I/O
+  bool capture = false;       // single-planar video capture
+  bool streaming = false;     // mmap streaming I/O
   bool sets_frame_rate = false;
   std::vector<FormatInfo> formats;  // only read for capture devices
 };
@@ -66,7 +66,7 @@ struct CaptureMode {
   PixelFormat format = PixelFormat::kYuyv;
   int width = 0;
   int height = 0;
-  double fps = 0;  // 0 when the device lists no rates
+  double fps = 0;      // 0 when the device lists no rates
   bool exact = false;  // the request was offered as asked
   // "YUYV 640x480 at 30 fps" (+ " (requested ...)" when not exact).
   std::string description;

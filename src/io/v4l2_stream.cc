@@ -188,7 +188,8 @@ bool V4l2Stream::Next(Frame* frame) {
     const MappedBuffer& mapped = buffers_[buffer.index];
     std::string damage;
     if (buffer.flags & V4L2_BUF_FLAG_ERROR) damage = "the driver flagged the frame as damaged";
-    if (buffer.bytesused == 0 || buffer.bytesused > mapped.length) damage = "empty or oversized frame";
+    if (buffer.bytesused == 0 || buffer.bytesused > mapped.length)
+      damage = "empty or oversized frame";
     if (damage.empty()) {
       std::span<const uint8_t> data(static_cast<const uint8_t*>(mapped.address), buffer.bytesused);
       // Raw formats: drivers may round the image size up; the converter wants the rows only.
@@ -203,8 +204,8 @@ bool V4l2Stream::Next(Frame* frame) {
         damage = e.what();
       }
     }
-    const bool monotonic = (buffer.flags & V4L2_BUF_FLAG_TIMESTAMP_MASK) ==
-                           V4L2_BUF_FLAG_TIMESTAMP_MONOTONIC;
+    const bool monotonic =
+        (buffer.flags & V4L2_BUF_FLAG_TIMESTAMP_MASK) == V4L2_BUF_FLAG_TIMESTAMP_MONOTONIC;
     const bool stamped = buffer.timestamp.tv_sec != 0 || buffer.timestamp.tv_usec != 0;
     const double t = monotonic && stamped
                          ? double(buffer.timestamp.tv_sec) + buffer.timestamp.tv_usec * 1e-6

@@ -66,8 +66,7 @@ std::string VideoFileSource::Describe() const {
   return description;
 }
 
-OpenCvCameraSource::OpenCvCameraSource(const std::string& device, int width, int height,
-                                       double fps)
+OpenCvCameraSource::OpenCvCameraSource(const std::string& device, int width, int height, double fps)
     : device_(device) {
   try {
     capture_.open(device, cv::CAP_V4L2);

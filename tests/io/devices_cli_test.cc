@@ -31,8 +31,9 @@ std::string Slurp(const fs::path& path) {
 class DevicesCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("handar_devices_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("handar_devices_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "dev");
   }
@@ -68,9 +69,10 @@ TEST_F(DevicesCli, NodesThatAreNotCamerasAreListedWithTheReason) {
   const CliRun run = Devices();
   EXPECT_EQ(run.exit_code, 1);
   const std::string dev = (dir_ / "dev").string();
-  EXPECT_EQ(run.out, dev + "/video2: " + dev + "/video2 is not a camera (not a V4L2 device)\n" +
-                         dev + "/video10: " + dev + "/video10 is not a camera (not a device node)\n");
-  EXPECT_EQ(run.err, "handar: error: no camera found: none of the 2 video devices is a capture device\n");
+  EXPECT_EQ(run.out, dev + "/video2 is not a camera (not a V4L2 device)\n" + dev +
+                         "/video10 is not a camera (not a device node)\n");
+  EXPECT_EQ(run.err,
+            "handar: error: no camera found: none of the 2 video devices is a capture device\n");
 }
 
 TEST_F(DevicesCli, JsonHasOneObjectPerNode) {
@@ -79,7 +81,8 @@ TEST_F(DevicesCli, JsonHasOneObjectPerNode) {
   EXPECT_EQ(run.exit_code, 1);
   const auto line = nlohmann::json::parse(run.out);
   EXPECT_EQ(line["device"], (dir_ / "dev" / "video0").string());
-  EXPECT_EQ(line["error"], (dir_ / "dev" / "video0").string() + " is not a camera (not a V4L2 device)");
+  EXPECT_EQ(line["error"],
+            (dir_ / "dev" / "video0").string() + " is not a camera (not a V4L2 device)");
 }
 
 }  // namespace

@@ -56,6 +56,12 @@ int FakeV4l2Device::Ioctl(unsigned long request, void* arg) {
     case VIDIOC_ENUM_FRAMESIZES: {
       auto* fs = static_cast<v4l2_frmsizeenum*>(arg);
       const auto* f = FindFormat(fs->pixel_format);
+      if (f != nullptr && f->stepwise) {
+        if (fs->index > 0) return EINVAL;
+        fs->type = V4L2_FRMSIZE_TYPE_STEPWISE;
+        fs->stepwise = f->range;
+        return 0;
+      }
       if (f == nullptr || fs->index >= f->sizes.size()) return EINVAL;
       fs->type = V4L2_FRMSIZE_TYPE_DISCRETE;
       fs->discrete = {static_cast<uint32_t>(f->sizes[fs->index].width),
@@ -66,6 +72,14 @@ int FakeV4l2Device::Ioctl(unsigned long request, void* arg) {
       auto* iv = static_cast<v4l2_frmivalenum*>(arg);
       const auto* f = FindFormat(iv->pixel_format);
       if (f == nullptr) return EINVAL;
+      if (f->stepwise) {
+        if (iv->index > 0) return EINVAL;
+        iv->type = V4L2_FRMIVAL_TYPE_CONTINUOUS;
+        iv->stepwise.min = {1000, static_cast<uint32_t>(std::lround(f->fps_range[1] * 1000))};
+        iv->stepwise.max = {1000, static_cast<uint32_t>(std::lround(f->fps_range[0] * 1000))};
+        iv->stepwise.step = {1, 1};
+        return 0;
+      }
       for (const auto& s : f->sizes)
         if (s.width == int(iv->width) && s.height == int(iv->height)) {
           if (iv->index >= s.fps.size()) return EINVAL;
@@ -132,12 +146,27 @@ int FakeV4l2Device::SetFormat(v4l2_format* format) {
   if (cam.streaming) return EBUSY;
   const FakeCamera::Format* f = FindFormat(format->fmt.pix.pixelformat);
   if (f == nullptr) f = &cam.formats.at(0);  // drivers fall back to a format of theirs
-  const FakeCamera::Size* best = &f->sizes.at(0);
+  if (f->stepwise) {                         // clamp into the range, on the steps
+    const auto fit = [](uint32_t v, uint32_t lo, uint32_t hi, uint32_t step) {
+      v = std::clamp(v, lo, hi);
+      return lo + (v - lo) / std::max<uint32_t>(step, 1) * std::max<uint32_t>(step, 1);
+    };
+    format->fmt.pix.width =
+        fit(format->fmt.pix.width, f->range.min_width, f->range.max_width, f->range.step_width);
+    format->fmt.pix.height =
+        fit(format->fmt.pix.height, f->range.min_height, f->range.max_height, f->range.step_height);
+    cam.stepwise_size = {static_cast<int>(format->fmt.pix.width),
+                         static_cast<int>(format->fmt.pix.height),
+                         {f->fps_range[1], f->fps_range[0]}};
+  }
+  const std::vector<FakeCamera::Size>& sizes =
+      f->stepwise ? std::vector<FakeCamera::Size>{cam.stepwise_size} : f->sizes;
+  const FakeCamera::Size* best = &sizes.at(0);
   const auto distance = [&](const FakeCamera::Size& s) {
     return std::abs(s.width - int(format->fmt.pix.width)) +
            std::abs(s.height - int(format->fmt.pix.height));
   };
-  for (const auto& s : f->sizes)
+  for (const auto& s : sizes)
     if (distance(s) < distance(*best)) best = &s;
   v4l2_pix_format& pix = format->fmt.pix;
   pix.pixelformat = f->fourcc;
@@ -148,8 +177,8 @@ int FakeV4l2Device::SetFormat(v4l2_format* format) {
     pix.bytesperline = 0;
     pix.sizeimage = best->width * best->height * 2;
   } else {
-    pix.bytesperline = static_cast<uint32_t>(best->width * BytesPerPixel(f->fourcc) +
-                                             cam.extra_bytes_per_line);
+    pix.bytesperline =
+        static_cast<uint32_t>(best->width * BytesPerPixel(f->fourcc) + cam.extra_bytes_per_line);
     pix.sizeimage = pix.bytesperline * best->height;
   }
   cam.set_fourcc = f->fourcc;
@@ -167,6 +196,7 @@ int FakeV4l2Device::SetFrameRate(v4l2_streamparm* parm) {
   const double fps = asked.numerator ? double(asked.denominator) / asked.numerator : 0;
   const FakeCamera::Format* f = FindFormat(cam.set_fourcc);
   double chosen = fps;
+  if (f->stepwise) chosen = std::clamp(fps, f->fps_range[0], f->fps_range[1]);
   for (const auto& s : f->sizes)
     if (s.width == cam.set_width && s.height == cam.set_height && !s.fps.empty()) {
       chosen = s.fps.front();
@@ -198,7 +228,8 @@ int FakeV4l2Device::Dequeue(v4l2_buffer* buffer) {
   buffer->sequence = sequence_++;
   const double whole = std::floor(event.timestamp);
   buffer->timestamp.tv_sec = static_cast<time_t>(whole);
-  buffer->timestamp.tv_usec = static_cast<suseconds_t>(std::lround((event.timestamp - whole) * 1e6));
+  buffer->timestamp.tv_usec =
+      static_cast<suseconds_t>(std::lround((event.timestamp - whole) * 1e6));
   return 0;
 }
 

@@ -6,11 +6,14 @@
 #include <linux/videodev2.h>
 
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "core/errors.h"
+#include "io/camera_source.h"
 #include "io/v4l2_device.h"
 
 namespace handar::testing {
@@ -25,6 +28,10 @@ struct FakeCamera {
     std::string description;
     std::vector<Size> sizes;
     bool compressed = false;
+    // Instead of `sizes`: any size in this range (stepwise), at any rate in fps_range.
+    bool stepwise = false;
+    v4l2_frmsize_stepwise range{};
+    double fps_range[2] = {0, 0};  // lowest, highest
   };
   // What the next wait/dequeue sees. After the last event every wait times out.
   struct Event {
@@ -52,6 +59,7 @@ struct FakeCamera {
   int set_width = 0, set_height = 0;
   size_t set_bytes_per_line = 0, set_image_size = 0;
   double set_fps = 0;
+  Size stepwise_size{0, 0, {}};  // the size set on a stepwise format
   std::vector<std::vector<uint8_t>> buffers;
   int mapped = 0;
   int queued = 0;
@@ -102,5 +110,43 @@ class FakeV4l2Device : public V4l2Device {
 std::shared_ptr<FakeCamera> UvcWebcam();
 // A PureThermal board with a Lepton 3.x: UYVY, Y16 and GREY at 160x120, 9 fps.
 std::shared_ptr<FakeCamera> PureThermal();
+
+// Helpers shared by the V4L2 tests.
+inline std::unique_ptr<V4l2Device> Device(const std::shared_ptr<FakeCamera>& camera) {
+  return std::make_unique<FakeV4l2Device>(camera);
+}
+
+// A YUYV frame whose every pixel pair is (y, 128, y, 128): grey level 1.164 (y - 16).
+inline std::vector<uint8_t> GreyYuyv(int w, int h, uint8_t y, size_t padding = 0) {
+  std::vector<uint8_t> frame((w * 2 + padding) * h, 0xEE);
+  for (int r = 0; r < h; ++r)
+    for (int x = 0; x < w; ++x) {
+      frame[r * (w * 2 + padding) + 2 * x] = y;
+      frame[r * (w * 2 + padding) + 2 * x + 1] = 128;
+    }
+  return frame;
+}
+
+// The message of the Error `f` throws (and its exit code in *code).
+inline std::string ErrorOf(const std::function<void()>& f, ExitCode* code = nullptr) {
+  try {
+    f();
+  } catch (const Error& e) {
+    if (code) *code = e.code();
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// Reads the fake without a capture thread, and gives up after 0.3 s without frames.
+inline CameraOptions Direct(int width = 640, int height = 480, double fps = 30) {
+  CameraOptions options;
+  options.request.width = width;
+  options.request.height = height;
+  options.request.fps = fps;
+  options.latest_frame = false;
+  options.stream.timeout_ms = 300;
+  return options;
+}
 
 }  // namespace handar::testing

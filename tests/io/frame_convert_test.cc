@@ -114,8 +114,8 @@ void ExpectInputError(const Bytes& data, const FrameLayout& layout, const std::s
   Bytes scratch;
   try {
     ConvertFrame(data, layout, &out, &scratch);
-    ADD_FAILURE() << "no error for " << PixelFormatName(layout.format) << " " << layout.width
-                  << "x" << layout.height << " with " << data.size() << " bytes";
+    ADD_FAILURE() << "no error for " << PixelFormatName(layout.format) << " " << layout.width << "x"
+                  << layout.height << " with " << data.size() << " bytes";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::kBadInput);
     EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
@@ -221,7 +221,8 @@ Bytes StripHuffmanTables(const Bytes& jpeg) {
   size_t pos = 2;
   for (const Segment& s : HeaderSegments(jpeg)) {
     if (s.marker == 0xDA) break;
-    if (s.marker != 0xC4) out.insert(out.end(), jpeg.begin() + s.offset, jpeg.begin() + s.offset + s.size);
+    if (s.marker != 0xC4)
+      out.insert(out.end(), jpeg.begin() + s.offset, jpeg.begin() + s.offset + s.size);
     pos = s.offset + s.size;
   }
   out.insert(out.end(), jpeg.begin() + pos, jpeg.end());
@@ -306,7 +307,8 @@ TEST(MjpegToBgr, BrokenFramesAreInputErrors) {
   ExpectInputError(jpeg, {PixelFormat::kMjpeg, 640, 480}, "set up for 640x480");
   Bytes no_sof = StripHuffmanTables(jpeg);
   for (const Segment& s : HeaderSegments(no_sof))
-    if (s.marker == 0xC0) no_sof.erase(no_sof.begin() + s.offset, no_sof.begin() + s.offset + s.size);
+    if (s.marker == 0xC0)
+      no_sof.erase(no_sof.begin() + s.offset, no_sof.begin() + s.offset + s.size);
   ExpectInputError(no_sof, layout, "no frame header");
 }
 

@@ -21,7 +21,8 @@ namespace fs = std::filesystem;
 class TempDir {
  public:
   explicit TempDir(const std::string& name)
-      : path_(fs::temp_directory_path() / ("handar_io_" + name + "_" + std::to_string(::getpid()))) {
+      : path_(fs::temp_directory_path() /
+              ("handar_io_" + name + "_" + std::to_string(::getpid()))) {
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -80,7 +81,8 @@ TEST(ImageFolderSource, BadFoldersAndImagesAreClearErrors) {
   TempDir dir("badfolder");
   EXPECT_EQ(ErrorOf([&] { ImageFolderSource s(dir.str()); }),
             dir.str() + ": no image files (.png, .jpg, ...) in the folder");
-  EXPECT_EQ(ErrorOf([&] { ImageFolderSource s(dir / "missing"); }), dir / "missing" + ": no such folder");
+  EXPECT_EQ(ErrorOf([&] { ImageFolderSource s(dir / "missing"); }),
+            dir / "missing" + ": no such folder");
   cv::imwrite(dir / "a.png", cv::Mat(10, 10, CV_8UC3, cv::Scalar::all(9)));
   std::ofstream(dir / "b.png") << "garbage, not a PNG";
   ImageFolderSource source(dir.str());
@@ -112,21 +114,19 @@ TEST(VideoFileSource, ReadsEveryFrameWithItsTime) {
   EXPECT_EQ(source.EndReason(), "");
 }
 
-TEST(VideoFileSource, TruncatedFilesEndWithAMessageOrAreRefused) {
+TEST(VideoFileSource, ATruncatedFileEndsEarlyWithAMessage) {
   TempDir dir("truncated");
   const std::string path = WriteTestVideo(dir, 40);
-  const auto size = fs::file_size(path);
-  fs::resize_file(path, size / 2);
-  try {
-    VideoFileSource source(path);
-    Frame frame;
-    int frames = 0;
-    while (source.Read(frame)) ++frames;
-    EXPECT_LT(frames, 40);
-    EXPECT_NE(source.EndReason().find("truncated"), std::string::npos) << source.EndReason();
-  } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": not a readable video file");
-  }
+  fs::resize_file(path, fs::file_size(path) / 2);
+  VideoFileSource source(path);
+  EXPECT_EQ(source.frame_count(), 40);  // from the header, which survives
+  Frame frame;
+  int frames = 0;
+  while (source.Read(frame)) ++frames;
+  EXPECT_GT(frames, 0);
+  EXPECT_LT(frames, 40);
+  EXPECT_EQ(source.EndReason(), path + ": video ended after " + std::to_string(frames) +
+                                    " of 40 frames (file truncated or damaged?)");
 }
 
 TEST(OpenFrameSource, PicksTheSourceBySpec) {
@@ -148,18 +148,23 @@ TEST(OpenFrameSource, MissingAndWrongInputsAreClearErrors) {
   EXPECT_EQ(ErrorOf([] { OpenFrameSource("/dev/video97"); }, &code),
             "no camera found at /dev/video97 (no such device)");
   EXPECT_EQ(code, ExitCode::kBadInput);
-  EXPECT_EQ(ErrorOf([] { OpenFrameSource("97"); }), "no camera found at /dev/video97 (no such device)");
+  EXPECT_EQ(ErrorOf([] { OpenFrameSource("97"); }),
+            "no camera found at /dev/video97 (no such device)");
   // A character device that is not V4L2.
-  EXPECT_EQ(ErrorOf([] { OpenFrameSource("/dev/null"); }), "/dev/null is not a camera (not a V4L2 device)");
+  EXPECT_EQ(ErrorOf([] { OpenFrameSource("/dev/null"); }),
+            "/dev/null is not a camera (not a V4L2 device)");
   // A path given as a camera that is not a device node.
   std::ofstream(dir / "video0") << "a plain file";
   EXPECT_EQ(ErrorOf([&] { OpenCameraSource(dir / "video0"); }),
             dir / "video0" + " is not a camera (not a device node)");
-  EXPECT_EQ(ErrorOf([&] { OpenFrameSource(dir / "text.avi"); }), dir / "text.avi" + ": not a readable video file");
-  EXPECT_EQ(ErrorOf([&] { OpenFrameSource(dir / "nothing"); }), dir / "nothing" + ": no such file or folder");
+  EXPECT_EQ(ErrorOf([&] { OpenFrameSource(dir / "text.avi"); }),
+            dir / "text.avi" + ": not a readable video file");
+  EXPECT_EQ(ErrorOf([&] { OpenFrameSource(dir / "nothing"); }),
+            dir / "nothing" + ": no such file or folder");
   EXPECT_EQ(ErrorOf([] { OpenThermalCamera("clip.avi"); }),
             "clip.avi is not a thermal camera (expected /dev/videoN or an index)");
-  EXPECT_EQ(ErrorOf([] { OpenThermalCamera("/dev/video98"); }), "no camera found at /dev/video98 (no such device)");
+  EXPECT_EQ(ErrorOf([] { OpenThermalCamera("/dev/video98"); }),
+            "no camera found at /dev/video98 (no such device)");
 }
 
 }  // namespace

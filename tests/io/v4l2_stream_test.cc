@@ -1,5 +1,7 @@
-// The V4L2 layer against scripted devices: enumeration, negotiation, streaming, damaged
-// frames, stalls, unplugging, busy devices, and that everything is unmapped and closed.
+// V4L2 streaming against scripted fakes: frames, damaged frames, stalls, unplugging, busy
+// devices, the capture thread, and that everything is unmapped and closed.
+#include "io/v4l2_stream.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -8,143 +10,21 @@
 #include "core/errors.h"
 #include "fake_v4l2_device.h"
 #include "io/camera_source.h"
+#include "io/capture_params.h"
 #include "io/frame_convert.h"
 #include "io/latest_frame_source.h"
 #include "io/v4l2_query.h"
-#include "io/v4l2_stream.h"
 
 namespace handar {
 namespace {
 
+using testing::Device;
+using testing::Direct;
+using testing::ErrorOf;
 using testing::FakeCamera;
 using testing::FakeV4l2Device;
+using testing::GreyYuyv;
 using Bytes = std::vector<uint8_t>;
-
-std::unique_ptr<V4l2Device> Device(const std::shared_ptr<FakeCamera>& camera) {
-  return std::make_unique<FakeV4l2Device>(camera);
-}
-
-// A YUYV frame whose every pixel pair is (y, 128, y, 128): grey level 1.164 (y - 16).
-Bytes GreyYuyv(int w, int h, uint8_t y, size_t padding = 0) {
-  Bytes frame((w * 2 + padding) * h, 0xEE);
-  for (int r = 0; r < h; ++r)
-    for (int x = 0; x < w; ++x) {
-      frame[r * (w * 2 + padding) + 2 * x] = y;
-      frame[r * (w * 2 + padding) + 2 * x + 1] = 128;
-    }
-  return frame;
-}
-
-std::string ErrorOf(const std::function<void()>& f, ExitCode* code = nullptr) {
-  try {
-    f();
-  } catch (const Error& e) {
-    if (code) *code = e.code();
-    return e.what();
-  }
-  return "(no error)";
-}
-
-CameraOptions Direct(int width = 640, int height = 480, double fps = 30) {
-  CameraOptions options;
-  options.request.width = width;
-  options.request.height = height;
-  options.request.fps = fps;
-  options.latest_frame = false;
-  options.stream.timeout_ms = 300;
-  return options;
-}
-
-TEST(V4l2Query, ListsFormatsSizesAndRates) {
-  auto camera = testing::UvcWebcam();
-  FakeV4l2Device device(camera);
-  const DeviceInfo info = QueryDevice(device);
-  EXPECT_EQ(info.driver, "uvcvideo");
-  EXPECT_EQ(info.card, "USB Webcam");
-  EXPECT_TRUE(info.capture);
-  EXPECT_TRUE(info.streaming);
-  EXPECT_TRUE(info.sets_frame_rate);
-  ASSERT_EQ(info.formats.size(), 3u);
-  EXPECT_EQ(FourccToString(info.formats[0].fourcc), "YUYV");
-  EXPECT_EQ(FourccToString(info.formats[1].fourcc), "MJPG");
-  EXPECT_TRUE(info.formats[1].compressed);
-  ASSERT_EQ(info.formats[0].sizes.size(), 3u);
-  EXPECT_EQ(info.formats[0].sizes[2].width, 1280);
-  EXPECT_EQ(info.formats[0].sizes[2].fps, (std::vector<double>{10, 5}));
-  const auto lines = DescribeFormats(info);
-  ASSERT_EQ(lines.size(), 3u);
-  EXPECT_EQ(lines[0], "YUYV (YUYV 4:2:2): 640x480 at 30/15 fps, 160x120 at 30/15 fps, "
-                      "1280x720 at 10/5 fps");
-  EXPECT_NE(lines[2].find("[read through OpenCV]"), std::string::npos);
-}
-
-TEST(V4l2Query, NodesThatAreNotCapturingCamerasAreNamed) {
-  auto camera = testing::UvcWebcam();
-  camera->capabilities = V4L2_CAP_META_CAPTURE | V4L2_CAP_STREAMING;
-  FakeV4l2Device meta(camera);
-  const DeviceInfo info = QueryDevice(meta);
-  EXPECT_TRUE(info.formats.empty());
-  EXPECT_NE(ErrorOf([&] { CheckCaptureDevice(info); }).find("metadata node"), std::string::npos);
-
-  camera->capabilities = V4L2_CAP_VIDEO_CAPTURE | V4L2_CAP_READWRITE;
-  EXPECT_NE(ErrorOf([&] { CheckCaptureDevice(QueryDevice(meta)); }).find("does not support streaming"),
-            std::string::npos);
-
-  camera->fail[VIDIOC_QUERYCAP] = ENOTTY;
-  ExitCode code{};
-  EXPECT_NE(ErrorOf([&] { QueryDevice(meta); }, &code).find("not a V4L2 device"), std::string::npos);
-  EXPECT_EQ(code, ExitCode::kBadInput);
-}
-
-TEST(V4l2Negotiation, ExactRequestsAndNearestModes) {
-  auto camera = testing::UvcWebcam();
-  FakeV4l2Device device(camera);
-  const DeviceInfo info = QueryDevice(device);
-
-  CaptureMode mode = ChooseCaptureMode(info, {640, 480, 30});
-  EXPECT_EQ(mode.format, PixelFormat::kYuyv);
-  EXPECT_TRUE(mode.exact);
-  EXPECT_EQ(mode.description, "YUYV 640x480 at 30 fps");
-
-  // YUYV gives 1280x720 at 10 fps only: MJPEG keeps the rate.
-  mode = ChooseCaptureMode(info, {1280, 720, 30});
-  EXPECT_EQ(mode.format, PixelFormat::kMjpeg);
-  EXPECT_TRUE(mode.exact);
-
-  // No exact size: the nearest one, and its nearest rate; the description says so.
-  mode = ChooseCaptureMode(info, {1000, 700, 25});
-  EXPECT_EQ(mode.format, PixelFormat::kMjpeg);
-  EXPECT_EQ(mode.width, 1280);
-  EXPECT_EQ(mode.fps, 30);
-  EXPECT_FALSE(mode.exact);
-  EXPECT_EQ(mode.description, "MJPEG 1280x720 at 30 fps (nearest to the requested 1000x700 at 25 fps)");
-
-  mode = ChooseCaptureMode(info, {320, 240, 12, {PixelFormat::kYuyv}});
-  EXPECT_EQ(mode.width, 160);
-  EXPECT_EQ(mode.fps, 15);
-
-  mode = ChooseCaptureMode(info, {640, 480, 30, {PixelFormat::kMjpeg, PixelFormat::kYuyv}});
-  EXPECT_EQ(mode.format, PixelFormat::kMjpeg);
-}
-
-TEST(V4l2Negotiation, UnsupportedFormatsNameWhatTheDeviceHas) {
-  auto camera = testing::UvcWebcam();
-  camera->formats.erase(camera->formats.begin(), camera->formats.begin() + 2);  // H.264 only
-  FakeV4l2Device device(camera);
-  const DeviceInfo info = QueryDevice(device);
-  ExitCode code{};
-  const std::string error = ErrorOf([&] { ChooseCaptureMode(info, {}); }, &code);
-  EXPECT_EQ(error, "/dev/video-fake offers no format handar reads here (it has H264; wanted YUYV, MJPEG)");
-  EXPECT_EQ(code, ExitCode::kBadInput);
-}
-
-TEST(V4l2Negotiation, ThermalCameraGetsY16) {
-  auto camera = testing::PureThermal();
-  FakeV4l2Device device(camera);
-  const CaptureMode mode = ChooseCaptureMode(QueryDevice(device), ThermalCameraOptions().request);
-  EXPECT_EQ(mode.format, PixelFormat::kY16);
-  EXPECT_EQ(mode.description, "Y16 160x120 at 9 fps");
-}
 
 TEST(V4l2Stream, DeliversConvertedFramesWithDriverTimestamps) {
   auto camera = testing::UvcWebcam();
@@ -197,10 +77,11 @@ TEST(V4l2Stream, UnplugEndsTheStreamWithAMessage) {
     int error;
     std::string reason;
   };
-  for (const Case& c : {Case{FakeCamera::Event::kDequeueError, ENODEV, "camera /dev/video-fake was unplugged"},
-                        Case{FakeCamera::Event::kWaitError, ENODEV, "camera /dev/video-fake was unplugged"},
-                        Case{FakeCamera::Event::kDequeueError, EIO,
-                             "camera /dev/video-fake stopped with an I/O error (unplugged?)"}}) {
+  for (const Case& c :
+       {Case{FakeCamera::Event::kDequeueError, ENODEV, "camera /dev/video-fake was unplugged"},
+        Case{FakeCamera::Event::kWaitError, ENODEV, "camera /dev/video-fake was unplugged"},
+        Case{FakeCamera::Event::kDequeueError, EIO,
+             "camera /dev/video-fake stopped with an I/O error (unplugged?)"}}) {
     auto camera = testing::UvcWebcam();
     camera->AddFrame(GreyYuyv(640, 480, 100), 1.0);
     camera->AddError(c.kind, c.error);
@@ -223,7 +104,7 @@ TEST(V4l2Stream, DamagedFramesAreSkippedAndCounted) {
   camera->AddFrame(GreyYuyv(640, 480, 100), 1.0);
   camera->events.back().flags |= V4L2_BUF_FLAG_ERROR;
   camera->AddFrame(Bytes(1000, 0), 2.0);  // short
-  camera->AddFrame({}, 3.0);             // empty
+  camera->AddFrame({}, 3.0);              // empty
   camera->AddFrame(GreyYuyv(640, 480, 100), 4.0);
   auto camera_source = OpenCameraSource(Device(camera), Direct());
   Frame frame;
@@ -240,8 +121,11 @@ TEST(V4l2Stream, EndlessDamageEndsTheStream) {
   auto source = OpenCameraSource(Device(camera), Direct());
   Frame frame;
   EXPECT_FALSE(source->Read(frame));
-  EXPECT_EQ(source->EndReason().rfind("30 damaged frames in a row from /dev/video-fake (last: YUYV frame of 10 bytes is short", 0),
-            0u)
+  EXPECT_EQ(
+      source->EndReason().rfind(
+          "30 damaged frames in a row from /dev/video-fake (last: YUYV frame of 10 bytes is short",
+          0),
+      0u)
       << source->EndReason();
 }
 
@@ -314,7 +198,8 @@ TEST(V4l2Stream, BusyAndFailingSetupIsAClearErrorAndLeavesNothingMapped) {
        ExitCode::kRuntimeFailure},
       {VIDIOC_S_FMT, EINVAL, "/dev/video-fake refused the format YUYV", ExitCode::kBadInput},
       {VIDIOC_STREAMON, ENOSPC, "not enough USB bandwidth", ExitCode::kRuntimeFailure},
-      {VIDIOC_QBUF, ENODEV, "no camera found at /dev/video-fake (it went away)", ExitCode::kBadInput},
+      {VIDIOC_QBUF, ENODEV, "no camera found at /dev/video-fake (it went away)",
+       ExitCode::kBadInput},
   };
   for (const Case& c : cases) {
     auto camera = testing::UvcWebcam();
