@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 
 #include "core/errors.h"
 #include "io/capture_params.h"
@@ -71,7 +72,12 @@ std::string CameraPathOfSpec(const std::string& spec) {
       !spec.empty() && spec.size() < 4 &&
       std::all_of(spec.begin(), spec.end(), [](unsigned char c) { return std::isdigit(c); });
   if (index) return "/dev/video" + spec;
-  if (spec.rfind("/dev/", 0) == 0) return spec;
+  // A video file or folder that happens to live under /dev (say /dev/shm) is not a camera.
+  std::error_code ec;
+  const auto status = std::filesystem::status(spec, ec);
+  if (spec.rfind("/dev/", 0) == 0 && !std::filesystem::is_regular_file(status) &&
+      !std::filesystem::is_directory(status))
+    return spec;
   return {};
 }
 

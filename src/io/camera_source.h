@@ -51,7 +51,8 @@ struct CameraOptions {
 // mode) at 160x120 and 9 fps, no OpenCV fallback (it would lose the 16-bit values).
 CameraOptions ThermalCameraOptions();
 
-// "/dev/video3" for "3" or "/dev/video3"; empty when `spec` names no camera.
+// "/dev/video3" for "3" or "/dev/video3"; empty when `spec` names no camera (also for a
+// file or folder under /dev).
 std::string CameraPathOfSpec(const std::string& spec);
 
 // Opens the camera at a device path. Throws InputError "no camera found at ..." when the

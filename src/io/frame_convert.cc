@@ -218,6 +218,12 @@ void MjpegToBgr(std::span<const uint8_t> data, const FrameLayout& layout, cv::Ma
       header.height > kMaxFrameSide)
     BadJpeg("image size " + std::to_string(header.width) + "x" + std::to_string(header.height) +
             " is out of range");
+  // Even a flat grey image costs a few bits per 8x8 block; a stream far smaller than its
+  // claimed size is damaged, and decoding it would only allocate a huge blank image.
+  const size_t pixels = size_t(header.width) * size_t(header.height);
+  if (data.size() < pixels / 4096)
+    BadJpeg(std::to_string(data.size()) + " bytes are too few for a " +
+            std::to_string(header.width) + "x" + std::to_string(header.height) + " image");
   if ((layout.width != 0 && header.width != layout.width) ||
       (layout.height != 0 && header.height != layout.height))
     BadJpeg("image is " + std::to_string(header.width) + "x" + std::to_string(header.height) +
@@ -228,6 +234,7 @@ void MjpegToBgr(std::span<const uint8_t> data, const FrameLayout& layout, cv::Ma
     InsertStandardHuffmanTables(data, scratch);
     stream = *scratch;
   }
+  if (stream.size() > size_t{1} << 30) BadJpeg("frame of more than 1 GiB");
   const cv::Mat encoded(1, static_cast<int>(stream.size()), CV_8UC1,
                         const_cast<uint8_t*>(stream.data()));
   bool decoded = false;

@@ -310,6 +310,16 @@ TEST(MjpegToBgr, BrokenFramesAreInputErrors) {
     if (s.marker == 0xC0)
       no_sof.erase(no_sof.begin() + s.offset, no_sof.begin() + s.offset + s.size);
   ExpectInputError(no_sof, layout, "no frame header");
+  // A header claiming 8000x8000 over a 48x32 image's data: refused before decoding.
+  Bytes huge = jpeg;
+  for (const Segment& s : HeaderSegments(huge))
+    if (s.marker == 0xC0) {
+      huge[s.offset + 5] = 8000 >> 8;
+      huge[s.offset + 6] = 8000 & 0xFF;
+      huge[s.offset + 7] = 8000 >> 8;
+      huge[s.offset + 8] = 8000 & 0xFF;
+    }
+  ExpectInputError(huge, {PixelFormat::kMjpeg, 0, 0}, "too few for a 8000x8000 image");
 }
 
 TEST(MjpegToBgr, RandomlyDamagedFramesDecodeOrFailCleanly) {

@@ -138,6 +138,9 @@ TEST(OpenFrameSource, PicksTheSourceBySpec) {
   EXPECT_EQ(CameraPathOfSpec("2"), "/dev/video2");
   EXPECT_EQ(CameraPathOfSpec("/dev/video10"), "/dev/video10");
   EXPECT_EQ(CameraPathOfSpec("clip.avi"), "");
+  if (fs::is_directory("/dev/shm")) {
+    EXPECT_EQ(CameraPathOfSpec("/dev/shm"), "");  // a folder, not a camera
+  }
 }
 
 TEST(OpenFrameSource, MissingAndWrongInputsAreClearErrors) {
@@ -161,6 +164,10 @@ TEST(OpenFrameSource, MissingAndWrongInputsAreClearErrors) {
             dir / "text.avi" + ": not a readable video file");
   EXPECT_EQ(ErrorOf([&] { OpenFrameSource(dir / "nothing"); }),
             dir / "nothing" + ": no such file or folder");
+  // The OpenCV fallback gives up on a device it cannot read either.
+  EXPECT_EQ(ErrorOf([] { OpenCvCameraSource("/dev/null", 640, 480, 30); }, &code),
+            "/dev/null: OpenCV could not read a frame from it either");
+  EXPECT_EQ(code, ExitCode::kBadInput);
   EXPECT_EQ(ErrorOf([] { OpenThermalCamera("clip.avi"); }),
             "clip.avi is not a thermal camera (expected /dev/videoN or an index)");
   EXPECT_EQ(ErrorOf([] { OpenThermalCamera("/dev/video98"); }),
