@@ -63,6 +63,10 @@ TEST(V4l2Query, NodesThatAreNotCapturingCamerasAreNamed) {
       ErrorOf([&] { CheckCaptureDevice(QueryDevice(meta)); }).find("does not support streaming"),
       std::string::npos);
 
+  camera->fail[VIDIOC_QUERYCAP] = ENODEV;  // unplugged between open and query
+  EXPECT_EQ(ErrorOf([&] { QueryDevice(meta); }),
+            "no camera found at /dev/video-fake (device not present)");
+
   camera->fail[VIDIOC_QUERYCAP] = ENOTTY;
   ExitCode code{};
   EXPECT_NE(ErrorOf([&] { QueryDevice(meta); }, &code).find("not a V4L2 device"),

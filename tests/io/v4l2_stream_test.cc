@@ -44,7 +44,9 @@ TEST(V4l2Stream, DeliversConvertedFramesWithDriverTimestamps) {
     EXPECT_DOUBLE_EQ(frame.t, 100.25);
     ASSERT_EQ(frame.image.size(), cv::Size(640, 480));
     EXPECT_EQ(frame.image.at<cv::Vec3b>(479, 639), cv::Vec3b(0, 0, 0));
+    const uint8_t* buffer = frame.image.data;
     ASSERT_TRUE(source->Read(frame));
+    EXPECT_EQ(frame.image.data, buffer);  // converted into the same buffer, no allocation
     EXPECT_EQ(frame.index, 1);
     EXPECT_NEAR(frame.t, 100.283333, 1e-6);
     EXPECT_EQ(frame.image.at<cv::Vec3b>(0, 0), cv::Vec3b(255, 255, 255));
