@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: all deps configure build demo test bench eval clean
+.PHONY: all deps configure build demo test bench eval eval-synth clean
 
 all: build
 
@@ -29,6 +29,10 @@ bench: build
 # Accuracy on real photos: finger counts and skin chrominance of the sign-digit set.
 eval: build
 	$(BUILD)/bench/eval_sign_digits
+
+# The foundation's detector and tracker on synthetic scenes with exact ground truth.
+eval-synth: build
+	$(BUILD)/bench/eval_synth
 
 clean:
 	rm -rf $(BUILD)

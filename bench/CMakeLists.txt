@@ -8,3 +8,7 @@ target_link_libraries(handar_bench PRIVATE handar_bench_cases)
 
 add_executable(eval_sign_digits eval_main.cc)
 target_link_libraries(eval_sign_digits PRIVATE handar_app)
+
+# The foundation measured on synthetic scenes (make eval-synth).
+add_executable(eval_synth eval_synth.cc)
+target_link_libraries(eval_synth PRIVATE handar_scenes handar_vision)

@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev libglfw3-dev libglm-dev libtinygltf-dev libstb-dev
   xvfb xauth
+  libopencv-contrib-dev
 )
 
 missing=()

@@ -65,6 +65,16 @@ add_library(handar_models STATIC
   synth/test_models.cc)
 target_link_libraries(handar_models PUBLIC handar_render)
 
+# Synthetic scenes with ground truth: posed, rendered hands (src/synth/scene_generator.h);
+# aruco for the marker card.
+add_library(handar_scenes STATIC
+  synth/hand_pose.cc
+  synth/scene_generator.cc
+  synth/scene_models.cc
+  synth/scene_truth.cc
+  synth/detection_score.cc)
+target_link_libraries(handar_scenes PUBLIC handar_render ${OpenCV_LIBS} opencv_aruco)
+
 add_library(handar_app STATIC
   app/config.cc
   app/json_out.cc
@@ -73,8 +83,10 @@ add_library(handar_app STATIC
   app/cmd_config.cc
   app/cmd_bench.cc
   app/cmd_gesture.cc
-  app/cmd_render_snapshots.cc)
-target_link_libraries(handar_app PUBLIC handar_vision handar_gesture handar_render handar_bench_cases
+  app/cmd_render_snapshots.cc
+  app/cmd_synth.cc)
+target_link_libraries(handar_app PUBLIC handar_vision handar_gesture handar_render handar_scenes
+                      handar_bench_cases
                       CLI11::CLI11)
 
 add_executable(handar app/main.cc)

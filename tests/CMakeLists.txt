@@ -16,3 +16,4 @@ target_compile_definitions(handar_tests PRIVATE
 add_dependencies(handar_tests handar)
 gtest_discover_tests(handar_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(render)
+add_subdirectory(synth)

@@ -44,5 +44,6 @@ void AddBenchCommand(CLI::App& app, int* exit_code);
 void AddRenderSnapshotsCommand(CLI::App& app, int* exit_code);
 void AddRecordTemplatesCommand(CLI::App& app, int* exit_code);
 void AddClassifyCommand(CLI::App& app, int* exit_code);
+void AddSynthCommand(CLI::App& app, int* exit_code);
 
 }  // namespace handar

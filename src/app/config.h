@@ -8,6 +8,7 @@
 
 #include "gesture/gesture_classifier.h"
 #include "gesture/hand_template.h"
+#include "synth/scene_generator.h"
 #include "vision/fingertip_tracker.h"
 #include "vision/hand_features.h"
 
@@ -18,6 +19,7 @@ struct Config {
   FingertipTrackerParams tracker;
   HandTemplateParams hand_template;
   GestureClassifierParams classifier;
+  SynthParams synth;
 };
 
 // Visits (section name, Params&) for every section of the config, in file order.
@@ -31,6 +33,7 @@ void ForEachSection(Self& config, F&& f) {
   f("tracker", config.tracker);
   f("template", config.hand_template);
   f("classifier", config.classifier);
+  f("synth", config.synth);
 }
 
 Config LoadConfig(const std::string& path);  // throws InputError

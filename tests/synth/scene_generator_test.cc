@@ -1,0 +1,196 @@
+// Ground truth of the synthetic scenes is consistent with itself and with the pixels:
+// fingertips_3d projected with the intrinsics and pose give fingertips_2d; visible tips
+// lie on the hand's mask; frames do not depend on render order; the ArUco marker is
+// found by OpenCV where the ground truth puts its corners.
+#include "synth/scene_generator.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/aruco.hpp>
+#include <opencv2/calib3d.hpp>
+
+#include "core/errors.h"
+
+namespace handar {
+namespace {
+
+SynthParams Scene(const std::string& sequence, const std::string& gesture = "") {
+  SynthParams p;
+  p.sequence = sequence;
+  p.gesture = gesture;
+  return p;
+}
+
+cv::Matx33d CameraMatrix(const CameraIntrinsics& k) {
+  return {k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1};
+}
+
+// Reads a point list of the gt line back, as a consumer of gt.jsonl would.
+template <class P>
+std::vector<P> Points(const nlohmann::ordered_json& list) {
+  std::vector<P> out;
+  for (const auto& p : list) {
+    if constexpr (std::is_same_v<P, cv::Point3d>)
+      out.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+    else
+      out.emplace_back(p[0].get<double>(), p[1].get<double>());
+  }
+  return out;
+}
+
+cv::Vec3d Vec(const nlohmann::ordered_json& v) {
+  return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+}
+
+struct Case {
+  std::string sequence, gesture;
+  bool marker;
+};
+
+const Case kCases[] = {{"smooth", "", true},       {"fast", "", false},
+                       {"flip", "", false},        {"leave", "", false},
+                       {"two-hands", "", true},    {"static", "zoom_out", false},
+                       {"smooth", "none", false},  {"smooth", "rotate_y", false}};
+
+TEST(SceneGenerator, ProjectedFingertipsMatchTheirImagePositions) {
+  int checked = 0;
+  for (const Case& c : kCases) {
+    SynthParams params = Scene(c.sequence, c.gesture);
+    params.marker = c.marker;
+    SceneGenerator generator(params, 11);
+    cv::Mat bgr, mask;
+    FrameTruth truth;
+    for (int frame : {0, 37, 71}) {
+      generator.Render(frame, &bgr, &mask, &truth);
+      const nlohmann::ordered_json line = TruthToJson(truth, "x.png");
+      const auto& k = line["intrinsics"];
+      const cv::Matx33d camera(k["fx"].get<double>(), 0, k["cx"].get<double>(), 0,
+                               k["fy"].get<double>(), k["cy"].get<double>(), 0, 0, 1);
+      for (const auto& hand : line["hands"]) {
+        std::vector<cv::Point3d> tips = Points<cv::Point3d>(hand["fingertips_3d"]);
+        tips.emplace_back(0, 0, 0);  // the palm centre, the frame's origin
+        std::vector<cv::Point2d> expected = Points<cv::Point2d>(hand["fingertips_2d"]);
+        expected.push_back(Points<cv::Point2d>(nlohmann::ordered_json::array({hand["palm_2d"]}))[0]);
+        std::vector<cv::Point2d> projected;
+        cv::projectPoints(tips, Vec(hand["rvec"]), Vec(hand["tvec"]), camera, cv::noArray(),
+                          projected);
+        for (size_t i = 0; i < tips.size(); ++i, ++checked)
+          EXPECT_LT(cv::norm(projected[i] - expected[i]), 0.1)
+              << c.sequence << " frame " << frame << " point " << i;
+      }
+      // The top level repeats the main hand.
+      EXPECT_EQ(line["fingertips_2d"], line["hands"][0]["fingertips_2d"]);
+      if (c.marker) {
+        const auto& m = line["marker"];
+        const double h = m["size_mm"].get<double>() / 2;
+        const std::vector<cv::Point3d> corners = {{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
+        std::vector<cv::Point2d> projected;
+        cv::projectPoints(corners, Vec(m["rvec"]), Vec(m["tvec"]), camera, cv::noArray(),
+                          projected);
+        const std::vector<cv::Point2d> expected = Points<cv::Point2d>(m["corners_2d"]);
+        for (size_t i = 0; i < 4; ++i) EXPECT_LT(cv::norm(projected[i] - expected[i]), 0.1);
+      } else {
+        EXPECT_TRUE(line["marker"].is_null());
+      }
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(SceneGenerator, VisibleFingertipsLieOnTheMask) {
+  int visible = 0, hidden = 0;
+  for (const Case& c : kCases) {
+    SceneGenerator generator(Scene(c.sequence, c.gesture), 5);
+    cv::Mat bgr, mask;
+    FrameTruth truth;
+    for (int frame = 0; frame < 90; frame += 15) {
+      generator.Render(frame, &bgr, &mask, &truth);
+      ASSERT_EQ(mask.type(), CV_8UC1);
+      ASSERT_EQ(mask.size(), bgr.size());
+      for (const HandTruth& h : truth.hands)
+        for (size_t f = 0; f < 5; ++f) {
+          if (!h.visible[f]) {
+            ++hidden;
+            continue;
+          }
+          ++visible;
+          const cv::Point p(static_cast<int>(std::lround(h.fingertips_2d[f].x)),
+                            static_cast<int>(std::lround(h.fingertips_2d[f].y)));
+          EXPECT_EQ(mask.at<uchar>(p), 255) << c.sequence << " frame " << frame << " finger " << f;
+        }
+    }
+  }
+  EXPECT_GT(visible, 150);
+  EXPECT_GT(hidden, 10);  // the leave, flip and fist frames hide some
+}
+
+TEST(SceneGenerator, FramesDoNotDependOnRenderOrder) {
+  SynthParams params = Scene("two-hands");
+  params.marker = true;
+  SceneGenerator a(params, 3), b(params, 3);
+  cv::Mat first, mask, other, again;
+  FrameTruth truth, truth_again;
+  a.Render(12, &first, &mask, &truth);
+  a.Render(4, &other, &mask, &truth_again);
+  a.Render(12, &again, &mask, &truth_again);
+  EXPECT_EQ(cv::norm(first, again, cv::NORM_INF), 0);
+  b.Render(12, &again, &mask, &truth_again);
+  EXPECT_EQ(cv::norm(first, again, cv::NORM_INF), 0);
+  EXPECT_EQ(TruthToJson(truth, "f").dump(), TruthToJson(truth_again, "f").dump());
+  EXPECT_GT(cv::norm(first, other, cv::NORM_L1), 0);
+}
+
+TEST(SceneGenerator, TheSeedDrawsTheRun) {
+  SceneGenerator a(Scene("smooth"), 1), b(Scene("smooth"), 2);
+  EXPECT_NE(a.camera().fx, b.camera().fx);
+  for (const SceneGenerator* g : {&a, &b}) {
+    // A webcam of 50-65 degrees horizontal field of view, principal point near the centre.
+    EXPECT_GE(g->camera().fx, 500);
+    EXPECT_LE(g->camera().fx, 800);
+    EXPECT_NEAR(g->camera().cx, 319.5, 13);
+  }
+}
+
+TEST(SceneGenerator, TheMarkerIsFoundWhereTheTruthPutsIt) {
+  SynthParams params = Scene("smooth");
+  params.marker = true;
+  params.tilt_max_deg = 25;
+  params.distance_min_mm = 350;
+  params.noise_max = 2;
+  params.jpeg_probability = 0;
+  SceneGenerator generator(params, 8);
+  const cv::Ptr<cv::aruco::Dictionary> dictionary =
+      cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+  int found = 0;
+  cv::Mat bgr, mask;
+  FrameTruth truth;
+  for (int frame = 0; frame < 60; frame += 10) {
+    generator.Render(frame, &bgr, &mask, &truth);
+    ASSERT_TRUE(truth.marker.has_value());
+    std::vector<int> ids;
+    std::vector<std::vector<cv::Point2f>> corners;
+    cv::aruco::detectMarkers(bgr, dictionary, corners, ids);
+    for (size_t i = 0; i < ids.size(); ++i) {
+      if (ids[i] != params.marker_id) continue;
+      ++found;
+      for (size_t k = 0; k < 4; ++k)
+        EXPECT_LT(cv::norm(cv::Point2d(corners[i][k]) - truth.marker->corners_2d[k]), 1.5)
+            << "frame " << frame << " corner " << k;
+    }
+  }
+  EXPECT_GE(found, 5);
+}
+
+TEST(SceneGenerator, BadParamsAreInputErrors) {
+  SynthParams p = Scene("spiral");
+  EXPECT_THROW(SceneGenerator(p, 1), Error);
+  p = Scene("smooth");
+  p.distance_min_mm = 800;
+  EXPECT_THROW(SceneGenerator(p, 1), Error);
+  p = Scene("smooth");
+  p.backgrounds = {"/nonexistent/photo.jpg"};
+  EXPECT_THROW(SceneGenerator(p, 1), Error);
+}
+
+}  // namespace
+}  // namespace handar
