@@ -12,6 +12,7 @@
 #include <map>
 #include <string>
 
+#include "core/paths.h"
 #include "synth/detection_score.h"
 #include "synth/hand_pose.h"
 #include "synth/scene_generator.h"
@@ -27,6 +28,13 @@ struct RunResult {
   int count_right = 0, count_frames = 0;
 };
 
+// The bundled photos without skin-coloured regions.
+SynthParams Clean(SynthParams p) {
+  p.backgrounds = {DataPath("assets/backgrounds/board.jpg"),
+                   DataPath("assets/backgrounds/starry_night.jpg")};
+  return p;
+}
+
 SynthParams Shown(SynthParams p) {
   p.tilt_max_deg = 25;
   p.inplane_max_deg = 30;
@@ -35,7 +43,28 @@ SynthParams Shown(SynthParams p) {
   return p;
 }
 
+RunResult RunOne(const SynthParams& params, uint64_t seed, int frames, bool track,
+                 SequenceScore* score);
+
+// Three runs (seeds `seed`, +1000, +2000) of a third of `frames` each, so a row is not one
+// trajectory, one background crop and one camera only.
 RunResult Run(const SynthParams& params, uint64_t seed, int frames, bool track) {
+  RunResult r;
+  std::array<double, 2> jitter{0, 0};  // sum of squares, count
+  for (uint64_t run = 0; run < 3; ++run) {
+    r.score.NewSequence();
+    const RunResult one = RunOne(params, seed + 1000 * run, frames / 3, track, &r.score);
+    r.count_right += one.count_right;
+    r.count_frames += one.count_frames;
+    jitter[0] += one.jitter_px * one.jitter_px * one.count_frames;
+    jitter[1] += one.count_frames;
+  }
+  r.jitter_px = jitter[1] > 0 ? std::sqrt(jitter[0] / jitter[1]) : 0;
+  return r;
+}
+
+RunResult RunOne(const SynthParams& params, uint64_t seed, int frames, bool track,
+                 SequenceScore* score) {
   SceneGenerator generator(params, seed);
   HandFeatureExtractor extractor{HandFeatureParams()};
   HandTracker tracker{FingertipTrackerParams()};
@@ -43,7 +72,7 @@ RunResult Run(const SynthParams& params, uint64_t seed, int frames, bool track) 
   cv::Mat bgr, mask;
   FrameTruth truth;
   std::vector<Hand> hands;
-  std::map<int, std::vector<cv::Point2d>> tracked;  // id → positions (static jitter)
+  std::array<std::vector<cv::Point2d>, 5> tracked;  // per true finger (static jitter)
   for (int i = 0; i < frames; ++i) {
     generator.Render(i, &bgr, &mask, &truth);
     extractor.Process(bgr, &hands);
@@ -53,7 +82,7 @@ RunResult Run(const SynthParams& params, uint64_t seed, int frames, bool track) 
                                 ? truth.hands.back()
                                 : truth.hands.front();
     const FrameScore s = ScoreFrame(hands, hand, truth.intrinsics);
-    r.score.Add(s);
+    score->Add(s);
     if (s.hand_found) {
       int extended = 0;
       for (size_t f = 0; f < 5; ++f) extended += hand.extended[f] ? 1 : 0;
@@ -61,12 +90,12 @@ RunResult Run(const SynthParams& params, uint64_t seed, int frames, bool track) 
       if (s.matched == extended && s.spurious == 0) ++r.count_right;
     }
     if (params.sequence == "static" && i >= 5)  // after the filters settle
-      for (const Hand& h : hands)
-        for (const Fingertip& t : h.fingertips) tracked[t.id].push_back(cv::Point2d(t.position));
+      for (size_t f = 0; f < 5; ++f)
+        if (s.matched_id[f] >= 0) tracked[f].push_back(s.matched_position[f]);
   }
   double sum = 0;
   int n = 0;
-  for (const auto& [id, points] : tracked) {
+  for (const std::vector<cv::Point2d>& points : tracked) {
     if (points.size() < 10) continue;
     cv::Point2d mean(0, 0);
     for (const cv::Point2d& p : points) mean += p;
@@ -100,11 +129,12 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--frames-per-run") == 0) frames = std::max(1, std::atoi(argv[i + 1]));
   int total = 0;
 
-  // 1. Skin tones: the marker hand, smooth motion, one run per tone and range.
+  // 1. Skin tones: the marker hand, smooth motion, over the photos without skin-coloured
+  // regions, one run per tone and range.
   Header("skin tone (range)", "");
   for (int tone = 1; tone <= 6; ++tone)
     for (bool shown : {false, true}) {
-      SynthParams p;
+      SynthParams p = Clean(SynthParams());
       p.skin_tone = tone;
       if (shown) p = Shown(p);
       const RunResult r = Run(p, 100 + tone, frames, false);
@@ -114,17 +144,32 @@ int main(int argc, char** argv) {
       Row(name.c_str(), r.score);
     }
 
+  // 1b. Backgrounds: each bundled photo alone, skin type 3, as meant.
+  Header("background (type 3)", "");
+  for (const char* photo : {"home.jpg", "building.jpg", "leuven.jpg", "board.jpg",
+                            "starry_night.jpg"}) {
+    SynthParams p;
+    p.skin_tone = 3;
+    p.backgrounds = {DataPath(std::string("assets/backgrounds/") + photo)};
+    const RunResult r = Run(Shown(p), 150, frames, false);
+    total += frames;
+    Row(photo, r.score);
+  }
+
   // 2. Sequences, tracked, in the range the marker is meant to be shown in.
   Header("sequence (tracked)", "id swaps | static jitter px");
   for (const char* sequence : {"static", "smooth", "fast", "flip", "leave", "two-hands"}) {
     SynthParams p;
     p.sequence = sequence;
     p.skin_tone = 3;
-    p = Shown(p);
+    p = Shown(Clean(p));
     const RunResult r = Run(p, 200, frames, true);
     total += frames;
     char extra[64];
-    std::snprintf(extra, sizeof extra, "%d | %.2f", r.score.id_swaps(), r.jitter_px);
+    if (std::string(sequence) == "static")
+      std::snprintf(extra, sizeof extra, "%d | %.2f", r.score.id_swaps(), r.jitter_px);
+    else
+      std::snprintf(extra, sizeof extra, "%d | -", r.score.id_swaps());
     Row(sequence, r.score, extra);
   }
 
@@ -134,7 +179,7 @@ int main(int argc, char** argv) {
     SynthParams p;
     p.gesture = g;
     p.skin_tone = 3;
-    p = Shown(p);
+    p = Shown(Clean(p));
     const RunResult r = Run(p, 300, frames / 2, false);
     total += frames / 2;
     char extra[64];

@@ -59,6 +59,7 @@ FrameScore ScoreFrame(const std::vector<Hand>& detected, const HandTruth& truth,
     ++score.matched;
     score.tip_errors_px.push_back(p.d);
     score.matched_id[p.truth] = hand->fingertips[p.tip].id;
+    score.matched_position[p.truth] = cv::Point2d(hand->fingertips[p.tip].position);
   }
   score.spurious = static_cast<int>(std::count(tip_used.begin(), tip_used.end(), false));
   return score;
@@ -74,12 +75,14 @@ void SequenceScore::Add(const FrameScore& frame) {
     palm_errors_.push_back(frame.palm_error_px);
   }
   tip_errors_.insert(tip_errors_.end(), frame.tip_errors_px.begin(), frame.tip_errors_px.end());
+  const int before = id_swaps_;
   for (size_t f = 0; f < 5; ++f) {
     const int id = frame.matched_id[f];
     if (id < 0) continue;
     if (last_id_[f] >= 0 && id != last_id_[f]) ++id_swaps_;
     last_id_[f] = id;
   }
+  if (id_swaps_ > before) ++frames_with_swaps_;
 }
 
 double SequenceScore::TipErrorPercentile(double q) const { return Percentile(tip_errors_, q); }

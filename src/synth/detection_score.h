@@ -17,6 +17,7 @@ struct FrameScore {
   int spurious = 0;   // detections matched to no true tip
   std::vector<double> tip_errors_px;      // one per matched tip
   std::array<int, 5> matched_id{-1, -1, -1, -1, -1};  // detection id per true finger, -1 none
+  std::array<cv::Point2d, 5> matched_position;        // its position (valid when matched)
   double palm_error_px = -1;              // -1: no hand detected near the true palm
   bool hand_found = false;
 };
@@ -34,11 +35,14 @@ FrameScore ScoreFrame(const std::vector<Hand>& detected, const HandTruth& truth,
 class SequenceScore {
  public:
   void Add(const FrameScore& frame);
+  // The frames added next are another sequence: ids are not compared across the break.
+  void NewSequence() { last_id_.fill(-1); }
   int frames() const { return frames_; }
   int expected() const { return expected_; }
   int matched() const { return matched_; }
   int spurious() const { return spurious_; }
   int id_swaps() const { return id_swaps_; }
+  int frames_with_swaps() const { return frames_with_swaps_; }
   int hands_found() const { return hands_found_; }
   double detection_rate() const { return expected_ > 0 ? double(matched_) / expected_ : 0; }
   // Percentile q in [0, 1] of the matched tips' errors (px); 0 without matches.
@@ -47,6 +51,7 @@ class SequenceScore {
 
  private:
   int frames_ = 0, expected_ = 0, matched_ = 0, spurious_ = 0, id_swaps_ = 0, hands_found_ = 0;
+  int frames_with_swaps_ = 0;
   std::vector<double> tip_errors_, palm_errors_;
   std::array<int, 5> last_id_{-1, -1, -1, -1, -1};
 };

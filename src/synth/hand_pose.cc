@@ -1,5 +1,6 @@
 #include "synth/hand_pose.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -153,6 +154,7 @@ HandRig::HandRig(const GltfModel& model, HandSide side) : side_(side) {
   }
   model_to_hand_ = m;
 
+  MeasureFingertips(model, rest_pose);
   for (size_t f = 0; f < 5; ++f) {
     const glm::vec3 d = glm::normalize(tip(f) - base(f));
     // Toward the thumb: the side of the middle finger the thumb's base is on.
@@ -168,6 +170,34 @@ HandRig::HandRig(const GltfModel& model, HandSide side) : side_(side) {
       chains_[f].flex_axis = glm::cross(d, Orthogonal(n, d));
       chains_[f].spread_axis = thumb_side * n;
     }
+  }
+}
+
+void HandRig::MeasureFingertips(const GltfModel& model, const ModelPose& rest_pose) {
+  std::vector<glm::vec3> vertices;
+  for (size_t n = 0; n < model.nodes.size(); ++n)
+    if (model.nodes[n].mesh >= 0 && model.nodes[n].skin >= 0) {
+      const GltfMesh& mesh = model.meshes[static_cast<size_t>(model.nodes[n].mesh)];
+      for (size_t p = 0; p < mesh.primitives.size(); ++p) {
+        const std::vector<glm::vec3> v =
+            rest_pose.SkinnedPositions(static_cast<int>(n), static_cast<int>(p));
+        vertices.insert(vertices.end(), v.begin(), v.end());
+      }
+    }
+  if (vertices.empty()) throw InputError("synth: " + model.path + " has no skinned mesh");
+  constexpr float kFingerRadiusM = 0.012f;  // vertices this near the axis belong to the finger
+  for (size_t f = 0; f < 5; ++f) {
+    const glm::vec3 distal = Position(rest_[static_cast<size_t>(chains_[f].joints[2])]);
+    const glm::vec3 tip = Position(rest_[static_cast<size_t>(chains_[f].joints[3])]);
+    const float bone = glm::length(tip - distal);
+    const glm::vec3 axis = (tip - distal) / bone;
+    float end = bone;
+    for (const glm::vec3& v : vertices) {
+      const float along = glm::dot(v - distal, axis);
+      if (along > 0 && glm::length(v - distal - along * axis) < kFingerRadiusM)
+        end = std::max(end, along);
+    }
+    tip_extension_m_[f] = end - bone - kFingertipInsetMm / 1000.0;
   }
 }
 
@@ -220,7 +250,12 @@ std::vector<cv::Point3d> HandRig::Joints(const HandShape& shape) const {
 std::array<cv::Point3d, 5> HandRig::Fingertips(const HandShape& shape) const {
   const std::vector<cv::Point3d> joints = Joints(shape);
   std::array<cv::Point3d, 5> tips;
-  for (size_t f = 0; f < 5; ++f) tips[f] = joints[static_cast<size_t>(chains_[f].joints[3])];
+  for (size_t f = 0; f < 5; ++f) {
+    const cv::Point3d& distal = joints[static_cast<size_t>(chains_[f].joints[2])];
+    const cv::Point3d& tip = joints[static_cast<size_t>(chains_[f].joints[3])];
+    const cv::Point3d bone = tip - distal;
+    tips[f] = tip + bone * (1000.0 * tip_extension_m_[f] / cv::norm(bone));
+  }
   return tips;
 }
 

@@ -15,6 +15,12 @@
 // inscribed circle of the rendered open hand's silhouette (what HandExtractor reports
 // as the palm centre), seen frontally at 40 cm; tests/synth checks the agreement.
 //
+// Fingertips: the rig's `*-tip` joints lie about 9 mm inside the end of the finger's
+// mesh, short of where a silhouette's tip (and so the detector's) is. A fingertip here is
+// the point on the distal bone's axis (distal joint → tip joint) kFingertipInsetMm short
+// of the mesh's end along that axis (measured once on the rest mesh), so it projects
+// onto the finger's silhouette near its extreme and still inside it.
+//
 // Flexion is about each finger's own joint axis: at rest, a finger's flexion axis is
 // d × n (d: knuckle → tip, n: palm normal made orthogonal to d), so positive flexion
 // curls the finger toward the palm; spread (abduction) turns the finger about the palm
@@ -84,7 +90,8 @@ class HandRig {
 
   // Sets the joint overrides of `pose` for `shape`.
   void Apply(const HandShape& shape, ModelPose* pose) const;
-  // The five `*-tip` joints of `shape` in the hand frame (mm), thumb→little.
+  // The five fingertips of `shape` (see the file comment) in the hand frame (mm),
+  // thumb→little.
   std::array<cv::Point3d, 5> Fingertips(const HandShape& shape) const;
   // Every joint of `shape` (rig order, names by JointNames()) in the hand frame (mm).
   std::vector<cv::Point3d> Joints(const HandShape& shape) const;
@@ -98,14 +105,17 @@ class HandRig {
   HandSide side() const { return side_; }
 
   // Measured palm-centre constants (see the file comment).
-  static constexpr double kPalmCentreAlong = 0.62;
+  static constexpr double kPalmCentreAlong = 0.70;
   static constexpr double kPalmCentreAcross = 0.0;
+  static constexpr double kFingertipInsetMm = 1.5;
 
  private:
   struct Chain {
     std::array<int, 4> joints;  // indices into joint_names_: base → tip
     glm::vec3 flex_axis, spread_axis;  // model space, at rest
   };
+  // tip_extension_m_ from the rest mesh: how far each finger reaches past its tip joint.
+  void MeasureFingertips(const GltfModel& model, const ModelPose& rest_pose);
   // Model-space transforms of every rig joint for `shape`.
   std::vector<glm::mat4> Posed(const HandShape& shape) const;
 
@@ -113,6 +123,7 @@ class HandRig {
   std::vector<std::string> joint_names_;
   std::vector<glm::mat4> rest_;  // model space
   std::array<Chain, 5> chains_;
+  std::array<double, 5> tip_extension_m_{};  // tip joint → fingertip along the distal bone
   cv::Matx44d model_to_hand_;
 };
 

@@ -38,6 +38,10 @@ constexpr double kOcclusionMm = 12;
 // Shapes of the "none" and two-hands cycles hold this long, blending over the first 0.3 s.
 constexpr double kShapeHoldS = 1.5, kShapeBlendS = 0.3;
 const char* const kNullPoses[] = {"relaxed", "fist", "four_fingers"};
+// Real photos; the first three hold large regions the static skin box takes for skin
+// (beige walls, brick), the last two none (tests/synth measures the hand stages on these).
+const char* const kBundledBackgrounds[] = {"home.jpg", "building.jpg", "leuven.jpg", "board.jpg",
+                                           "starry_night.jpg"};
 
 cv::Matx33d Rotation(const cv::Vec3d& axis, double deg) {
   cv::Matx33d r;
@@ -156,7 +160,7 @@ void SceneGenerator::Impl::DrawRunConstants() {
 
   std::vector<std::string> files = params.backgrounds;
   if (files.empty())
-    for (const char* name : {"home.jpg", "building.jpg", "leuven.jpg"})
+    for (const char* name : kBundledBackgrounds)
       files.push_back(DataPath(std::string("assets/backgrounds/") + name));
   const cv::Mat photo =
       LoadBgrImage(files[Hash(seed, kBackground, 0) % static_cast<uint64_t>(files.size())]);

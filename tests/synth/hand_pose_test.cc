@@ -31,22 +31,29 @@ class HandPose : public ::testing::TestWithParam<HandSide> {
 
 TEST_P(HandPose, FrameAxesFollowTheContract) {
   const std::array<cv::Point3d, 5> tips = Tips("outstretched");
-  // y toward the middle finger: its tip lies far up the y axis, near x = 0.
-  EXPECT_GT(tips[2].y, 70);
-  EXPECT_LT(std::abs(tips[2].x), 15);
+  // y points at the middle finger's knuckle; its tip lies far up the y axis.
+  const std::vector<std::string>& names = rig_->JointNames();
+  const size_t knuckle = static_cast<size_t>(
+      std::find(names.begin(), names.end(), "middle-finger-phalanx-proximal") - names.begin());
+  const cv::Point3d k = rig_->Joints(FindNamedPose("outstretched").shape)[knuckle];
+  EXPECT_NEAR(k.x, 0, 1e-4);  // float rig: 1e-4 mm
+  EXPECT_LT(std::abs(k.z), 15);  // near the palm plane (wrist, index and little knuckles)
+  EXPECT_GT(k.y, 20);
+  EXPECT_GT(tips[2].y, 90);
+  EXPECT_LT(std::abs(tips[2].x), 30);
   // The thumb on its side of x, the little finger on the other.
   EXPECT_GT(ThumbSign() * tips[0].x, 30);
   EXPECT_LT(ThumbSign() * tips[4].x, -20);
-  // A flat hand: every tip close to the palm plane.
-  for (const cv::Point3d& t : tips) EXPECT_LT(std::abs(t.z), 30) << t;
+  // A flat hand: the finger tips close to the palm plane; the thumb rests in front of it.
+  for (size_t f = 1; f < 5; ++f) EXPECT_LT(std::abs(tips[f].z), 20) << tips[f];
+  EXPECT_GT(tips[0].z, 20);
   // The frame's origin is the palm centre: between the wrist and the knuckles.
   const cv::Point3d wrist = rig_->wrist();
   EXPECT_LT(wrist.y, -25);
   EXPECT_GT(wrist.y, -80);
 }
 
-TEST_P(HandPose, ZPointsOutOfThePalm) {
-  // The relaxed thumb rests in front of the palm; a curled finger ends in front of it.
+TEST_P(HandPose, CurlingMovesTowardThePalmSide) {
   HandShape shape = FindNamedPose("outstretched").shape;
   const cv::Point3d straight = rig_->Fingertips(shape)[1];
   shape.fingers[1].flexion_deg = {60, 60, 30};
@@ -69,11 +76,11 @@ TEST_P(HandPose, FlexionBendsEachJointAboutItsOwnAxis) {
   const size_t distal = index("middle-finger-phalanx-distal");
   const size_t tip = index("middle-finger-tip");
   const size_t intermediate = index("middle-finger-phalanx-intermediate");
-  EXPECT_LT(cv::norm(bent[distal] - rest[distal]), 1e-6);
-  EXPECT_LT(cv::norm(bent[intermediate] - rest[intermediate]), 1e-6);
+  EXPECT_LT(cv::norm(bent[distal] - rest[distal]), 1e-4);
+  EXPECT_LT(cv::norm(bent[intermediate] - rest[intermediate]), 1e-4);
   const cv::Point3d before = rest[tip] - rest[distal], after = bent[tip] - bent[distal];
-  EXPECT_NEAR(cv::norm(before), cv::norm(after), 1e-6);
-  EXPECT_NEAR(before.dot(after), 0, 1e-6 * cv::norm(before) * cv::norm(before));
+  EXPECT_NEAR(cv::norm(before), cv::norm(after), 1e-4);
+  EXPECT_NEAR(before.dot(after), 0, 1e-3 * cv::norm(before) * cv::norm(before));  // 90 deg
   EXPECT_GT(after.z, 0.9 * cv::norm(after));  // it now points out of the palm
 }
 

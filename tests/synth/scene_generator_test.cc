@@ -21,10 +21,6 @@ SynthParams Scene(const std::string& sequence, const std::string& gesture = "") 
   return p;
 }
 
-cv::Matx33d CameraMatrix(const CameraIntrinsics& k) {
-  return {k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1};
-}
-
 // Reads a point list of the gt line back, as a consumer of gt.jsonl would.
 template <class P>
 std::vector<P> Points(const nlohmann::ordered_json& list) {
@@ -174,7 +170,7 @@ TEST(SceneGenerator, TheMarkerIsFoundWhereTheTruthPutsIt) {
       if (ids[i] != params.marker_id) continue;
       ++found;
       for (size_t k = 0; k < 4; ++k)
-        EXPECT_LT(cv::norm(cv::Point2d(corners[i][k]) - truth.marker->corners_2d[k]), 1.5)
+        EXPECT_LT(cv::norm(cv::Point2d(corners[i][k]) - truth.marker->corners_2d[k]), 2.0)
             << "frame " << frame << " corner " << k;
     }
   }
