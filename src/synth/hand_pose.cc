@@ -143,7 +143,7 @@ HandRig::HandRig(const GltfModel& model, HandSide side) : side_(side) {
   const glm::vec3 knuckles = (base(1) + base(2) + base(3) + base(4)) / 4.0f;
   const glm::vec3 ulnar = Orthogonal(base(4) - base(1), n);
   const glm::vec3 c = w + static_cast<float>(kPalmCentreAlong) * (knuckles - w) +
-                      static_cast<float>(kPalmCentreAcross) * ulnar;
+                      static_cast<float>(kPalmCentreAcrossMm / 1000.0) * ulnar;
   const glm::vec3 y = Orthogonal(base(2) - c, n);
   const glm::vec3 x = glm::cross(y, n);
   cv::Matx44d m = cv::Matx44d::eye();

@@ -9,11 +9,14 @@
 //
 // Palm centre: the point of the palm's mid-plane (the plane of the wrist and the
 // knuckle joints, which lie inside the palm at about half its thickness) at
-//   c = wrist + kPalmCentreAlong · (mean knuckle − wrist) + kPalmCentreAcross · ulnar,
-// with ulnar the in-plane unit vector from the index toward the little-finger knuckle.
-// The two constants were measured so that c projects onto the centre of the largest
-// inscribed circle of the rendered open hand's silhouette (what HandExtractor reports
-// as the palm centre), seen frontally at 40 cm; tests/synth checks the agreement.
+//   c = wrist + kPalmCentreAlong · (mean knuckle − wrist) + kPalmCentreAcrossMm · ulnar,
+// with ulnar the in-plane unit vector from the index toward the little-finger knuckle
+// (knuckle: the `*-phalanx-proximal` joint). The two constants were measured so that c
+// projects onto the centre of the largest inscribed circle of the rendered outstretched
+// hand's silhouette with its forearm (what HandExtractor reports as the palm centre),
+// seen frontally at 40-50 cm: over 12 such renders (seeds 1-12, skin type 3) the detected
+// centre lies on average 0.5 mm across and 0.4 mm along the hand from c.
+// tests/synth/foundation_on_synth_test.cc checks the agreement on moving hands.
 //
 // Fingertips: the rig's `*-tip` joints lie about 9 mm inside the end of the finger's
 // mesh, short of where a silhouette's tip (and so the detector's) is. A fingertip here is
@@ -105,8 +108,8 @@ class HandRig {
   HandSide side() const { return side_; }
 
   // Measured palm-centre constants (see the file comment).
-  static constexpr double kPalmCentreAlong = 0.70;
-  static constexpr double kPalmCentreAcross = 0.0;
+  static constexpr double kPalmCentreAlong = 0.65;
+  static constexpr double kPalmCentreAcrossMm = -3.7;  // negative: toward the thumb
   static constexpr double kFingertipInsetMm = 1.5;
 
  private:

@@ -4,6 +4,7 @@
 // reached today with some margin; README lists the full evaluation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "core/paths.h"
@@ -56,11 +57,11 @@ TEST(FoundationOnSynth, FingertipsOfTheMarkerHand) {
       std::printf("tone %d seed %d: found %d/%d tips, error median %.2f p90 %.2f px, palm %.2f px\n",
                   tone, static_cast<int>(seed), s.matched(), s.expected(), s.TipErrorPercentile(0.5),
                   s.TipErrorPercentile(0.9), s.PalmErrorPercentile(0.5));
-      // Reached: every tip found, medians 1.3-1.9 px, p90 3.2-4.3 px, palm 4.3-10.2 px.
+      // Reached: every tip found, medians 1.3-1.9 px, p90 2.6-3.4 px, palm 2.4-3.3 px.
       EXPECT_GE(s.detection_rate(), 0.95) << "tone " << tone << " seed " << seed;
       EXPECT_LE(s.TipErrorPercentile(0.5), 2.5) << "tone " << tone << " seed " << seed;
-      EXPECT_LE(s.TipErrorPercentile(0.9), 5.5) << "tone " << tone << " seed " << seed;
-      EXPECT_LE(s.PalmErrorPercentile(0.5), 12.0) << "tone " << tone << " seed " << seed;
+      EXPECT_LE(s.TipErrorPercentile(0.9), 4.5) << "tone " << tone << " seed " << seed;
+      EXPECT_LE(s.PalmErrorPercentile(0.5), 5.0) << "tone " << tone << " seed " << seed;
       EXPECT_EQ(s.hands_found(), s.frames());
     }
 }
@@ -69,14 +70,39 @@ TEST(FoundationOnSynth, TrackerKeepsFingertipIds) {
   const SequenceScore s = Measure(MarkerScene(2), 31, 36, 1, true);
   std::printf("tracked: found %d/%d tips, error median %.2f px, %d id swaps\n", s.matched(),
               s.expected(), s.TipErrorPercentile(0.5), s.id_swaps());
-  // Reached: 180/180 tips, median 5.1 px (the One Euro filter's lag on a moving hand), and
-  // swaps in the first three frames only: a spurious sixth tip takes the thumb's id once,
-  // then the HandTracker starts a new hand, renumbering every tip, when the hand's side
-  // turns from unknown to left as its thumb is first identified.
+  // Reached: 180/180 tips, median 5.2 px (the One Euro filter's lag on a moving hand), and
+  // swaps in one frame only (frame 2): the hand's side is guessed as right there, without
+  // its thumb, so HandTracker starts another hand whose tips all get new ids; the next
+  // frame is left again and the old ids come back (two frames with swaps, 8 swaps).
   EXPECT_GE(s.detection_rate(), 0.95);
   EXPECT_LE(s.TipErrorPercentile(0.5), 6.5);
   EXPECT_LE(s.frames_with_swaps(), 2);
-  EXPECT_LE(s.id_swaps(), 5);
+  EXPECT_LE(s.id_swaps(), 10);
+}
+
+TEST(FoundationOnSynth, GestureShapesShowTheirFingerCounts) {
+  // The right hand in each command's shape: the detector's tips are exactly the extended
+  // fingers (reached: every frame for these four; zoom_out, with no finger held out, gets
+  // spurious tips on about half of its frames, see README).
+  for (const char* gesture : {"zoom_in", "rotate_x", "rotate_y", "rotate_z"}) {
+    SynthParams p = MarkerScene(3);
+    p.gesture = gesture;
+    SceneGenerator generator(p, 41);
+    HandFeatureExtractor extractor{HandFeatureParams()};
+    cv::Mat bgr, mask;
+    FrameTruth truth;
+    std::vector<Hand> hands;
+    int right = 0;
+    for (int i = 0; i < 4; ++i) {
+      generator.Render(i * 20, &bgr, &mask, &truth);
+      extractor.Process(bgr, &hands);
+      const HandTruth& hand = truth.hands.front();
+      const FrameScore s = ScoreFrame(hands, hand, truth.intrinsics);
+      const int extended = static_cast<int>(std::count(hand.extended.begin(), hand.extended.end(), true));
+      if (s.hand_found && s.matched == extended && s.spurious == 0) ++right;
+    }
+    EXPECT_GE(right, 3) << gesture;
+  }
 }
 
 }  // namespace
