@@ -1,7 +1,7 @@
 // `make eval-synth`: the foundation's hand features and fingertip tracker measured on
 // synthetic scenes with exact ground truth (src/synth/scene_generator.h), as tables:
 //  1. per Fitzpatrick skin tone, the marker hand over the full variation range and in the
-//     "shown as meant" range (tilt <= 25 deg, fingers up +-30 deg, 40-65 cm);
+//     "shown as meant" range (tilt <= 25 deg, fingers up +-30 deg, 45-70 cm);
 //  2. per sequence kind, with tracking: detection, errors, id swaps, static jitter;
 //  3. per gesture shape: how often the count of detected fingertips is right.
 // Usage: eval_synth [--frames-per-run N] (default 60).
@@ -38,8 +38,8 @@ SynthParams Clean(SynthParams p) {
 SynthParams Shown(SynthParams p) {
   p.tilt_max_deg = 25;
   p.inplane_max_deg = 30;
-  p.distance_min_mm = 400;
-  p.distance_max_mm = 650;
+  p.distance_min_mm = 450;  // the whole hand in the frame with the narrowest camera drawn
+  p.distance_max_mm = 700;
   return p;
 }
 
@@ -83,11 +83,10 @@ RunResult RunOne(const SynthParams& params, uint64_t seed, int frames, bool trac
                                 : truth.hands.front();
     const FrameScore s = ScoreFrame(hands, hand, truth.intrinsics);
     score->Add(s);
+    // The count is right when every extended tip in the image is found and nothing else.
     if (s.hand_found) {
-      int extended = 0;
-      for (size_t f = 0; f < 5; ++f) extended += hand.extended[f] ? 1 : 0;
       ++r.count_frames;
-      if (s.matched == extended && s.spurious == 0) ++r.count_right;
+      if (s.matched == s.expected && s.spurious == 0) ++r.count_right;
     }
     if (params.sequence == "static" && i >= 5)  // after the filters settle
       for (size_t f = 0; f < 5; ++f)

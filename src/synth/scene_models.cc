@@ -40,7 +40,9 @@ GltfModel MakeForearmModel(const cv::Point3d& wrist_mm) {
 
   // Semi-axes across (x) and through (z) the arm, at the wrist and at the far end.
   constexpr int kSegments = 32;
-  constexpr double kStart = 12, kLength = 280;  // mm: inside the wrist, toward the elbow
+  // Long enough to leave the frame at every distance drawn, as a real arm does: a hand
+  // wholly inside the frame with its arm would look like a floating limb.
+  constexpr double kStart = 12, kLength = 650;  // mm: from inside the wrist, past the elbow
   constexpr double kAx0 = 22, kAz0 = 15, kAx1 = 29, kAz1 = 21;
   GltfPrimitive p;
   p.material = 0;
