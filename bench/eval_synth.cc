@@ -105,17 +105,20 @@ RunResult RunOne(const SynthParams& params, uint64_t seed, int frames, bool trac
   return r;
 }
 
-void Row(const char* name, const SequenceScore& s, const char* extra = "") {
-  std::printf("| %-22s | %5d | %5.1f %% | %5.1f %% | %5.2f | %5.2f | %5.2f | %s\n", name,
+void Row(const char* name, const SequenceScore& s, const std::string& extra = "") {
+  std::printf("| %-22s | %5d | %5.1f %% | %5.1f %% | %5.2f | %5.2f | %5.2f |%s\n", name,
               s.frames(), 100.0 * s.hands_found() / std::max(1, s.frames()),
               100.0 * s.detection_rate(), s.TipErrorPercentile(0.5), s.TipErrorPercentile(0.9),
-              s.PalmErrorPercentile(0.5), extra);
+              s.PalmErrorPercentile(0.5), extra.empty() ? "" : (" " + extra + " |").c_str());
 }
 
-void Header(const char* what, const char* extra) {
+// `extra`: further column titles, each ending in " |".
+void Header(const char* what, const std::string& extra, int extra_columns) {
   std::printf("\n| %-22s | frames | hand found | tips found | tip err median px | p90 px | "
-              "palm err median px | %s\n|---|---|---|---|---|---|---|---|\n",
-              what, extra);
+              "palm err median px |%s\n|",
+              what, extra.empty() ? "" : (" " + extra).c_str());
+  for (int c = 0; c < 7 + extra_columns; ++c) std::printf("---|");
+  std::printf("\n");
 }
 
 }  // namespace
@@ -130,7 +133,7 @@ int main(int argc, char** argv) {
 
   // 1. Skin tones: the marker hand, smooth motion, over the photos without skin-coloured
   // regions, one run per tone and range.
-  Header("skin tone (range)", "");
+  Header("skin tone (range)", "", 0);
   for (int tone = 1; tone <= 6; ++tone)
     for (bool shown : {false, true}) {
       SynthParams p = Clean(SynthParams());
@@ -144,7 +147,7 @@ int main(int argc, char** argv) {
     }
 
   // 1b. Backgrounds: each bundled photo alone, skin type 3, as meant.
-  Header("background (type 3)", "");
+  Header("background (type 3)", "", 0);
   for (const char* photo : {"home.jpg", "building.jpg", "leuven.jpg", "board.jpg",
                             "starry_night.jpg"}) {
     SynthParams p;
@@ -156,7 +159,7 @@ int main(int argc, char** argv) {
   }
 
   // 2. Sequences, tracked, in the range the marker is meant to be shown in.
-  Header("sequence (tracked)", "id swaps | static jitter px");
+  Header("sequence (tracked)", "id swaps | static jitter px |", 2);
   for (const char* sequence : {"static", "smooth", "fast", "flip", "leave", "two-hands"}) {
     SynthParams p;
     p.sequence = sequence;
@@ -173,7 +176,7 @@ int main(int argc, char** argv) {
   }
 
   // 3. Gesture shapes of the right hand: exact fingertip count.
-  Header("gesture (right hand)", "exact tip count");
+  Header("gesture (right hand)", "exact tip count |", 1);
   for (const std::string& g : GestureNames()) {
     SynthParams p;
     p.gesture = g;
