@@ -24,7 +24,7 @@ namespace {
 
 struct RunResult {
   SequenceScore score;
-  double jitter_px = 0;     // RMS deviation of tracked tips from their mean (static only)
+  double jitter_px = 0;  // RMS deviation of tracked tips from their mean (static only)
   int count_right = 0, count_frames = 0;
 };
 
@@ -106,17 +106,18 @@ RunResult RunOne(const SynthParams& params, uint64_t seed, int frames, bool trac
 }
 
 void Row(const char* name, const SequenceScore& s, const std::string& extra = "") {
-  std::printf("| %-22s | %5d | %5.1f %% | %5.1f %% | %5.2f | %5.2f | %5.2f |%s\n", name,
-              s.frames(), 100.0 * s.hands_found() / std::max(1, s.frames()),
-              100.0 * s.detection_rate(), s.TipErrorPercentile(0.5), s.TipErrorPercentile(0.9),
-              s.PalmErrorPercentile(0.5), extra.empty() ? "" : (" " + extra + " |").c_str());
+  std::printf("| %-22s | %5d | %5.1f %% | %5.1f %% | %5.2f | %5.2f | %5.2f |%s\n", name, s.frames(),
+              100.0 * s.hands_found() / std::max(1, s.frames()), 100.0 * s.detection_rate(),
+              s.TipErrorPercentile(0.5), s.TipErrorPercentile(0.9), s.PalmErrorPercentile(0.5),
+              extra.empty() ? "" : (" " + extra + " |").c_str());
 }
 
 // `extra`: further column titles, each ending in " |".
 void Header(const char* what, const std::string& extra, int extra_columns) {
-  std::printf("\n| %-22s | frames | hand found | tips found | tip err median px | p90 px | "
-              "palm err median px |%s\n|",
-              what, extra.empty() ? "" : (" " + extra).c_str());
+  std::printf(
+      "\n| %-22s | frames | hand found | tips found | tip err median px | p90 px | "
+      "palm err median px |%s\n|",
+      what, extra.empty() ? "" : (" " + extra).c_str());
   for (int c = 0; c < 7 + extra_columns; ++c) std::printf("---|");
   std::printf("\n");
 }
@@ -148,8 +149,8 @@ int main(int argc, char** argv) {
 
   // 1b. Backgrounds: each bundled photo alone, skin type 3, as meant.
   Header("background (type 3)", "", 0);
-  for (const char* photo : {"home.jpg", "building.jpg", "leuven.jpg", "board.jpg",
-                            "starry_night.jpg"}) {
+  for (const char* photo :
+       {"home.jpg", "building.jpg", "leuven.jpg", "board.jpg", "starry_night.jpg"}) {
     SynthParams p;
     p.skin_tone = 3;
     p.backgrounds = {DataPath(std::string("assets/backgrounds/") + photo)};

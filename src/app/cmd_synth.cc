@@ -69,14 +69,17 @@ SynthParams Params(const SynthOptions& o, const Config& config) {
   p.backgrounds = o.backgrounds;
   if (o.frames < 1) throw InputError("synth: --frames must be at least 1");
   if (p.marker && p.gesture.size() && p.sequence != "two-hands")
-    throw InputError("synth: --marker needs the left hand: use it without --gesture or with "
-                     "--sequence two-hands");
+    throw InputError(
+        "synth: --marker needs the left hand: use it without --gesture or with "
+        "--sequence two-hands");
   ValidateParams(p, "synth");
   return p;
 }
 
 int RunSynth(const SynthOptions& options, const Config& config) {
   const SynthParams params = Params(options, config);
+  if (fs::exists(options.out) && !fs::is_directory(options.out))
+    throw InputError("synth: --out " + options.out + " exists and is not a folder");
   SceneGenerator generator(params, options.seed);
   for (const char* sub : {"frames", "masks"}) fs::create_directories(fs::path(options.out) / sub);
   const bool progress = isatty(STDERR_FILENO) != 0;

@@ -7,7 +7,9 @@
 namespace handar {
 namespace {
 
-double Distance(const cv::Point2d& a, const cv::Point2d& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+double Distance(const cv::Point2d& a, const cv::Point2d& b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
 
 double Percentile(std::vector<double> values, double q) {
   if (values.empty()) return 0;
@@ -24,8 +26,8 @@ FrameScore ScoreFrame(const std::vector<Hand>& detected, const HandTruth& truth,
   std::vector<size_t> wanted;
   for (size_t f = 0; f < 5; ++f) {
     const cv::Point2d& p = truth.fingertips_2d[f];
-    const bool inside = p.x >= border_px && p.y >= border_px && p.x <= camera.width - 1 - border_px &&
-                        p.y <= camera.height - 1 - border_px;
+    const bool inside = p.x >= border_px && p.y >= border_px &&
+                        p.x <= camera.width - 1 - border_px && p.y <= camera.height - 1 - border_px;
     if (truth.extended[f] && truth.visible[f] && inside) wanted.push_back(f);
   }
   score.expected = static_cast<int>(wanted.size());
@@ -46,8 +48,8 @@ FrameScore ScoreFrame(const std::vector<Hand>& detected, const HandTruth& truth,
   std::vector<Pair> pairs;
   for (size_t f : wanted)
     for (size_t k = 0; k < hand->fingertips.size(); ++k)
-      pairs.push_back({Distance(cv::Point2d(hand->fingertips[k].position), truth.fingertips_2d[f]),
-                       f, k});
+      pairs.push_back(
+          {Distance(cv::Point2d(hand->fingertips[k].position), truth.fingertips_2d[f]), f, k});
   std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.d < b.d; });
   std::array<bool, 5> truth_used{};
   std::vector<bool> tip_used(hand->fingertips.size(), false);

@@ -12,13 +12,13 @@
 namespace handar {
 
 struct FrameScore {
-  int expected = 0;   // true tips of extended, visible fingers (not on the image border)
-  int matched = 0;    // of those, tips with a detection within the gate
-  int spurious = 0;   // detections matched to no true tip
-  std::vector<double> tip_errors_px;      // one per matched tip
+  int expected = 0;  // true tips of extended, visible fingers (not on the image border)
+  int matched = 0;   // of those, tips with a detection within the gate
+  int spurious = 0;  // detections matched to no true tip
+  std::vector<double> tip_errors_px;                  // one per matched tip
   std::array<int, 5> matched_id{-1, -1, -1, -1, -1};  // detection id per true finger, -1 none
   std::array<cv::Point2d, 5> matched_position;        // its position (valid when matched)
-  double palm_error_px = -1;              // -1: no hand detected near the true palm
+  double palm_error_px = -1;                          // -1: no hand detected near the true palm
   bool hand_found = false;
 };
 

@@ -33,27 +33,34 @@ std::vector<NamedPose> MakeNamedPoses() {
   const FingerAngles folded_thumb = Finger(20, 30, 40, -15);
   const FingerAngles curled = Finger(85, 100, 65);
   std::vector<NamedPose> poses;
-  poses.push_back({"outstretched", "",
+  poses.push_back({"outstretched",
+                   "",
                    {{straight_thumb, Finger(0, 0, 0, 10), Finger(0, 0, 0, 1), Finger(0, 0, 0, -9),
                      Finger(0, 0, 0, -20)}}});
-  poses.push_back({"relaxed", "",
+  poses.push_back({"relaxed",
+                   "",
                    {{Finger(10, 15, 15), Finger(20, 30, 20, 4), Finger(25, 35, 20),
                      Finger(30, 40, 20, -4), Finger(35, 45, 25, -8)}}});
   poses.push_back({"fist", "", {{folded_thumb, curled, curled, curled, curled}}});
-  poses.push_back({"open_palm", "zoom_in",
+  poses.push_back({"open_palm",
+                   "zoom_in",
                    {{Finger(0, 0, 0, 12), Finger(0, 0, 0, 9), Finger(0, 0, 0, 0),
                      Finger(0, 0, 0, -9), Finger(0, 0, 0, -18)}}});
-  poses.push_back({"o_shape", "zoom_out",
+  poses.push_back({"o_shape",
+                   "zoom_out",
                    {{Finger(30, 30, 25, -10), Finger(40, 65, 45), Finger(45, 65, 45),
                      Finger(50, 65, 45), Finger(55, 65, 45)}}});
-  poses.push_back({"one_finger", "rotate_x",
-                   {{folded_thumb, Finger(0, 0, 0, 0), curled, curled, curled}}});
-  poses.push_back({"two_fingers", "rotate_y",
+  poses.push_back(
+      {"one_finger", "rotate_x", {{folded_thumb, Finger(0, 0, 0, 0), curled, curled, curled}}});
+  poses.push_back({"two_fingers",
+                   "rotate_y",
                    {{folded_thumb, Finger(0, 0, 0, 8), Finger(0, 0, 0, -6), curled, curled}}});
   poses.push_back(
-      {"three_fingers", "rotate_z",
+      {"three_fingers",
+       "rotate_z",
        {{folded_thumb, Finger(0, 0, 0, 9), Finger(0, 0, 0, 0), Finger(0, 0, 0, -9), curled}}});
-  poses.push_back({"four_fingers", "",
+  poses.push_back({"four_fingers",
+                   "",
                    {{folded_thumb, Finger(0, 0, 0, 10), Finger(0, 0, 0, 1), Finger(0, 0, 0, -9),
                      Finger(0, 0, 0, -20)}}});
   return poses;
@@ -163,8 +170,7 @@ HandRig::HandRig(const GltfModel& model, HandSide side) : side_(side) {
       // The thumb curls toward the palm centre and a little out of the palm.
       chains_[f].flex_axis = glm::cross(d, Orthogonal(glm::normalize(c - base(0)) + 0.5f * n, d));
       // Away from the fingers: the index knuckle's side, reversed.
-      const float index_side =
-          glm::dot(glm::cross(n, d), base(1) - base(0)) > 0 ? 1.0f : -1.0f;
+      const float index_side = glm::dot(glm::cross(n, d), base(1) - base(0)) > 0 ? 1.0f : -1.0f;
       chains_[f].spread_axis = -index_side * n;
     } else {
       chains_[f].flex_axis = glm::cross(d, Orthogonal(n, d));

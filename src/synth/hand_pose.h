@@ -114,7 +114,7 @@ class HandRig {
 
  private:
   struct Chain {
-    std::array<int, 4> joints;  // indices into joint_names_: base → tip
+    std::array<int, 4> joints;         // indices into joint_names_: base → tip
     glm::vec3 flex_axis, spread_axis;  // model space, at rest
   };
   // tip_extension_m_ from the rest mesh: how far each finger reaches past its tip joint.

@@ -177,13 +177,12 @@ void SceneGenerator::Impl::DrawRunConstants() {
              cv::Size(params.width, params.height), 0, 0, cv::INTER_AREA);
   if (Hash(seed, kBackground, 4) & 1) cv::flip(background, background, 1);
 
-  skin_tone = params.skin_tone > 0 ? params.skin_tone
-                                   : 1 + static_cast<int>(Hash(seed, kSkin, 0) % 6);
+  skin_tone =
+      params.skin_tone > 0 ? params.skin_tone : 1 + static_cast<int>(Hash(seed, kSkin, 0) % 6);
   // The key light comes from in front of the hand, above or beside it.
-  light.toward_light =
-      cv::normalize(cv::Vec3d(Uniform(Hash(seed, kLight, 0), -0.8, 0.8),
-                              Uniform(Hash(seed, kLight, 1), -1.0, -0.1),
-                              Uniform(Hash(seed, kLight, 2), -0.9, -0.3)));
+  light.toward_light = cv::normalize(cv::Vec3d(Uniform(Hash(seed, kLight, 0), -0.8, 0.8),
+                                               Uniform(Hash(seed, kLight, 1), -1.0, -0.1),
+                                               Uniform(Hash(seed, kLight, 2), -0.9, -0.3)));
   light.intensity = Uniform(Hash(seed, kLight, 3), 2.0, 4.0);
   light.ambient = Uniform(Hash(seed, kLight, 4), 0.6, 1.2);
   noise_sigma = Uniform(Hash(seed, kNoise, 0), 0, params.noise_max);
@@ -260,8 +259,7 @@ void SceneGenerator::Impl::Shape(HandSide side, double s, HandState* state) cons
   for (size_t f = 0; f < 5; ++f) {
     FingerAngles& a = state->shape.fingers[f];
     for (size_t j = 0; j < 3; ++j)
-      a.flexion_deg[j] +=
-          4 * (0.5 + 0.5 * synth_random::Wave(seed, 100 + f * 4 + j, s, 1.5, 5));
+      a.flexion_deg[j] += 4 * (0.5 + 0.5 * synth_random::Wave(seed, 100 + f * 4 + j, s, 1.5, 5));
     a.spread_deg += 2 * synth_random::Wave(seed, 100 + f * 4 + 3, s, 1.5, 5);
   }
 }
@@ -320,8 +318,8 @@ HandTruth SceneGenerator::Impl::Truth(const HandState& state) const {
     if (c[2] <= kNearMm || !InImage(camera, p)) continue;
     h.in_view = true;
     // Hidden when the surface seen at the tip's pixel is well in front of the tip.
-    const float seen = depth.at<float>(static_cast<int>(std::lround(p.y)),
-                                       static_cast<int>(std::lround(p.x)));
+    const float seen =
+        depth.at<float>(static_cast<int>(std::lround(p.y)), static_cast<int>(std::lround(p.x)));
     h.visible[f] = seen == 0 || seen > c[2] - kOcclusionMm;
   }
   return h;
@@ -340,8 +338,9 @@ void SceneGenerator::Impl::Degrade(int frame, const cv::Point2d& motion_px, cv::
     cv::Mat kernel = cv::Mat::zeros(size, size, CV_32F);
     const cv::Point2d u = d / std::max(1e-9, std::hypot(d.x, d.y));
     const double c = (size - 1) / 2.0;
-    cv::line(kernel, cv::Point(static_cast<int>(std::lround(c - u.x * blur_px / 2)),
-                               static_cast<int>(std::lround(c - u.y * blur_px / 2))),
+    cv::line(kernel,
+             cv::Point(static_cast<int>(std::lround(c - u.x * blur_px / 2)),
+                       static_cast<int>(std::lround(c - u.y * blur_px / 2))),
              cv::Point(static_cast<int>(std::lround(c + u.x * blur_px / 2)),
                        static_cast<int>(std::lround(c + u.y * blur_px / 2))),
              cv::Scalar(1), 1, cv::LINE_8);
@@ -360,9 +359,9 @@ void SceneGenerator::Impl::Degrade(int frame, const cv::Point2d& motion_px, cv::
   truth->jpeg_quality = 0;
   const uint64_t j = Hash(seed, kJpeg, static_cast<uint64_t>(frame));
   if (Uniform(j, 0, 1) < params.jpeg_probability) {
-    truth->jpeg_quality =
-        params.jpeg_quality_min +
-        static_cast<int>(synth_random::Mix(j) % static_cast<uint64_t>(96 - params.jpeg_quality_min));
+    truth->jpeg_quality = params.jpeg_quality_min +
+                          static_cast<int>(synth_random::Mix(j) %
+                                           static_cast<uint64_t>(96 - params.jpeg_quality_min));
     std::vector<unsigned char> bytes;
     cv::imencode(".jpg", *bgr, bytes, {cv::IMWRITE_JPEG_QUALITY, truth->jpeg_quality});
     *bgr = cv::imdecode(bytes, cv::IMREAD_COLOR);

@@ -74,7 +74,8 @@ struct SynthParams {
     v("fps", self.fps, RealRange{1, 1000}, "frame rate of the sequence");
     v("noise_max", self.noise_max, RealRange{0, 50}, "largest sensor noise sigma, grey levels");
     v("motion_blur", self.motion_blur, RealRange{0, 1}, "exposure / frame interval");
-    v("jpeg_probability", self.jpeg_probability, RealRange{0, 1}, "share of JPEG-compressed frames");
+    v("jpeg_probability", self.jpeg_probability, RealRange{0, 1},
+      "share of JPEG-compressed frames");
     v("jpeg_quality_min", self.jpeg_quality_min, IntRange{10, 95}, "lowest JPEG quality");
     v("forearm", self.forearm, "draw a forearm from the wrist");
     v("marker_id", self.marker_id, IntRange{0, 49}, "ArUco DICT_4X4_50 id");

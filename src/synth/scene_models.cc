@@ -70,8 +70,8 @@ GltfModel MakeForearmModel(const cv::Point3d& wrist_mm) {
     p.normals.emplace_back(0, -1, 0);
     if (s > 0) p.indices.insert(p.indices.end(), {centre, first - 1, first});
   }
-  p.indices.insert(p.indices.end(), {centre, static_cast<uint32_t>(p.positions.size() - 1),
-                                     centre + 1});
+  p.indices.insert(p.indices.end(),
+                   {centre, static_cast<uint32_t>(p.positions.size() - 1), centre + 1});
   AddRootMesh("forearm", std::move(p), &model);
   return model;
 }

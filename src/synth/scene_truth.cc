@@ -67,8 +67,8 @@ nlohmann::ordered_json TruthToJson(const FrameTruth& truth, const std::string& i
   o["frame"] = truth.frame;
   o["image"] = image;
   const CameraIntrinsics& k = truth.intrinsics;
-  o["intrinsics"] = {{"fx", Round(k.fx)},   {"fy", Round(k.fy)},       {"cx", Round(k.cx)},
-                     {"cy", Round(k.cy)},   {"width", k.width},        {"height", k.height}};
+  o["intrinsics"] = {{"fx", Round(k.fx)}, {"fy", Round(k.fy)}, {"cx", Round(k.cx)},
+                     {"cy", Round(k.cy)}, {"width", k.width},  {"height", k.height}};
   const HandTruth& main = truth.hands.front();
   HandFields(main, &o);
   o["gesture"] = NameOrNull(truth.gesture);

@@ -32,8 +32,7 @@ SynthParams MarkerScene(int skin_tone) {
   return p;
 }
 
-SequenceScore Measure(const SynthParams& params, uint64_t seed, int frames, int step,
-                      bool track) {
+SequenceScore Measure(const SynthParams& params, uint64_t seed, int frames, int step, bool track) {
   SceneGenerator generator(params, seed);
   HandFeatureExtractor extractor{HandFeatureParams()};
   HandTracker tracker{FingertipTrackerParams()};
@@ -54,9 +53,10 @@ TEST(FoundationOnSynth, FingertipsOfTheMarkerHand) {
   for (int tone : {2, 3})
     for (uint64_t seed : {21u, 22u}) {
       const SequenceScore s = Measure(MarkerScene(tone), seed, 8, 9, false);
-      std::printf("tone %d seed %d: found %d/%d tips, error median %.2f p90 %.2f px, palm %.2f px\n",
-                  tone, static_cast<int>(seed), s.matched(), s.expected(), s.TipErrorPercentile(0.5),
-                  s.TipErrorPercentile(0.9), s.PalmErrorPercentile(0.5));
+      std::printf(
+          "tone %d seed %d: found %d/%d tips, error median %.2f p90 %.2f px, palm %.2f px\n", tone,
+          static_cast<int>(seed), s.matched(), s.expected(), s.TipErrorPercentile(0.5),
+          s.TipErrorPercentile(0.9), s.PalmErrorPercentile(0.5));
       // Reached: every tip found, medians 1.3-1.9 px, p90 2.6-3.4 px, palm 2.4-3.3 px.
       EXPECT_GE(s.detection_rate(), 0.95) << "tone " << tone << " seed " << seed;
       EXPECT_LE(s.TipErrorPercentile(0.5), 2.5) << "tone " << tone << " seed " << seed;
@@ -98,7 +98,8 @@ TEST(FoundationOnSynth, GestureShapesShowTheirFingerCounts) {
       extractor.Process(bgr, &hands);
       const HandTruth& hand = truth.hands.front();
       const FrameScore s = ScoreFrame(hands, hand, truth.intrinsics);
-      const int extended = static_cast<int>(std::count(hand.extended.begin(), hand.extended.end(), true));
+      const int extended =
+          static_cast<int>(std::count(hand.extended.begin(), hand.extended.end(), true));
       if (s.hand_found && s.matched == extended && s.spurious == 0) ++right;
     }
     EXPECT_GE(right, 3) << gesture;

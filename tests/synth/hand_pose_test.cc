@@ -36,7 +36,7 @@ TEST_P(HandPose, FrameAxesFollowTheContract) {
   const size_t knuckle = static_cast<size_t>(
       std::find(names.begin(), names.end(), "middle-finger-phalanx-proximal") - names.begin());
   const cv::Point3d k = rig_->Joints(FindNamedPose("outstretched").shape)[knuckle];
-  EXPECT_NEAR(k.x, 0, 1e-4);  // float rig: 1e-4 mm
+  EXPECT_NEAR(k.x, 0, 1e-4);     // float rig: 1e-4 mm
   EXPECT_LT(std::abs(k.z), 15);  // near the palm plane (wrist, index and little knuckles)
   EXPECT_GT(k.y, 20);
   EXPECT_GT(tips[2].y, 90);
@@ -142,9 +142,7 @@ TEST_P(HandPose, KeypointsOfANamedPose) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothHands, HandPose, ::testing::Values(HandSide::kLeft, HandSide::kRight),
-                         [](const auto& info) {
-                           return std::string(HandSideName(info.param));
-                         });
+                         [](const auto& p) { return std::string(HandSideName(p.param)); });
 
 TEST(HandPoseMirror, LeftAndRightAreMirrorImages) {
   const PoseKeypoints left = NamedPoseKeypoints("outstretched", HandSide::kLeft);

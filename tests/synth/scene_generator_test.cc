@@ -43,10 +43,10 @@ struct Case {
   bool marker;
 };
 
-const Case kCases[] = {{"smooth", "", true},       {"fast", "", false},
-                       {"flip", "", false},        {"leave", "", false},
-                       {"two-hands", "", true},    {"static", "zoom_out", false},
-                       {"smooth", "none", false},  {"smooth", "rotate_y", false}};
+const Case kCases[] = {{"smooth", "", true},      {"fast", "", false},
+                       {"flip", "", false},       {"leave", "", false},
+                       {"two-hands", "", true},   {"static", "zoom_out", false},
+                       {"smooth", "none", false}, {"smooth", "rotate_y", false}};
 
 TEST(SceneGenerator, ProjectedFingertipsMatchTheirImagePositions) {
   int checked = 0;
@@ -66,7 +66,8 @@ TEST(SceneGenerator, ProjectedFingertipsMatchTheirImagePositions) {
         std::vector<cv::Point3d> tips = Points<cv::Point3d>(hand["fingertips_3d"]);
         tips.emplace_back(0, 0, 0);  // the palm centre, the frame's origin
         std::vector<cv::Point2d> expected = Points<cv::Point2d>(hand["fingertips_2d"]);
-        expected.push_back(Points<cv::Point2d>(nlohmann::ordered_json::array({hand["palm_2d"]}))[0]);
+        expected.push_back(
+            Points<cv::Point2d>(nlohmann::ordered_json::array({hand["palm_2d"]}))[0]);
         std::vector<cv::Point2d> projected;
         cv::projectPoints(tips, Vec(hand["rvec"]), Vec(hand["tvec"]), camera, cv::noArray(),
                           projected);

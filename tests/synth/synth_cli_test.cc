@@ -56,8 +56,8 @@ TEST_F(SynthCli, WritesFramesMasksAndOneGtLinePerFrame) {
   for (std::string line; std::getline(gt, line); ++lines) {
     const nlohmann::json j = nlohmann::json::parse(line);
     EXPECT_EQ(j["frame"], lines);
-    for (const char* key : {"image", "intrinsics", "rvec", "tvec", "fingertips_2d",
-                            "fingertips_3d", "palm_2d", "gesture", "marker"})
+    for (const char* key : {"image", "intrinsics", "rvec", "tvec", "fingertips_2d", "fingertips_3d",
+                            "palm_2d", "gesture", "marker"})
       EXPECT_TRUE(j.contains(key)) << key;
     EXPECT_EQ(j["fingertips_2d"].size(), 5u);
     EXPECT_TRUE(j["gesture"].is_null());  // the marker hand shows no command
@@ -81,7 +81,8 @@ TEST_F(SynthCli, AFixedSeedGivesByteIdenticalOutput) {
   const std::string options = " --frames 3 --seed 42 --sequence two-hands --marker";
   ASSERT_EQ(Handar("synth --out " + (dir_ / "a").string() + options), 0);
   ASSERT_EQ(Handar("synth --out " + (dir_ / "b").string() + options), 0);
-  ASSERT_EQ(Handar("synth --out " + (dir_ / "c").string() + " --frames 3 --seed 43 "
+  ASSERT_EQ(Handar("synth --out " + (dir_ / "c").string() +
+                   " --frames 3 --seed 43 "
                    "--sequence two-hands --marker"),
             0);
   int compared = 0;
@@ -116,7 +117,8 @@ TEST_F(SynthCli, BadOptionsAreOneErrorLine) {
        {"synth" + out + " --gesture wave", "synth" + out + " --sequence spiral",
         "synth" + out + " --frames 0", "synth" + out + " --size 640by480",
         "synth" + out + " --skin-tone 9", "synth" + out + " --background /no/such.jpg",
-        "synth" + out + " --gesture zoom_in --marker", std::string("synth --frames 3")}) {
+        "synth" + out + " --gesture zoom_in --marker", std::string("synth --frames 3"),
+        "synth --out " + (dir_ / "stderr.txt").string() + " --frames 1"}) {
     std::string err;
     EXPECT_EQ(Handar(args, &err), 2) << args;
     EXPECT_EQ(err.rfind("handar: error: ", 0), 0u) << args << ": " << err;
