@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: all deps configure build demo test bench eval eval-gestures clean
+.PHONY: all deps configure build demo test bench eval eval-gestures eval-synth clean
 
 all: build
 
@@ -33,6 +33,9 @@ eval: build
 # The five default gestures on the sign-digit photos: paper protocol and leave-one-out.
 eval-gestures: build
 	$(BUILD)/bench/eval_gestures
+# The foundation's detector and tracker on synthetic scenes with exact ground truth.
+eval-synth: build
+	$(BUILD)/bench/eval_synth
 
 clean:
 	rm -rf $(BUILD)

@@ -21,3 +21,6 @@ target_link_libraries(eval_sign_digits PRIVATE handar_app)
 
 add_executable(eval_gestures eval_gestures_main.cc)
 target_link_libraries(eval_gestures PRIVATE handar_app)
+# The foundation measured on synthetic scenes (make eval-synth).
+add_executable(eval_synth eval_synth.cc)
+target_link_libraries(eval_synth PRIVATE handar_scenes handar_vision)

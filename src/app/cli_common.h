@@ -45,5 +45,6 @@ void AddRenderSnapshotsCommand(CLI::App& app, int* exit_code);
 void AddRecordTemplatesCommand(CLI::App& app, int* exit_code);
 void AddClassifyCommand(CLI::App& app, int* exit_code);
 void AddDevicesCommand(CLI::App& app, int* exit_code);
+void AddSynthCommand(CLI::App& app, int* exit_code);
 
 }  // namespace handar

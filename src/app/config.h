@@ -9,6 +9,7 @@
 #include "gesture/gesture_classifier.h"
 #include "gesture/hand_template.h"
 #include "io/capture_params.h"
+#include "synth/scene_generator.h"
 #include "vision/fingertip_tracker.h"
 #include "vision/hand_features.h"
 
@@ -20,6 +21,7 @@ struct Config {
   HandTemplateParams hand_template;
   GestureClassifierParams classifier;
   CaptureParams camera;
+  SynthParams synth;
 };
 
 // Visits (section name, Params&) for every section of the config, in file order.
@@ -34,6 +36,7 @@ void ForEachSection(Self& config, F&& f) {
   f("template", config.hand_template);
   f("classifier", config.classifier);
   f("camera", config.camera);
+  f("synth", config.synth);
 }
 
 Config LoadConfig(const std::string& path);  // throws InputError
