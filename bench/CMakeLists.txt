@@ -9,6 +9,7 @@ target_link_libraries(handar_bench_cases PUBLIC
   handar_vision
   handar_gesture
   handar_synth
+  handar_scenes
   handar_render
   handar_io
   benchmark::benchmark)

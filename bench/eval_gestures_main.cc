@@ -1,6 +1,7 @@
 // `make eval-gestures`: the five default gestures on the sign-digit photos, by the
 // paper's protocol and by leave-one-out, with confusion matrices.
-//   eval_gestures [DIR] [--config FILE] [--per-template N] [--misses] [--mosaic PNG]
+//   eval_gestures [DIR] [--config FILE] [--per-template N] [--misses] [--mosaic PNG] [--synth]
+// --synth adds the synthetic-scene protocol (about a minute).
 #include <cstring>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
@@ -13,7 +14,7 @@
 
 int main(int argc, char** argv) {
   std::string root = handar::DataPath("tests/data/sign-digits"), config_path, mosaic;
-  bool misses = false;
+  bool misses = false, synth = false;
   int per_template = 6;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--config") && i + 1 < argc)
@@ -22,6 +23,8 @@ int main(int argc, char** argv) {
       per_template = std::stoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--mosaic") && i + 1 < argc)
       mosaic = argv[++i];
+    else if (!std::strcmp(argv[i], "--synth"))
+      synth = true;
     else if (!std::strcmp(argv[i], "--misses"))
       misses = true;
     else
@@ -45,6 +48,22 @@ int main(int argc, char** argv) {
               << loo.Table();
     if (misses)
       for (const auto& m : loo.misses) std::cout << "  miss " << m << "\n";
+    if (synth) {
+      const std::vector<std::string> backgrounds = {
+          handar::DataPath("assets/backgrounds/board.jpg"),
+          handar::DataPath("assets/backgrounds/starry_night.jpg")};
+      const auto r = handar::SynthGestureProtocol(config.features, config.hand_template,
+                                                  config.classifier, backgrounds, 5, 6, 4, 40);
+      std::cout << "\nsynthetic scenes: 5 templates per command (5 runs, 6 frames each), 4 other "
+                   "runs of 40 frames per command classified\n"
+                << r.confusion.Table() << "other hand shapes: " << r.none_labelled << "/"
+                << r.none_frames << " frames labelled, " << r.none_commanded << "/"
+                << r.none_frames << " with a debounced command active\n"
+                << "no hand (background photos): " << r.empty_labelled << "/" << r.empty_frames
+                << " frames labelled\n";
+      if (misses)
+        for (const auto& m : r.confusion.misses) std::cout << "  miss " << m << "\n";
+    }
   } catch (const handar::Error& e) {
     std::cerr << "eval: error: " << e.what() << "\n";
     return static_cast<int>(e.code());

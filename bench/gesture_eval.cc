@@ -4,10 +4,12 @@
 #include <filesystem>
 #include <functional>
 #include <iomanip>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "gesture/gesture_hand.h"
 #include "io/image_io.h"
+#include "synth/scene_generator.h"
 
 namespace handar {
 namespace {
@@ -186,6 +188,104 @@ Confusion LeaveOneOut(const std::vector<GestureSample>& samples, int per_templat
     Score(samples[held], classifier, &confusion);
   }
   return confusion;
+}
+
+SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
+                                        const HandTemplateParams& normalizer_params,
+                                        const GestureClassifierParams& classifier_params,
+                                        const std::vector<std::string>& backgrounds,
+                                        int template_runs, int per_template, int test_runs,
+                                        int test_frames) {
+  HandFeatureExtractor extractor(features);
+  HandNormalizer normalizer(normalizer_params);
+  std::vector<Hand> hands;
+  cv::Mat bgr, mask;
+  FrameTruth truth;
+  SynthParams params;
+  params.backgrounds = backgrounds;
+  // The gesture image of one frame, as record-templates and classify make it.
+  auto sample = [&](int command, GestureSample* s) {
+    extractor.Process(bgr, &hands);
+    const Hand* hand = GestureHand(hands);
+    s->command = command;
+    s->normalized.release();
+    s->fingers = -1;
+    if (PoorSegmentation(hand, bgr.size())) return;
+    normalizer.Process(*hand, bgr, &s->normalized);
+    s->fingers = static_cast<int>(hand->fingertips.size());
+  };
+
+  std::vector<GestureSample> recorded;
+  for (size_t c = 0; c < DefaultGestures().size(); ++c) {
+    params.gesture = DefaultGestures()[c].command;
+    for (int run = 0; run < template_runs; ++run) {
+      SceneGenerator generator(params, 1000 + run);
+      for (int f = 0; f < per_template; ++f) {
+        generator.Render(5 * f, &bgr, &mask, &truth);  // a sixth of a second apart
+        GestureSample s;
+        sample(static_cast<int>(c), &s);
+        s.path = params.gesture + " run " + std::to_string(run);
+        recorded.push_back(std::move(s));
+      }
+    }
+  }
+  GestureClassifier classifier(classifier_params,
+                               MakeTemplates(recorded, per_template,
+                                             static_cast<int>(recorded.size()),
+                                             [](size_t) { return true; }));
+
+  SynthGestureResult result;
+  result.confusion = EmptyConfusion();
+  GestureScores scores;
+  GestureSample s;
+  for (size_t c = 0; c < DefaultGestures().size(); ++c) {
+    params.gesture = DefaultGestures()[c].command;
+    for (int run = 0; run < test_runs; ++run) {
+      SceneGenerator generator(params, 5000 + run);
+      for (int f = 0; f < test_frames; ++f) {
+        generator.Render(f, &bgr, &mask, &truth);
+        sample(static_cast<int>(c), &s);
+        s.path = params.gesture + " seed " + std::to_string(5000 + run) + " frame " +
+                 std::to_string(f);
+        Score(s, classifier, &result.confusion);
+      }
+    }
+  }
+  params.gesture = "none";
+  for (int run = 0; run < test_runs; ++run) {
+    SceneGenerator generator(params, 5000 + run);
+    GestureDebouncer debouncer(classifier_params.debounce_frames);
+    for (int f = 0; f < test_frames; ++f) {
+      generator.Render(f, &bgr, &mask, &truth);
+      sample(0, &s);
+      scores = GestureScores{};
+      if (!s.normalized.empty()) classifier.Classify(s.normalized, s.fingers, &scores);
+      debouncer.Process(scores.label);
+      ++result.none_frames;
+      result.none_labelled += scores.label.has_value();
+      result.none_commanded += debouncer.active().has_value();
+    }
+  }
+  // No hand: crops of the background photos, the frame size the generator uses.
+  cv::RNG rng(77);
+  const int empty_per_photo = std::max(1, test_runs * test_frames / int(backgrounds.size()));
+  for (const std::string& path : backgrounds) {
+    const cv::Mat photo = LoadBgrImage(path);
+    for (int k = 0; k < empty_per_photo; ++k) {
+      const double zoom = rng.uniform(1.0, 2.0);
+      const int w = std::max(32, std::min(photo.cols, cvRound(photo.cols / zoom)));
+      const int h = std::min(photo.rows, w * params.height / params.width);
+      const cv::Rect rect(rng.uniform(0, photo.cols - w + 1), rng.uniform(0, photo.rows - h + 1),
+                          w, h);
+      cv::resize(photo(rect), bgr, cv::Size(params.width, params.height));
+      sample(0, &s);
+      scores = GestureScores{};
+      if (!s.normalized.empty()) classifier.Classify(s.normalized, s.fingers, &scores);
+      ++result.empty_frames;
+      result.empty_labelled += scores.label.has_value();
+    }
+  }
+  return result;
 }
 
 }  // namespace handar

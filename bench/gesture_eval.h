@@ -58,4 +58,23 @@ Confusion PaperProtocol(const std::vector<GestureSample>& samples, int per_templ
 Confusion LeaveOneOut(const std::vector<GestureSample>& samples, int per_template,
                       const GestureClassifierParams& params);
 
+// The five gestures on synthetic scenes (synth/scene_generator.h, right hand, varied as
+// the generator varies them, over `backgrounds`): each command's templates come from
+// `template_runs` runs (seeds 1000+k), `per_template` frames of a run averaged into one;
+// `test_runs` other runs (seeds 5000+k) of `test_frames` frames each are classified.
+// Frames with no gesture: `test_runs` runs of the generator's "none" shapes, and as many
+// frames of the bare background photos (no hand at all).
+struct SynthGestureResult {
+  Confusion confusion;
+  int none_frames = 0, none_labelled = 0;      // other hand shapes: per-frame labels
+  int none_commanded = 0;                      // ... frames with a debounced command active
+  int empty_frames = 0, empty_labelled = 0;    // no hand
+};
+SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
+                                        const HandTemplateParams& normalizer,
+                                        const GestureClassifierParams& classifier,
+                                        const std::vector<std::string>& backgrounds,
+                                        int template_runs, int per_template, int test_runs,
+                                        int test_frames);
+
 }  // namespace handar

@@ -19,7 +19,7 @@ struct HandTemplateParams {
   double window_radii = 6.0;    // window side, in palm radii
   double window_shift = 1.3;    // window centre above the palm centre, in palm radii
   double blur_sigma = 1.0;      // smoothing of the normalised mask, output pixels
-  bool align_rotation = false;  // turn the hand so the wrist points down
+  bool align_rotation = true;   // turn the hand so the wrist points down
   bool grey_levels = false;     // the hand's luminance inside the mask, not the mask alone
   double tip_weight = 0.5;      // weight of the fingertip marks added to the silhouette
   double tip_radius = 1.0;      // fingertip mark radius, palm radii

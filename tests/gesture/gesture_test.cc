@@ -121,8 +121,8 @@ TEST(DefaultGestures, PaperProtocolAndLeaveOneOutOnTheDevPhotos) {
   const auto samples = LoadGestureSamples(std::string(HANDAR_TEST_DATA) + "/sign-digits",
                                           config.features, config.hand_template);
   ASSERT_EQ(samples.size(), 156u);
-  // The floors: 90 % by the paper's protocol, 95 % leave-one-out (measured: 120/126
-  // and 152/156 with the defaults).
+  // The floors: 90 % by the paper's protocol, 95 % leave-one-out (measured: 121/126
+  // and 151/156 with the defaults).
   const Confusion paper = PaperProtocol(samples, 6, config.classifier);
   EXPECT_EQ(paper.total(), 126);
   EXPECT_GE(paper.rate(), 0.90) << paper.Table();
@@ -145,7 +145,7 @@ TEST(DefaultGestures, TheShippedStoreKnowsEveryCommand) {
     classifier.Classify(s.normalized, s.fingers, &scores);
     correct += scores.label && *scores.label == DefaultGestures()[s.command].command;
   }
-  // These photos made the store (measured 153/156), so this checks the store, not the method.
+  // These photos made the store (measured 152/156), so this checks the store, not the method.
   EXPECT_GE(correct, 150);
 }
 
