@@ -1,4 +1,5 @@
-add_library(handar_bench_cases STATIC vision_bench.cc render_bench.cc sign_digits_eval.cc)
+add_library(handar_bench_cases STATIC vision_bench.cc render_bench.cc sign_digits_eval.cc
+  pose_bench.cc)
 target_include_directories(handar_bench_cases PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(handar_bench_cases PUBLIC handar_vision handar_synth handar_render
   benchmark::benchmark)

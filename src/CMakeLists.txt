@@ -16,8 +16,13 @@ add_library(handar_vision STATIC
   vision/fingertips.cc
   vision/finger_identity.cc
   vision/fingertip_tracker.cc
-  vision/hand_features.cc)
-target_link_libraries(handar_vision PUBLIC handar_core Eigen3::Eigen ${OpenCV_LIBS})
+  vision/hand_features.cc
+  vision/camera_model.cc
+  vision/camera_calibration.cc
+  vision/hand_model.cc
+  vision/hand_pose.cc
+  vision/hand_calibration.cc)
+target_link_libraries(handar_vision PUBLIC handar_core Eigen3::Eigen ${OpenCV_LIBS} opencv_calib3d)
 
 add_library(handar_gesture STATIC
   gesture/hand_template.cc
@@ -73,9 +78,17 @@ add_library(handar_app STATIC
   app/cmd_config.cc
   app/cmd_bench.cc
   app/cmd_gesture.cc
-  app/cmd_render_snapshots.cc)
+  app/cmd_render_snapshots.cc
+  app/frame_inputs.cc
+  app/pose_pipeline.cc
+  app/cmd_pose.cc
+  app/cmd_calibrate.cc
+  app/cmd_replay.cc
+  app/cmd_eval_pose.cc)
 target_link_libraries(handar_app PUBLIC handar_vision handar_gesture handar_render handar_bench_cases
                       CLI11::CLI11)
+# Recordings in and MP4 out (frame_inputs, replay); the ArUco comparison of eval-pose.
+target_link_libraries(handar_app PUBLIC opencv_videoio opencv_aruco)
 
 add_executable(handar app/main.cc)
 target_link_libraries(handar PRIVATE handar_app)

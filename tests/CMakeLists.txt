@@ -2,12 +2,17 @@ include(GoogleTest)
 
 add_executable(handar_tests
   app/cli_test.cc
+  app/pose_cli_test.cc
   core/params_test.cc
   vision/fingertip_tracker_test.cc
   vision/fingertips_test.cc
   vision/sign_digits_test.cc
   vision/skin_segmenter_test.cc
-  gesture/gesture_test.cc)
+  gesture/gesture_test.cc
+  vision/camera_calibration_test.cc
+  vision/hand_model_test.cc
+  vision/hand_pose_test.cc
+  vision/hand_calibration_test.cc)
 target_link_libraries(handar_tests PRIVATE handar_app handar_synth GTest::gtest GTest::gtest_main)
 target_compile_definitions(handar_tests PRIVATE
   HANDAR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -44,5 +44,13 @@ void AddBenchCommand(CLI::App& app, int* exit_code);
 void AddRenderSnapshotsCommand(CLI::App& app, int* exit_code);
 void AddRecordTemplatesCommand(CLI::App& app, int* exit_code);
 void AddClassifyCommand(CLI::App& app, int* exit_code);
+void AddCalibrateCameraCommand(CLI::App& app, int* exit_code);
+void AddCalibrateHandCommand(CLI::App& app, int* exit_code);
+void AddPoseCommand(CLI::App& app, int* exit_code);
+void AddReplayCommand(CLI::App& app, int* exit_code);
+void AddEvalPoseCommand(CLI::App& app, int* exit_code);
+
+// --hand-model FILE, defaulting to the bundled hand model.
+void AddHandModelOption(CLI::App* command, std::string* path);
 
 }  // namespace handar

@@ -9,6 +9,7 @@
 
 #include "app/cli_common.h"
 #include "app/json_out.h"
+#include "bench/pose_bench.h"
 #include "bench/render_bench.h"
 #include "bench/vision_bench.h"
 
@@ -43,6 +44,7 @@ int RunBench(const BenchOptions& options, const Config& config) {
   benchmark::Initialize(&argc, argv);
   RegisterVisionBenchmarks(config.features, options.repetitions);
   RegisterRenderBenchmarks(options.repetitions);
+  RegisterPoseBenchmarks(config.pose, options.repetitions);
   MedianCollector collector;
   benchmark::RunSpecifiedBenchmarks(&collector);
   benchmark::ClearRegisteredBenchmarks();

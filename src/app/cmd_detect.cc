@@ -6,6 +6,7 @@
 
 #include "app/cli_common.h"
 #include "app/json_out.h"
+#include "app/pose_pipeline.h"
 
 namespace handar {
 namespace {
@@ -13,6 +14,7 @@ namespace {
 struct DetectOptions {
   bool json = false;
   std::vector<std::string> images;
+  std::string intrinsics, hand_model;  // with intrinsics: the marker hand's pose too
 };
 
 void PrintSummary(const std::string& path, const std::vector<Hand>& hands, double ms) {
@@ -26,10 +28,20 @@ void PrintSummary(const std::string& path, const std::vector<Hand>& hands, doubl
 
 int RunDetect(const DetectOptions& options, const Config& config) {
   HandFeatureExtractor extractor(config.features);
+  std::unique_ptr<MarkerPosePipeline> pose;
+  if (!options.intrinsics.empty())
+    pose = std::make_unique<MarkerPosePipeline>(config, LoadHandModel(options.hand_model),
+                                                ReadCameraModel(options.intrinsics),
+                                                /*track=*/false);
   std::vector<Hand> hands;
   return ForEachImage(options.images, [&](const std::string& path, const cv::Mat& image) {
     const auto start = std::chrono::steady_clock::now();
-    extractor.Process(image, &hands);
+    if (pose) {
+      pose->Process(image, 0, path);
+      hands = pose->hands();
+    } else {
+      extractor.Process(image, &hands);
+    }
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (options.json) {
@@ -39,6 +51,11 @@ int RunDetect(const DetectOptions& options, const Config& config) {
                                      {"ms", RoundTo(ms, 0.001)},
                                      {"hands", nlohmann::ordered_json::array()}};
       for (const Hand& hand : hands) line["hands"].push_back(HandJson(hand));
+      if (pose) {
+        line["pose"] = PoseJson(0, 0, pose->pose(), pose->marker_hand());
+        line["pose"].erase("frame");
+        line["pose"].erase("t");
+      }
       std::cout << line.dump() << "\n";
     } else {
       PrintSummary(path, hands, ms);
@@ -55,6 +72,9 @@ void AddDetectCommand(CLI::App& app, int* exit_code) {
       app, "detect", "hand features (palm, fingertips, side) per image", common, exit_code,
       [options](const Config& config) { return RunDetect(*options, config); });
   command->add_flag("--json", options->json, "one JSON line per image instead of a summary");
+  command->add_option("--intrinsics", options->intrinsics,
+                      "camera file: adds the marker hand's \"pose\" to each JSON line");
+  AddHandModelOption(command, &options->hand_model);
   command->add_option("images", options->images, "image files")->required();
 }
 

@@ -8,8 +8,10 @@
 
 #include "gesture/gesture_classifier.h"
 #include "gesture/hand_template.h"
+#include "vision/camera_calibration.h"
 #include "vision/fingertip_tracker.h"
 #include "vision/hand_features.h"
+#include "vision/hand_pose.h"
 
 namespace handar {
 
@@ -18,6 +20,8 @@ struct Config {
   FingertipTrackerParams tracker;
   HandTemplateParams hand_template;
   GestureClassifierParams classifier;
+  HandPoseParams pose;
+  ChessboardParams calibration;
 };
 
 // Visits (section name, Params&) for every section of the config, in file order.
@@ -31,6 +35,8 @@ void ForEachSection(Self& config, F&& f) {
   f("tracker", config.tracker);
   f("template", config.hand_template);
   f("classifier", config.classifier);
+  f("pose", config.pose);
+  f("calibration", config.calibration);
 }
 
 Config LoadConfig(const std::string& path);  // throws InputError

@@ -15,6 +15,11 @@ int main(int argc, char** argv) {
   handar::AddRenderSnapshotsCommand(app, &exit_code);
   handar::AddRecordTemplatesCommand(app, &exit_code);
   handar::AddClassifyCommand(app, &exit_code);
+  handar::AddCalibrateCameraCommand(app, &exit_code);
+  handar::AddCalibrateHandCommand(app, &exit_code);
+  handar::AddPoseCommand(app, &exit_code);
+  handar::AddReplayCommand(app, &exit_code);
+  handar::AddEvalPoseCommand(app, &exit_code);
   // CLI11 would call a stray first word or option a missing subcommand; name it instead.
   if (argc > 1) {
     const std::string first = argv[1];

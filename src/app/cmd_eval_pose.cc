@@ -1,0 +1,293 @@
+// `handar eval-pose`: the marker hand's pose against the ground truth of synthetic scenes
+// (`handar synth`, gt.jsonl of DESIGN.md), and, for scenes made with --marker, OpenCV's
+// ArUco pose of the marker fixed in the hand frame beside it (004 section 5, Fig. 12).
+// Writes OUT/summary.json, OUT/frames.csv, OUT/table.md and OUT/trajectories.png.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <opencv2/aruco.hpp>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <optional>
+#include <sstream>
+
+#include "app/cli_common.h"
+#include "app/json_out.h"
+#include "app/pose_pipeline.h"
+#include "core/atomic_file.h"
+#include "io/image_io.h"
+
+namespace handar {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct EvalOptions {
+  std::string scenes, out, hand_model;
+  int max_frames = 0;
+  bool is_static = false;
+};
+
+struct Rigid {
+  cv::Matx33d r = cv::Matx33d::eye();
+  cv::Vec3d t;
+  static Rigid From(const cv::Vec3d& rvec, const cv::Vec3d& tvec) {
+    Rigid p;
+    cv::Rodrigues(rvec, p.r);
+    p.t = tvec;
+    return p;
+  }
+  Rigid operator*(const Rigid& o) const { return {r * o.r, r * o.t + t}; }
+  Rigid Inverse() const { return {r.t(), -(r.t() * t)}; }
+};
+
+double RotationErrorDeg(const cv::Matx33d& a, const cv::Matx33d& b) {
+  const double c = std::clamp((cv::trace(a.t() * b) - 1) / 2, -1.0, 1.0);
+  return std::acos(c) * 180 / M_PI;
+}
+
+cv::Vec3d Vec3(const nlohmann::json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+struct FrameResult {
+  int frame = 0;
+  bool tracked = false;
+  double rotation_deg = 0, translation_rel = 0, anchor_px = 0;
+  cv::Point2f anchor;
+  // Marker centre in the camera (mm): truth, ArUco, and predicted by the hand pose.
+  std::optional<cv::Vec3d> marker_truth, marker_aruco, marker_hand;
+  double aruco_rotation_deg = 0, aruco_translation_rel = 0;
+};
+
+// x and y of the marker centre over the frames: truth (grey), ArUco (blue), hand (red).
+cv::Mat PlotTrajectories(const std::vector<FrameResult>& frames) {
+  const int w = 900, h = 600, margin = 50;
+  cv::Mat plot(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
+  double lo = 1e30, hi = -1e30;
+  int n = 0;
+  for (const auto& f : frames)
+    for (const auto* p : {&f.marker_truth, &f.marker_aruco, &f.marker_hand})
+      if (*p) lo = std::min({lo, (**p)[0], (**p)[1]}), hi = std::max({hi, (**p)[0], (**p)[1]});
+  n = static_cast<int>(frames.size());
+  if (n < 2 || !(hi > lo)) return plot;
+  const int panel_h = (h - 3 * margin) / 2;
+  for (int axis = 0; axis < 2; ++axis) {
+    const int top = margin + axis * (panel_h + margin);
+    cv::rectangle(plot, {margin, top, w - 2 * margin, panel_h}, cv::Scalar(0, 0, 0));
+    cv::putText(plot, axis == 0 ? "marker centre x (mm)" : "marker centre y (mm)",
+                {margin, top - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0));
+    const auto to_px = [&](int i, double v) {
+      return cv::Point(margin + (w - 2 * margin) * i / (n - 1),
+                       top + static_cast<int>(panel_h * (hi - v) / (hi - lo)));
+    };
+    const std::array<std::pair<int, cv::Scalar>, 3> series = {
+        std::pair{0, cv::Scalar(150, 150, 150)}, {1, cv::Scalar(200, 80, 0)},
+        {2, cv::Scalar(0, 0, 220)}};
+    for (const auto& [which, color] : series) {
+      std::optional<cv::Point> last;
+      for (int i = 0; i < n; ++i) {
+        const auto& p = which == 0 ? frames[i].marker_truth
+                        : which == 1 ? frames[i].marker_aruco
+                                     : frames[i].marker_hand;
+        if (!p) {
+          last.reset();
+          continue;
+        }
+        const cv::Point q = to_px(i, (*p)[axis]);
+        if (last) cv::line(plot, *last, q, color, which == 0 ? 3 : 1, cv::LINE_AA);
+        last = q;
+      }
+    }
+  }
+  cv::putText(plot, "grey: truth   blue: ArUco marker   red: hand pose", {margin, h - 15},
+              cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0));
+  return plot;
+}
+
+int RunEvalPose(const EvalOptions& options, const Config& config) {
+  const std::string gt_path = (fs::path(options.scenes) / "gt.jsonl").string();
+  std::ifstream gt(gt_path);
+  if (!gt) throw InputError(gt_path + ": no ground truth (make scenes with `handar synth`)");
+  const HandModel model = LoadHandModel(options.hand_model);
+  std::unique_ptr<MarkerPosePipeline> pipeline;
+  CameraModel camera;
+  const cv::Ptr<cv::aruco::Dictionary> dictionary =
+      cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+  std::vector<FrameResult> results;
+  std::string line;
+  int line_number = 0;
+  while (std::getline(gt, line)) {
+    ++line_number;
+    if (line.empty()) continue;
+    if (options.max_frames > 0 && static_cast<int>(results.size()) >= options.max_frames) break;
+    nlohmann::json truth;
+    try {
+      truth = nlohmann::json::parse(line);
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(gt_path + ":" + std::to_string(line_number) + ": not JSON");
+    }
+    if (truth.contains("side") && truth["side"] != "left") continue;  // not the marker hand
+    if (!pipeline) {
+      const auto& k = truth.at("intrinsics");
+      camera.camera_matrix = cv::Matx33d(k["fx"], 0, k["cx"], 0, k["fy"], k["cy"], 0, 0, 1);
+      camera.image_size = {k["width"].get<int>(), k["height"].get<int>()};
+      pipeline = std::make_unique<MarkerPosePipeline>(config, model, camera, true);
+    }
+    const std::string image_path = (fs::path(options.scenes) / truth["image"].get<std::string>()).string();
+    const cv::Mat image = LoadBgrImage(image_path);
+    const double t = truth.value("t", results.size() / 30.0);
+    pipeline->Process(image, t, image_path);
+    const HandPose& pose = pipeline->pose();
+    FrameResult r;
+    r.frame = truth["frame"].get<int>();
+    r.tracked = pose.tracked;
+    const Rigid hand_truth = Rigid::From(Vec3(truth["rvec"]), Vec3(truth["tvec"]));
+    const Rigid hand_est = Rigid::From(pose.rvec, pose.tvec);
+    if (pose.tracked) {
+      r.rotation_deg = RotationErrorDeg(hand_est.r, hand_truth.r);
+      r.translation_rel = cv::norm(hand_est.t - hand_truth.t) / cv::norm(hand_truth.t);
+      std::array<cv::Point2f, kPosePoints> px;
+      pipeline->estimator().Project(pose.rvec, pose.tvec, &px);
+      // The anchor is the hand frame's origin, projected.
+      std::vector<cv::Point3d> origin = {{0, 0, 0}};
+      std::vector<cv::Point2d> anchor;
+      cv::projectPoints(origin, pose.rvec, pose.tvec, camera.camera_matrix, camera.distortion,
+                        anchor);
+      r.anchor = anchor[0];
+      const cv::Point2d palm(truth["palm_2d"][0].get<double>(), truth["palm_2d"][1].get<double>());
+      r.anchor_px = cv::norm(anchor[0] - palm);
+    }
+    if (truth.contains("marker") && truth["marker"].is_object()) {
+      const auto& m = truth["marker"];
+      const Rigid marker_truth = Rigid::From(Vec3(m["rvec"]), Vec3(m["tvec"]));
+      r.marker_truth = marker_truth.t;
+      if (pose.tracked) r.marker_hand = (hand_est * hand_truth.Inverse() * marker_truth).t;
+      std::vector<std::vector<cv::Point2f>> corners;
+      std::vector<int> ids;
+      cv::aruco::detectMarkers(image, dictionary, corners, ids);
+      for (size_t i = 0; i < ids.size(); ++i) {
+        if (ids[i] != m["id"].get<int>()) continue;
+        std::vector<cv::Vec3d> rvecs, tvecs;
+        cv::aruco::estimatePoseSingleMarkers(std::vector<std::vector<cv::Point2f>>{corners[i]},
+                                             m["size_mm"].get<double>(), camera.camera_matrix,
+                                             camera.distortion, rvecs, tvecs);
+        const Rigid aruco = Rigid::From(rvecs[0], tvecs[0]);
+        r.marker_aruco = aruco.t;
+        r.aruco_rotation_deg = RotationErrorDeg(aruco.r, marker_truth.r);
+        r.aruco_translation_rel = cv::norm(aruco.t - marker_truth.t) / cv::norm(marker_truth.t);
+      }
+    }
+    results.push_back(r);
+    if (results.size() % 50 == 0) std::cerr << "\reval-pose: " << results.size() << " frames" << std::flush;
+  }
+  std::cerr << "\r";
+  if (results.empty()) throw InputError(gt_path + ": no frames of the left (marker) hand");
+
+  std::vector<double> rot, trans, anchor, marker_hand_mm, aruco_rot, aruco_trans, aruco_mm;
+  int tracked = 0, with_marker = 0, aruco_found = 0;
+  cv::Point2d anchor_mean(0, 0);
+  for (const auto& r : results) {
+    if (r.tracked) {
+      ++tracked;
+      rot.push_back(r.rotation_deg);
+      trans.push_back(r.translation_rel);
+      anchor.push_back(r.anchor_px);
+      anchor_mean += cv::Point2d(r.anchor);
+      if (r.marker_hand) marker_hand_mm.push_back(cv::norm(*r.marker_hand - *r.marker_truth));
+    }
+    if (r.marker_truth) ++with_marker;
+    if (r.marker_aruco) {
+      ++aruco_found;
+      aruco_rot.push_back(r.aruco_rotation_deg);
+      aruco_trans.push_back(r.aruco_translation_rel);
+      aruco_mm.push_back(cv::norm(*r.marker_aruco - *r.marker_truth));
+    }
+  }
+  nlohmann::ordered_json summary = {
+      {"frames", results.size()},
+      {"tracked", tracked},
+      {"tracked_fraction", RoundTo(static_cast<double>(tracked) / results.size(), 0.0001)},
+      {"median_rotation_deg", RoundTo(Median(rot), 0.001)},
+      {"median_translation_rel", RoundTo(Median(trans), 0.0001)},
+      {"median_anchor_px", RoundTo(Median(anchor), 0.001)}};
+  if (options.is_static && tracked > 1) {
+    anchor_mean *= 1.0 / tracked;
+    double sum = 0;
+    for (const auto& r : results)
+      if (r.tracked) sum += std::pow(cv::norm(cv::Point2d(r.anchor) - anchor_mean), 2);
+    summary["jitter_rms_px"] = RoundTo(std::sqrt(sum / tracked), 0.0001);
+  }
+  if (with_marker > 0) {
+    summary["marker_frames"] = with_marker;
+    summary["aruco_found"] = aruco_found;
+    summary["aruco_median_rotation_deg"] = RoundTo(Median(aruco_rot), 0.001);
+    summary["aruco_median_translation_rel"] = RoundTo(Median(aruco_trans), 0.0001);
+    summary["aruco_median_marker_error_mm"] = RoundTo(Median(aruco_mm), 0.01);
+    summary["hand_median_marker_error_mm"] = RoundTo(Median(marker_hand_mm), 0.01);
+  }
+
+  fs::create_directories(options.out);
+  const fs::path out(options.out);
+  WriteFileAtomically((out / "summary.json").string(), summary.dump(2) + "\n");
+  std::ostringstream csv;
+  csv << "frame,tracked,rotation_deg,translation_rel,anchor_px,marker_truth_x,marker_truth_y,"
+         "marker_truth_z,aruco_x,aruco_y,aruco_z,hand_x,hand_y,hand_z\n";
+  const auto xyz = [&](const std::optional<cv::Vec3d>& p) {
+    std::ostringstream s;
+    if (p) s << (*p)[0] << "," << (*p)[1] << "," << (*p)[2];
+    else s << ",,";
+    return s.str();
+  };
+  for (const auto& r : results)
+    csv << r.frame << "," << r.tracked << "," << r.rotation_deg << "," << r.translation_rel << ","
+        << r.anchor_px << "," << xyz(r.marker_truth) << "," << xyz(r.marker_aruco) << ","
+        << xyz(r.marker_hand) << "\n";
+  WriteFileAtomically((out / "frames.csv").string(), csv.str());
+  std::ostringstream table;
+  table << "| what | hand pose | ArUco marker |\n| --- | --- | --- |\n";
+  table << "| frames tracked / found | " << tracked << "/" << results.size() << " | "
+        << (with_marker ? std::to_string(aruco_found) + "/" + std::to_string(with_marker) : "-")
+        << " |\n";
+  table << "| median rotation error (deg) | " << summary["median_rotation_deg"] << " | "
+        << (with_marker ? summary["aruco_median_rotation_deg"].dump() : "-") << " |\n";
+  table << "| median translation error (/ distance) | " << summary["median_translation_rel"]
+        << " | " << (with_marker ? summary["aruco_median_translation_rel"].dump() : "-") << " |\n";
+  table << "| median palm anchor reprojection (px) | " << summary["median_anchor_px"] << " | - |\n";
+  if (with_marker)
+    table << "| median marker centre error (mm) | " << summary["hand_median_marker_error_mm"]
+          << " | " << summary["aruco_median_marker_error_mm"] << " |\n";
+  if (summary.contains("jitter_rms_px"))
+    table << "| static-hand anchor jitter, RMS (px) | " << summary["jitter_rms_px"] << " | - |\n";
+  WriteFileAtomically((out / "table.md").string(), table.str());
+  if (with_marker) {
+    std::vector<uchar> png;
+    cv::imencode(".png", PlotTrajectories(results), png);
+    WriteFileAtomically((out / "trajectories.png").string(), std::string(png.begin(), png.end()));
+  }
+  std::cout << table.str();
+  return 0;
+}
+
+}  // namespace
+
+void AddEvalPoseCommand(CLI::App& app, int* exit_code) {
+  auto common = std::make_shared<CommonOptions>();
+  auto options = std::make_shared<EvalOptions>();
+  CLI::App* command = AddCommand(
+      app, "eval-pose", "hand pose (and the ArUco marker) against synthetic ground truth", common,
+      exit_code, [options](const Config& config) { return RunEvalPose(*options, config); });
+  command->add_option("--scenes", options->scenes, "folder written by `handar synth`")->required();
+  command->add_option("--out", options->out, "folder for the summary, table and plot")->required();
+  command->add_option("--max-frames", options->max_frames, "evaluate at most this many frames");
+  command->add_flag("--static", options->is_static, "the hand holds still: report anchor jitter");
+  AddHandModelOption(command, &options->hand_model);
+}
+
+}  // namespace handar

@@ -1,0 +1,30 @@
+// The recorded inputs of `pose`, `replay` and `calibrate-camera --video`: an image folder
+// (files sorted by name, timestamps at a fixed rate) or a video file, both read through
+// FrameSource. The camera source comes with the capture module.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/frame_source.h"
+
+namespace handar {
+
+// The image files of `dir`, sorted by name; InputError when the folder is missing or
+// holds no image.
+std::vector<std::string> ListImageFiles(const std::string& dir);
+
+// Every image file (.png .jpg .jpeg .bmp .tif .tiff) in `dir`, sorted by name; frame i
+// at t = i / fps. InputError when the folder is missing or holds no image.
+std::unique_ptr<FrameSource> OpenImageFolder(const std::string& dir, double fps = 30.0);
+
+// A video file decoded by OpenCV; t from the container's timestamps. InputError when it
+// cannot be opened.
+std::unique_ptr<FrameSource> OpenVideoFile(const std::string& path);
+
+// One of the two, whichever option was given; InputError when neither or both.
+std::unique_ptr<FrameSource> OpenRecording(const std::string& images_dir,
+                                           const std::string& video);
+
+}  // namespace handar

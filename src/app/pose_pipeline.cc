@@ -1,0 +1,57 @@
+#include "app/pose_pipeline.h"
+
+#include "app/json_out.h"
+#include "vision/camera_model.h"
+
+namespace handar {
+
+const Hand* FindMarkerHand(const std::vector<Hand>& hands, HandSide marker_side) {
+  for (const Hand& hand : hands)
+    if (hand.side == marker_side) return &hand;
+  return hands.size() == 1 ? &hands.front() : nullptr;
+}
+
+MarkerPosePipeline::MarkerPosePipeline(const Config& config, const HandModel& model,
+                                       const CameraModel& camera, bool track)
+    : config_(config),
+      camera_(camera),
+      track_(track),
+      marker_side_(config.pose.marker_side == "left" ? HandSide::kLeft : HandSide::kRight),
+      extractor_(config.features),
+      estimator_(config.pose, model, camera) {}
+
+void MarkerPosePipeline::Process(const cv::Mat& frame, double t, const std::string& origin) {
+  CheckFrameSize(camera_, frame.size(), origin);
+  extractor_.Process(frame, &hands_);
+  // The estimator filters the pose itself, so the tips go in unfiltered (one lag, not two).
+  if (!track_) estimator_.Reset();
+  marker_ = FindMarkerHand(hands_, marker_side_);
+  PoseObservation observation;
+  if (marker_)
+    observation = ObservationFromHand(*marker_, marker_side_,
+                                      config_.features.identity.palm_faces_camera);
+  estimator_.Process(t, observation, &pose_);
+}
+
+nlohmann::ordered_json PoseJson(int64_t frame, double t, const HandPose& pose, const Hand* hand) {
+  const auto vec = [](const cv::Vec3d& v, double step) {
+    return nlohmann::ordered_json{RoundTo(v[0], step), RoundTo(v[1], step), RoundTo(v[2], step)};
+  };
+  nlohmann::ordered_json tips = nlohmann::ordered_json::array();
+  if (hand)
+    for (const Fingertip& tip : hand->fingertips) tips.push_back(PointJson(tip.position));
+  nlohmann::ordered_json line = {{"frame", frame}, {"t", RoundTo(t, 0.0001)},
+                                 {"tracked", pose.tracked}};
+  line["rvec"] = pose.tracked ? vec(pose.rvec, 1e-5) : nlohmann::ordered_json(nullptr);
+  line["tvec"] = pose.tracked ? vec(pose.tvec, 0.01) : nlohmann::ordered_json(nullptr);
+  line["reproj_px"] = pose.tracked ? nlohmann::ordered_json(RoundTo(pose.reproj_px, 0.001))
+                                   : nlohmann::ordered_json(nullptr);
+  line["fingertips"] = tips;
+  line["palm_faces_camera"] =
+      pose.tracked ? nlohmann::ordered_json(pose.palm_faces_camera) : nlohmann::ordered_json(nullptr);
+  line["inliers"] = pose.inliers;
+  line["status"] = std::string(PoseStatusName(pose.status));
+  return line;
+}
+
+}  // namespace handar

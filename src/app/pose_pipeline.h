@@ -1,0 +1,48 @@
+// The marker hand's chain for one frame, shared by `pose`, `replay`, `detect
+// --intrinsics` and `eval-pose`: hand features → the marker hand → HandPoseEstimator
+// (which keeps the temporal state). Also the pose JSON line of DESIGN.md.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "app/config.h"
+#include "vision/hand_features.h"
+#include "vision/hand_pose.h"
+
+namespace handar {
+
+class MarkerPosePipeline {
+ public:
+  // `track`: frames of one recording (temporal prior and filter); false for unrelated images.
+  MarkerPosePipeline(const Config& config, const HandModel& model, const CameraModel& camera,
+                     bool track);
+
+  // frame: BGR8 of the calibrated size (InputError otherwise, naming `origin`).
+  void Process(const cv::Mat& frame, double t, const std::string& origin);
+
+  const HandPose& pose() const { return pose_; }
+  const Hand* marker_hand() const { return marker_; }  // null when none was found
+  const std::vector<Hand>& hands() const { return hands_; }
+  const HandPoseEstimator& estimator() const { return estimator_; }
+
+ private:
+  Config config_;
+  CameraModel camera_;
+  bool track_;
+  HandSide marker_side_;
+  HandFeatureExtractor extractor_;
+  HandPoseEstimator estimator_;
+  std::vector<Hand> hands_;
+  const Hand* marker_ = nullptr;
+  HandPose pose_;
+};
+
+// The hand used as the marker: the one of `marker_side`, else the only hand, else null.
+const Hand* FindMarkerHand(const std::vector<Hand>& hands, HandSide marker_side);
+
+// {"frame","t","tracked","rvec","tvec","reproj_px","fingertips"} plus "palm_faces_camera",
+// "inliers" and "status"; rvec/tvec/reproj_px are null when not tracked.
+nlohmann::ordered_json PoseJson(int64_t frame, double t, const HandPose& pose, const Hand* hand);
+
+}  // namespace handar

@@ -1,0 +1,332 @@
+#include "vision/hand_pose.h"
+
+#include <Eigen/Eigenvalues>
+#include <bit>
+#include <cmath>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
+
+#include "core/errors.h"
+
+namespace handar {
+namespace {
+
+Eigen::Matrix3d RotationFromRvec(const cv::Vec3d& rvec) {
+  cv::Matx33d r;
+  cv::Rodrigues(rvec, r);
+  Eigen::Matrix3d out;
+  cv::cv2eigen(r, out);
+  return out;
+}
+
+cv::Vec3d RvecFromRotation(const Eigen::Matrix3d& rotation) {
+  cv::Matx33d r;
+  cv::eigen2cv(rotation, r);
+  cv::Vec3d rvec;
+  cv::Rodrigues(r, rvec);
+  return rvec;
+}
+
+cv::Vec3d ToCv(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+double AngleBetween(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+  return a.angularDistance(b);
+}
+
+bool PalmFacesCamera(const Eigen::Matrix3d& rotation) { return rotation(2, 2) < 0; }
+
+}  // namespace
+
+std::string_view PoseStatusName(PoseStatus status) {
+  switch (status) {
+    case PoseStatus::kTracked:
+      return "tracked";
+    case PoseStatus::kTooFewPoints:
+      return "fewer than 4 points";
+    case PoseStatus::kPoorFit:
+      return "poor fit";
+    case PoseStatus::kOutOfRange:
+      return "out of range";
+  }
+  return "unknown";
+}
+
+void HandPoseParams::CheckConsistency(const std::string& section) const {
+  if (!(min_distance_mm < max_distance_mm))
+    throw InputError("config: " + section + ".min_distance_mm must be below max_distance_mm");
+}
+
+PoseObservation ObservationFromHand(const Hand& hand, HandSide marker_side,
+                                    bool identity_palm_faces_camera) {
+  PoseObservation obs;
+  bool named = false;
+  for (const Fingertip& tip : hand.fingertips) {
+    if (tip.finger == Finger::kUnknown) continue;
+    const int slot = static_cast<int>(tip.finger);
+    obs.points[slot] = tip.position;
+    obs.present[slot] = true;
+    named = true;
+  }
+  if (!named && hand.fingertips.size() == 5) {
+    for (int i = 0; i < 5; ++i) {
+      obs.points[i] = hand.fingertips[i].position;
+      obs.present[i] = true;
+    }
+    obs.order_known = false;
+  }
+  if (hand.palm_radius > 0) {
+    obs.points[kPalmPoint] = hand.palm_center;
+    obs.present[kPalmPoint] = true;
+  }
+  if (hand.side != HandSide::kUnknown && hand.side_confidence > 0) {
+    const bool as_marker = hand.side == marker_side;
+    obs.facing_hint = as_marker == identity_palm_faces_camera ? 1 : -1;
+  }
+  return obs;
+}
+
+HandPoseEstimator::HandPoseEstimator(const HandPoseParams& params, const HandModel& model,
+                                     const CameraModel& camera)
+    : params_(params), camera_(camera) {
+  ValidateParams(params_, "pose");
+  for (int i = 0; i < 5; ++i) model_points_[i] = model.fingertips[i];
+  model_points_[kPalmPoint] = model.palm_center;
+  const OneEuroParams t{params_.translation_min_cutoff_hz, params_.translation_beta,
+                        params_.derivative_cutoff_hz};
+  const OneEuroParams r{params_.rotation_min_cutoff_hz, params_.rotation_beta,
+                        params_.derivative_cutoff_hz};
+  for (auto& f : translation_filter_) f = OneEuroFilter(t);
+  for (auto& f : rotation_filter_) f = OneEuroFilter(r);
+  pixel_buffer_.reserve(kPosePoints);
+  undistorted_buffer_.reserve(kPosePoints);
+  object_buffer_.reserve(kPosePoints);
+  image_buffer_.reserve(kPosePoints);
+}
+
+void HandPoseEstimator::Reset() {
+  has_prior_ = false;
+  lost_frames_ = 0;
+  was_tracked_ = false;
+  filter_started_ = false;
+  for (auto& f : translation_filter_) f.Reset();
+  for (auto& f : rotation_filter_) f.Reset();
+}
+
+void HandPoseEstimator::Score(Candidate* c) const {
+  c->inliers = 0;
+  c->clean = 0;
+  c->cost = 0;
+  double sum = 0;
+  const double cap = params_.inlier_px * params_.inlier_px;
+  for (int i = 0; i < kPosePoints; ++i) {
+    if (!present_[i]) continue;
+    const Eigen::Vector3d x = c->rotation * model_points_[i] + c->translation;
+    double e2 = cap;
+    if (x.z() > 1e-6) {
+      const double dx = (x.x() / x.z() - normalized_[i].x()) * camera_.fx();
+      const double dy = (x.y() / x.z() - normalized_[i].y()) * camera_.fy();
+      e2 = dx * dx + dy * dy;
+      c->error_px[i] = std::sqrt(e2);
+    } else {
+      c->error_px[i] = 1e300;
+    }
+    if (c->error_px[i] <= params_.inlier_px) {
+      ++c->inliers;
+      sum += e2;
+    }
+    c->clean += c->error_px[i] <= params_.clean_px;
+    c->cost += std::min(e2, cap);  // MSAC: an outlier costs the same however far it is
+  }
+  c->rms_px = c->inliers > 0 ? std::sqrt(sum / c->inliers) : 1e300;
+  const double distance = c->translation.norm();
+  c->valid = c->translation.z() > 0 && distance >= params_.min_distance_mm &&
+             distance <= params_.max_distance_mm;
+}
+
+bool HandPoseEstimator::Better(const Candidate& a, const Candidate& b) const {
+  if (a.valid != b.valid) return a.valid;
+  const double low = std::min(a.cost, b.cost), high = std::max(a.cost, b.cost);
+  // Within the ambiguity (or both near exact) the previous pose decides.
+  if (has_prior_ && a.inliers == b.inliers && high <= params_.ambiguity_ratio * low + 1.0) {
+    const Eigen::Quaterniond qa(a.rotation), qb(b.rotation);
+    return AngleBetween(qa, prior_rotation_) < AngleBetween(qb, prior_rotation_);
+  }
+  return a.cost < b.cost;
+}
+
+bool HandPoseEstimator::SolveSubset(const std::array<bool, kPosePoints>& use, Candidate* best) {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (int i = 0; i < kPosePoints; ++i)
+    if (use[i]) centroid += model_points_[i], ++n;
+  if (n < 4) return false;
+  centroid /= n;
+  // The model's best-fit plane: IPPE needs exactly planar points; LM then uses the true ones.
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (int i = 0; i < kPosePoints; ++i)
+    if (use[i]) scatter += (model_points_[i] - centroid) * (model_points_[i] - centroid).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
+  Eigen::Matrix3d to_plane;
+  const Eigen::Vector3d e1 = eigen.eigenvectors().col(2), e2 = eigen.eigenvectors().col(1);
+  to_plane << e1.transpose(), e2.transpose(), e1.cross(e2).transpose();
+  object_buffer_.clear();
+  image_buffer_.clear();
+  for (int i = 0; i < kPosePoints; ++i) {
+    if (!use[i]) continue;
+    const Eigen::Vector3d q = to_plane * (model_points_[i] - centroid);
+    object_buffer_.emplace_back(q.x(), q.y(), 0.0);
+    image_buffer_.emplace_back(normalized_[i].x(), normalized_[i].y());
+  }
+  std::vector<cv::Mat> rvecs, tvecs;
+  const cv::Matx33d identity = cv::Matx33d::eye();
+  const int solutions = cv::solvePnPGeneric(object_buffer_, image_buffer_, identity, cv::noArray(),
+                                            rvecs, tvecs, false, cv::SOLVEPNP_IPPE);
+  object_buffer_.clear();
+  for (int i = 0; i < kPosePoints; ++i)
+    if (use[i]) object_buffer_.emplace_back(model_points_[i].x(), model_points_[i].y(),
+                                            model_points_[i].z());
+  bool any = false;
+  for (int s = 0; s < solutions; ++s) {
+    const Eigen::Matrix3d r_plane = RotationFromRvec(cv::Vec3d(rvecs[s]));
+    Eigen::Vector3d t_plane;
+    cv::cv2eigen(cv::Vec3d(tvecs[s]), t_plane);
+    Candidate c;
+    c.rotation = r_plane * to_plane;
+    c.translation = t_plane - c.rotation * centroid;
+    cv::Vec3d rvec = RvecFromRotation(c.rotation), tvec = ToCv(c.translation);
+    cv::solvePnPRefineLM(object_buffer_, image_buffer_, identity, cv::noArray(), rvec, tvec,
+                         cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 20,
+                                          1e-10));
+    c.rotation = RotationFromRvec(rvec);
+    c.translation = {tvec[0], tvec[1], tvec[2]};
+    Score(&c);
+    if (!any || Better(c, *best)) *best = c;
+    any = true;
+  }
+  return any;
+}
+
+bool HandPoseEstimator::SolveWithOutliers(Candidate* result) {
+  std::array<int, kPosePoints> index{};
+  int n = 0;
+  for (int i = 0; i < kPosePoints; ++i)
+    if (present_[i]) index[n++] = i;
+  Candidate best;
+  if (!SolveSubset(present_, &best)) return false;
+  // Points beyond clean_px may be wrong fingertips: leave one out, then two.
+  for (int removed = 1; removed <= params_.max_outliers && best.clean < n && n - removed >= 4;
+       ++removed) {
+    for (unsigned left_out = 1; left_out < (1u << n); ++left_out) {
+      if (std::popcount(left_out) != removed) continue;
+      std::array<bool, kPosePoints> use = present_;
+      for (int j = 0; j < n; ++j)
+        if (left_out & (1u << j)) use[index[j]] = false;
+      Candidate c;
+      if (SolveSubset(use, &c) && Better(c, best)) best = c;
+    }
+    if (best.clean >= n - removed) break;
+  }
+  if (best.inliers >= 4 && best.inliers < n) {
+    // Refit on the inliers alone.
+    std::array<bool, kPosePoints> use{};
+    for (int i = 0; i < kPosePoints; ++i)
+      use[i] = present_[i] && best.error_px[i] <= params_.inlier_px;
+    Candidate c;
+    if (SolveSubset(use, &c) && !Better(best, c)) best = c;
+  }
+  *result = best;
+  return true;
+}
+
+void HandPoseEstimator::Filter(double t, const Candidate& c, HandPose* pose) {
+  pose->raw_rvec = RvecFromRotation(c.rotation);
+  pose->raw_tvec = ToCv(c.translation);
+  if (!params_.smooth) {
+    pose->rvec = pose->raw_rvec;
+    pose->tvec = pose->raw_tvec;
+    return;
+  }
+  Eigen::Quaterniond q(c.rotation);
+  if (filter_started_ && q.dot(filtered_rotation_) < 0) q.coeffs() = -q.coeffs();
+  for (int i = 0; i < 3; ++i) pose->tvec[i] = translation_filter_[i].Filter(c.translation[i], t);
+  Eigen::Vector4d coeffs;
+  for (int i = 0; i < 4; ++i) coeffs[i] = rotation_filter_[i].Filter(q.coeffs()[i], t);
+  filtered_rotation_.coeffs() = coeffs.normalized();
+  filter_started_ = true;
+  pose->rvec = RvecFromRotation(filtered_rotation_.toRotationMatrix());
+}
+
+void HandPoseEstimator::Process(double t, const PoseObservation& observation, HandPose* pose) {
+  *pose = HandPose{};
+  pixel_buffer_.clear();
+  for (int i = 0; i < kPosePoints; ++i) {
+    present_[i] = observation.present[i] && (i != kPalmPoint || params_.use_palm_center);
+    pixel_buffer_.push_back(observation.points[i]);
+  }
+  cv::undistortPoints(pixel_buffer_, undistorted_buffer_, camera_.camera_matrix,
+                      camera_.distortion);
+  for (int i = 0; i < kPosePoints; ++i)
+    normalized_[i] = {undistorted_buffer_[i].x, undistorted_buffer_[i].y};
+  int n = 0;
+  for (bool p : present_) n += p;
+
+  Candidate best;
+  bool solved = n >= 4 && SolveWithOutliers(&best);
+  if (solved && !observation.order_known) {
+    // Unnamed tips: the reverse order (a hand seen from its other side) may fit better.
+    std::swap(normalized_[0], normalized_[4]);
+    std::swap(normalized_[1], normalized_[3]);
+    Candidate reversed;
+    const bool fits_hint = observation.facing_hint != 0 &&
+                           PalmFacesCamera(best.rotation) != (observation.facing_hint > 0);
+    if (SolveWithOutliers(&reversed) &&
+        (Better(reversed, best) ||
+         (fits_hint && reversed.valid &&
+          reversed.cost <= params_.ambiguity_ratio * best.cost + 1.0))) {
+      best = reversed;
+      std::swap(best.error_px[0], best.error_px[4]);
+      std::swap(best.error_px[1], best.error_px[3]);
+      for (int i : {0, 1}) std::swap(present_[i], present_[4 - i]);
+    }
+  }
+
+  if (n < 4)
+    pose->status = PoseStatus::kTooFewPoints;
+  else if (!solved || !best.valid)
+    pose->status = PoseStatus::kOutOfRange;
+  else if (best.inliers < 4 || best.rms_px > params_.max_rms_px)
+    pose->status = PoseStatus::kPoorFit;
+  else
+    pose->status = PoseStatus::kTracked;
+  pose->tracked = pose->status == PoseStatus::kTracked;
+
+  if (!pose->tracked) {
+    pose->lost = was_tracked_;
+    was_tracked_ = false;
+    if (++lost_frames_ > params_.max_lost_frames) Reset();
+    return;
+  }
+  if (lost_frames_ > params_.max_lost_frames) Reset();
+  pose->found = !was_tracked_;
+  was_tracked_ = true;
+  lost_frames_ = 0;
+  has_prior_ = true;
+  prior_rotation_ = Eigen::Quaterniond(best.rotation);
+  pose->reproj_px = best.rms_px;
+  pose->inliers = best.inliers;
+  for (int i = 0; i < kPosePoints; ++i)
+    pose->inlier[i] = present_[i] && best.error_px[i] <= params_.inlier_px;
+  pose->palm_faces_camera = PalmFacesCamera(best.rotation);
+  Filter(t, best, pose);
+}
+
+void HandPoseEstimator::Project(const cv::Vec3d& rvec, const cv::Vec3d& tvec,
+                                std::array<cv::Point2f, kPosePoints>* pixels) const {
+  std::vector<cv::Point3d> object;
+  for (const auto& p : model_points_) object.emplace_back(p.x(), p.y(), p.z());
+  std::vector<cv::Point2d> image;
+  cv::projectPoints(object, rvec, tvec, camera_.camera_matrix, camera_.distortion, image);
+  for (int i = 0; i < kPosePoints; ++i) (*pixels)[i] = image[i];
+}
+
+}  // namespace handar

@@ -1,0 +1,174 @@
+// Pose of the hand frame from the fingertips (004 section 3.3, eq. 6-7: P = K[R|t] from
+// the tracked fingertips and the hand model). The five tips and the palm centre lie
+// nearly in one plane, so each candidate pose starts from IPPE on the model's best-fit
+// plane, which gives both planar solutions; each is refined by Levenberg-Marquardt on
+// the true 3D model. Candidates are scored by MSAC (squared reprojection errors, each
+// capped at the inlier threshold); two that score alike are told apart by closeness to
+// the previous pose. A wrong fingertip is found by leaving points out (at most two,
+// never below four) when some point fits worse than clean_px. Fewer than four good points, a pose behind
+// the camera or out of range, or a poor fit: not tracked, never a wild pose.
+//
+// The palm/back flip: with the fingers named, the correspondences fix which side faces
+// the camera, so a hand showing its back gets the true pose with z away from the
+// camera, not a mirrored one. When five tips come in angular order without names, both
+// directions are tried and the one that fits (ties: the side the identity stage
+// reports) is kept.
+//
+// The output pose passes a One Euro filter (translation per axis, rotation as a unit
+// quaternion), reset after a loss of more than max_lost_frames.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "core/params.h"
+#include "core/types.h"
+#include "vision/camera_model.h"
+#include "vision/hand_model.h"
+#include "vision/one_euro.h"
+
+namespace handar {
+
+struct HandPoseParams {
+  double inlier_px = 12;           // a point farther than this from its projection is an outlier
+  double clean_px = 3;             // all points this close: no outlier search
+  double max_rms_px = 8;           // a pose whose inliers fit worse than this is not tracked
+  int max_outliers = 2;            // points that may be left out (never below four)
+  bool use_palm_center = true;     // the palm centre is a sixth correspondence
+  double ambiguity_ratio = 1.6;    // two solutions within this error ratio: the prior decides
+  double min_distance_mm = 80;     // hand closer than this to the camera: not a pose
+  double max_distance_mm = 5000;   // ... or farther than this
+  int max_lost_frames = 5;         // frames without a pose before filter and prior reset
+  bool smooth = true;              // One Euro filter on the output pose
+  double translation_min_cutoff_hz = 1.0;
+  double translation_beta = 0.05;  // per mm/s
+  double rotation_min_cutoff_hz = 1.0;
+  double rotation_beta = 3.0;  // per unit/s of quaternion components
+  double derivative_cutoff_hz = 1.0;
+  std::string marker_side = "left";  // the hand that is the marker
+
+  template <class Self, class V>
+  static void Fields(Self& self, V& v) {
+    v("inlier_px", self.inlier_px, RealRange{0.1, 1000},
+      "reprojection distance beyond which a point is an outlier, px");
+    v("clean_px", self.clean_px, RealRange{0.01, 1000},
+      "every point within this of its projection: no search for a wrong one, px");
+    v("max_rms_px", self.max_rms_px, RealRange{0.1, 1000},
+      "largest RMS reprojection error of the inliers for a tracked pose, px");
+    v("max_outliers", self.max_outliers, IntRange{0, 2}, "points that may be left out as wrong");
+    v("use_palm_center", self.use_palm_center, "the palm centre is a correspondence");
+    v("ambiguity_ratio", self.ambiguity_ratio, RealRange{1, 100},
+      "two planar solutions this close in error are told apart by the previous pose");
+    v("min_distance_mm", self.min_distance_mm, RealRange{0, 1e6},
+      "nearest hand distance that is a pose, mm");
+    v("max_distance_mm", self.max_distance_mm, RealRange{1, 1e7},
+      "farthest hand distance that is a pose, mm");
+    v("max_lost_frames", self.max_lost_frames, IntRange{0, 100000},
+      "frames without a pose before the filter and the prior reset");
+    v("smooth", self.smooth, "One Euro filter on the output pose");
+    v("translation_min_cutoff_hz", self.translation_min_cutoff_hz, RealRange{0.01, 1000},
+      "One Euro cut-off at rest, translation");
+    v("translation_beta", self.translation_beta, RealRange{0, 100},
+      "One Euro speed coefficient, translation (per mm/s)");
+    v("rotation_min_cutoff_hz", self.rotation_min_cutoff_hz, RealRange{0.01, 1000},
+      "One Euro cut-off at rest, rotation");
+    v("rotation_beta", self.rotation_beta, RealRange{0, 1000},
+      "One Euro speed coefficient, rotation (per quaternion unit/s)");
+    v("derivative_cutoff_hz", self.derivative_cutoff_hz, RealRange{0.01, 1000},
+      "One Euro derivative cut-off");
+    v("marker_side", self.marker_side, Choices{"left", "right"}, "the hand used as the marker");
+  }
+  void CheckConsistency(const std::string& section) const;
+};
+
+// Index of the palm centre among the correspondences; 0-4 are the fingertips.
+inline constexpr int kPalmPoint = 5;
+inline constexpr int kPosePoints = 6;
+
+// What the pose is computed from, in input-image pixels.
+struct PoseObservation {
+  std::array<cv::Point2f, kPosePoints> points{};  // thumb→little, then the palm centre
+  std::array<bool, kPosePoints> present{};
+  // False when the tips are in angular order but unnamed: thumb→little or the reverse.
+  bool order_known = true;
+  int facing_hint = 0;  // +1 palm toward the camera, -1 back, 0 unknown (identity stage)
+};
+
+// The observation of `hand`: named tips at their finger's slot; five unnamed tips in
+// their angular order (order_known false). The facing hint comes from the side the
+// identity stage gave (it assumes `identity_palm_faces_camera`) against the marker side.
+PoseObservation ObservationFromHand(const Hand& hand, HandSide marker_side,
+                                    bool identity_palm_faces_camera);
+
+enum class PoseStatus { kTracked, kTooFewPoints, kPoorFit, kOutOfRange };
+std::string_view PoseStatusName(PoseStatus status);
+
+struct HandPose {
+  bool tracked = false;
+  PoseStatus status = PoseStatus::kTooFewPoints;
+  cv::Vec3d rvec, tvec;          // hand frame (mm) → camera, filtered
+  cv::Vec3d raw_rvec, raw_tvec;  // this frame's solution before the filter
+  double reproj_px = 0;          // RMS reprojection error of the inliers (raw pose), px
+  int inliers = 0;
+  std::array<bool, kPosePoints> inlier{};
+  bool palm_faces_camera = false;  // the hand frame's z points toward the camera
+  bool found = false;              // first tracked frame after a loss (or the first ever)
+  bool lost = false;               // first untracked frame after tracking
+};
+
+class HandPoseEstimator {
+ public:
+  HandPoseEstimator(const HandPoseParams& params, const HandModel& model,
+                    const CameraModel& camera);
+
+  // One frame at time t (seconds, increasing).
+  void Process(double t, const PoseObservation& observation, HandPose* pose);
+  void Reset();
+
+  // Pixel positions of the model's points (thumb→little, palm centre) under a pose.
+  void Project(const cv::Vec3d& rvec, const cv::Vec3d& tvec,
+               std::array<cv::Point2f, kPosePoints>* pixels) const;
+
+ private:
+  struct Candidate {
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+    std::array<double, kPosePoints> error_px{};  // per point, over every present point
+    int inliers = 0;        // points within inlier_px
+    int clean = 0;          // points within clean_px
+    double rms_px = 1e300;  // over inliers
+    double cost = 1e300;    // sum of squared errors, each capped at inlier_px^2 (MSAC)
+    bool valid = false;
+  };
+  // Solves with the points of `use`; fills the best of the two planar solutions.
+  bool SolveSubset(const std::array<bool, kPosePoints>& use, Candidate* best);
+  void Score(Candidate* c) const;
+  bool Better(const Candidate& a, const Candidate& b) const;  // a preferred over b
+  bool SolveWithOutliers(Candidate* result);
+  void Filter(double t, const Candidate& c, HandPose* pose);
+
+  HandPoseParams params_;
+  std::array<Eigen::Vector3d, kPosePoints> model_points_;
+  CameraModel camera_;
+  // This frame's normalised (undistorted) observations.
+  std::array<Eigen::Vector2d, kPosePoints> normalized_{};
+  std::array<bool, kPosePoints> present_{};
+  std::vector<cv::Point2f> pixel_buffer_, undistorted_buffer_;
+  std::vector<cv::Point3d> object_buffer_;
+  std::vector<cv::Point2d> image_buffer_;
+  // Temporal state.
+  bool has_prior_ = false;
+  Eigen::Quaterniond prior_rotation_;
+  int lost_frames_ = 0;
+  bool was_tracked_ = false;
+  std::array<OneEuroFilter, 3> translation_filter_;
+  std::array<OneEuroFilter, 4> rotation_filter_;
+  Eigen::Quaterniond filtered_rotation_;
+  bool filter_started_ = false;
+};
+
+}  // namespace handar

@@ -1,0 +1,260 @@
+// HandPoseEstimator against exact synthetic correspondences (tests/vision/pose_test_util.h):
+// accuracy with noise, outliers, the palm/back flip, unnamed tips, too few points, random
+// garbage, the filter's jitter and lag, and loss and re-acquisition.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "tests/vision/pose_test_util.h"
+
+namespace handar {
+namespace {
+
+using testing::DefaultModel;
+using testing::Observe;
+using testing::RandomPose;
+using testing::RotationErrorDeg;
+using testing::TestCamera;
+
+HandPoseParams Unsmoothed() {
+  HandPoseParams params;
+  params.smooth = false;
+  return params;
+}
+
+double Median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+TEST(HandPose, ExactCorrespondencesGiveTheExactPose) {
+  const HandModel model = DefaultModel();
+  const CameraModel camera = TestCamera();
+  std::mt19937 rng(1);
+  for (int i = 0; i < 100; ++i) {
+    HandPoseEstimator estimator(Unsmoothed(), model, camera);
+    cv::Vec3d rvec, tvec;
+    RandomPose(&rng, 50, 300 + 4 * i, i % 3 != 0, &rvec, &tvec);
+    HandPose pose;
+    estimator.Process(0, Observe(model, camera, rvec, tvec, 0, &rng), &pose);
+    ASSERT_TRUE(pose.tracked) << i;
+    EXPECT_LT(RotationErrorDeg(pose.rvec, rvec), 1e-3) << i;
+    EXPECT_LT(cv::norm(pose.tvec - tvec), 1e-3) << i;
+    EXPECT_EQ(pose.inliers, 6);
+    EXPECT_EQ(pose.palm_faces_camera, i % 3 != 0) << i;
+  }
+}
+
+TEST(HandPose, OnePixelNoiseStaysWithinTwoDegreesAndTwoPercent) {
+  const HandModel model = DefaultModel();
+  const CameraModel camera = TestCamera();
+  std::mt19937 rng(2);
+  std::vector<double> rotation, translation;
+  for (int i = 0; i < 300; ++i) {
+    HandPoseEstimator estimator(Unsmoothed(), model, camera);
+    cv::Vec3d rvec, tvec;
+    RandomPose(&rng, 45, 400, true, &rvec, &tvec);
+    HandPose pose;
+    estimator.Process(0, Observe(model, camera, rvec, tvec, 1.0, &rng), &pose);
+    ASSERT_TRUE(pose.tracked);
+    rotation.push_back(RotationErrorDeg(pose.rvec, rvec));
+    translation.push_back(cv::norm(pose.tvec - tvec) / cv::norm(tvec));
+  }
+  EXPECT_LT(Median(rotation), 2.0);
+  EXPECT_LT(Median(translation), 0.02);
+}
+
+TEST(HandPose, AWrongFingertipIsLeftOut) {
+  const HandModel model = DefaultModel();
+  const CameraModel camera = TestCamera();
+  std::mt19937 rng(3);
+  for (int i = 0; i < 60; ++i) {
+    HandPoseEstimator estimator(Unsmoothed(), model, camera);
+    cv::Vec3d rvec, tvec;
+    RandomPose(&rng, 40, 450, true, &rvec, &tvec);
+    PoseObservation obs = Observe(model, camera, rvec, tvec, 0.5, &rng);
+    const int wrong = i % 6;
+    obs.points[wrong] += cv::Point2f(35.f, -30.f);
+    HandPose pose;
+    estimator.Process(0, obs, &pose);
+    ASSERT_TRUE(pose.tracked) << i;
+    EXPECT_FALSE(pose.inlier[wrong]) << i;
+    EXPECT_EQ(pose.inliers, 5) << i;
+    EXPECT_LT(RotationErrorDeg(pose.rvec, rvec), 5.0) << i;
+    EXPECT_LT(cv::norm(pose.tvec - tvec), 0.03 * cv::norm(tvec)) << i;
+  }
+}
+
+TEST(HandPose, TwoWrongPointsAreLeftOut) {
+  const HandModel model = DefaultModel();
+  const CameraModel camera = TestCamera();
+  std::mt19937 rng(4);
+  int good = 0;
+  for (int i = 0; i < 30; ++i) {
+    HandPoseEstimator estimator(Unsmoothed(), model, camera);
+    cv::Vec3d rvec, tvec;
+    RandomPose(&rng, 30, 450, true, &rvec, &tvec);
+    PoseObservation obs = Observe(model, camera, rvec, tvec, 0.3, &rng);
+    obs.points[i % 5] += cv::Point2f(40.f, 25.f);
+    obs.points[(i % 5) + 1] += cv::Point2f(-30.f, 45.f);
+    HandPose pose;
+    estimator.Process(0, obs, &pose);
+    good += pose.tracked && pose.inliers == 4 && RotationErrorDeg(pose.rvec, rvec) < 8;
+  }
+  EXPECT_GE(good, 27);
+}
+
+TEST(HandPose, FewerThanFourPointsAreNotTracked) {
+  const HandModel model = DefaultModel();
+  const CameraModel camera = TestCamera();
+  std::mt19937 rng(5);
+  HandPoseEstimator estimator(HandPoseParams{}, model, camera);
+  cv::Vec3d rvec, tvec;
+  RandomPose(&rng, 20, 400, true, &rvec, &tvec);
+  PoseObservation obs = Observe(model, camera, rvec, tvec, 0, &rng);
+  obs.present = {true, false, true, false, false, true};
+  HandPose pose;
+  estimator.Process(0, obs, &pose);
+  EXPECT_FALSE(pose.tracked);
+  EXPECT_EQ(pose.status, PoseStatus::kTooFewPoints);
+}
+
+TEST(HandPose, RandomPointsAreNeverAWildPose) {
+  const HandModel model = DefaultModel();
+  const CameraModel camera = TestCamera();
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<float> x(0, 640), y(0, 480);
+  HandPoseParams params = Unsmoothed();
+  int tracked = 0;
+  for (int i = 0; i < 300; ++i) {
+    HandPoseEstimator estimator(params, model, camera);
+    PoseObservation obs;
+    for (int k = 0; k < kPosePoints; ++k) obs.points[k] = {x(rng), y(rng)}, obs.present[k] = true;
+    HandPose pose;
+    estimator.Process(0, obs, &pose);
+    if (!pose.tracked) continue;
+    ++tracked;
+    EXPECT_LE(pose.reproj_px, params.max_rms_px);
+    EXPECT_GE(pose.inliers, 4);
+    EXPECT_GT(pose.tvec[2], 0);
+    EXPECT_LE(cv::norm(pose.tvec), params.max_distance_mm);
+  }
+  EXPECT_LT(tracked, 300 / 10);
+}
+
+TEST(HandPose, UnnamedTipsOfABackFacingHandGetTheTruePose) {
+  const HandModel model = DefaultModel();
+  const CameraModel camera = TestCamera();
+  std::mt19937 rng(7);
+  for (int i = 0; i < 40; ++i) {
+    HandPoseEstimator estimator(Unsmoothed(), model, camera);
+    cv::Vec3d rvec, tvec;
+    const bool palm = i % 2 == 0;
+    RandomPose(&rng, 35, 450, palm, &rvec, &tvec);
+    PoseObservation obs = Observe(model, camera, rvec, tvec, 0.5, &rng);
+    // Tips listed in the image's angular order for a palm-facing hand: reversed for a back.
+    if (!palm) {
+      std::swap(obs.points[0], obs.points[4]);
+      std::swap(obs.points[1], obs.points[3]);
+    }
+    obs.order_known = false;
+    HandPose pose;
+    estimator.Process(0, obs, &pose);
+    ASSERT_TRUE(pose.tracked) << i;
+    EXPECT_EQ(pose.palm_faces_camera, palm) << i;
+    EXPECT_LT(RotationErrorDeg(pose.rvec, rvec), 6.0) << i;
+  }
+}
+
+// A still hand: the filtered anchor moves far less than the raw one.
+TEST(HandPose, FilterHoldsAStillHandWithinHalfAPixel) {
+  const HandModel model = DefaultModel();
+  const CameraModel camera = TestCamera();
+  std::mt19937 rng(8);
+  cv::Vec3d rvec, tvec;
+  RandomPose(&rng, 20, 450, true, &rvec, &tvec);
+  HandPoseEstimator estimator(HandPoseParams{}, model, camera);
+  std::vector<cv::Point2f> filtered, raw;
+  for (int f = 0; f < 150; ++f) {
+    HandPose pose;
+    estimator.Process(f / 30.0, Observe(model, camera, rvec, tvec, 0.7, &rng), &pose);
+    ASSERT_TRUE(pose.tracked);
+    if (f < 30) continue;  // settling
+    std::array<cv::Point2f, kPosePoints> px;
+    estimator.Project(pose.rvec, pose.tvec, &px);
+    filtered.push_back(px[kPalmPoint]);
+    estimator.Project(pose.raw_rvec, pose.raw_tvec, &px);
+    raw.push_back(px[kPalmPoint]);
+  }
+  const auto rms_motion = [](const std::vector<cv::Point2f>& p) {
+    cv::Point2f mean(0, 0);
+    for (const auto& q : p) mean += q;
+    mean *= 1.0f / p.size();
+    double sum = 0;
+    for (const auto& q : p) sum += (q - mean).dot(q - mean);
+    return std::sqrt(sum / p.size());
+  };
+  EXPECT_LT(rms_motion(filtered), 0.5);
+  EXPECT_LT(rms_motion(filtered), 0.6 * rms_motion(raw));
+}
+
+// A hand moving at 300 mm/s: the filter trails by little once it has caught up.
+TEST(HandPose, FilterLagsAMovingHandByLittle) {
+  const HandModel model = DefaultModel();
+  const CameraModel camera = TestCamera();
+  std::mt19937 rng(9);
+  cv::Vec3d rvec, tvec;
+  RandomPose(&rng, 10, 500, true, &rvec, &tvec);
+  HandPoseEstimator estimator(HandPoseParams{}, model, camera);
+  double worst = 0;
+  for (int f = 0; f < 40; ++f) {
+    const cv::Vec3d moving = tvec + cv::Vec3d(-200 + 300.0 * f / 30.0, 0, 0);
+    HandPose pose;
+    estimator.Process(f / 30.0, Observe(model, camera, rvec, moving, 0.3, &rng), &pose);
+    ASSERT_TRUE(pose.tracked);
+    if (f >= 15) worst = std::max(worst, cv::norm(pose.tvec - moving));
+  }
+  EXPECT_LT(worst, 12.0);  // mm: 10 mm of motion per frame
+}
+
+TEST(HandPose, LossAndReacquisition) {
+  const HandModel model = DefaultModel();
+  const CameraModel camera = TestCamera();
+  std::mt19937 rng(10);
+  cv::Vec3d rvec, tvec;
+  RandomPose(&rng, 20, 400, true, &rvec, &tvec);
+  HandPoseParams params;
+  params.max_lost_frames = 3;
+  HandPoseEstimator estimator(params, model, camera);
+  PoseObservation none;
+  HandPose pose;
+  estimator.Process(0.0, Observe(model, camera, rvec, tvec, 0, &rng), &pose);
+  EXPECT_TRUE(pose.found);
+  estimator.Process(0.033, Observe(model, camera, rvec, tvec, 0, &rng), &pose);
+  EXPECT_TRUE(pose.tracked);
+  EXPECT_FALSE(pose.found);
+  estimator.Process(0.066, none, &pose);
+  EXPECT_FALSE(pose.tracked);
+  EXPECT_TRUE(pose.lost);
+  for (int f = 3; f < 10; ++f) {
+    estimator.Process(f * 0.033, none, &pose);
+    EXPECT_FALSE(pose.lost);
+  }
+  // Back after a long loss at a new place: the filter starts afresh there, no drift from
+  // the old pose.
+  const cv::Vec3d moved = tvec + cv::Vec3d(120, -40, 100);
+  estimator.Process(0.33, Observe(model, camera, rvec, moved, 0, &rng), &pose);
+  EXPECT_TRUE(pose.tracked);
+  EXPECT_TRUE(pose.found);
+  EXPECT_LT(cv::norm(pose.tvec - moved), 1e-3);
+}
+
+TEST(HandPose, ParamsAreValidated) {
+  HandPoseParams params;
+  params.min_distance_mm = 900;
+  params.max_distance_mm = 800;
+  EXPECT_THROW(HandPoseEstimator(params, DefaultModel(), TestCamera()), Error);
+}
+
+}  // namespace
+}  // namespace handar
