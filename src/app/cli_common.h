@@ -44,6 +44,7 @@ void AddBenchCommand(CLI::App& app, int* exit_code);
 void AddRenderSnapshotsCommand(CLI::App& app, int* exit_code);
 void AddRecordTemplatesCommand(CLI::App& app, int* exit_code);
 void AddClassifyCommand(CLI::App& app, int* exit_code);
+void AddSynthCommand(CLI::App& app, int* exit_code);
 void AddCalibrateCameraCommand(CLI::App& app, int* exit_code);
 void AddCalibrateHandCommand(CLI::App& app, int* exit_code);
 void AddPoseCommand(CLI::App& app, int* exit_code);

@@ -8,6 +8,7 @@
 
 #include "gesture/gesture_classifier.h"
 #include "gesture/hand_template.h"
+#include "synth/scene_generator.h"
 #include "vision/camera_calibration.h"
 #include "vision/fingertip_tracker.h"
 #include "vision/hand_features.h"
@@ -20,6 +21,7 @@ struct Config {
   FingertipTrackerParams tracker;
   HandTemplateParams hand_template;
   GestureClassifierParams classifier;
+  SynthParams synth;
   HandPoseParams pose;
   ChessboardParams calibration;
 };
@@ -35,6 +37,7 @@ void ForEachSection(Self& config, F&& f) {
   f("tracker", config.tracker);
   f("template", config.hand_template);
   f("classifier", config.classifier);
+  f("synth", config.synth);
   f("pose", config.pose);
   f("calibration", config.calibration);
 }

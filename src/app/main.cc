@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   handar::AddRenderSnapshotsCommand(app, &exit_code);
   handar::AddRecordTemplatesCommand(app, &exit_code);
   handar::AddClassifyCommand(app, &exit_code);
+  handar::AddSynthCommand(app, &exit_code);
   handar::AddCalibrateCameraCommand(app, &exit_code);
   handar::AddCalibrateHandCommand(app, &exit_code);
   handar::AddPoseCommand(app, &exit_code);
