@@ -32,7 +32,7 @@ void ViewPose(int k, cv::Vec3d* rvec, cv::Vec3d* tvec) {
 }
 
 TEST(HandCalibration, RecoversAKnownLayoutFromSyntheticViews) {
-  const HandModel truth = testing::DefaultModel();
+  const HandModel truth = testing::TipAlignedModel();
   const CameraModel camera = testing::TestCamera(700);
   const BoardSpec board{{9, 6}, 25.0};
   // The hand in the board frame: palm down (hand z = board +z, into the board), turned

@@ -19,8 +19,8 @@ namespace fs = std::filesystem;
 TEST(HandModel, DefaultIsALeftHandInTheHandFrame) {
   const HandModel model = LoadHandModel(DataPath(kDefaultHandModel));
   EXPECT_LT(model.palm_center.norm(), 1e-9);
-  EXPECT_NEAR(model.fingertips[2].x(), 0, 1e-9);  // y points at the middle tip
-  EXPECT_GT(model.fingertips[2].y(), 80);
+  EXPECT_GT(model.fingertips[2].y(), 80);  // y points along the middle finger
+  EXPECT_LT(std::abs(model.fingertips[2].x()), 0.3 * model.fingertips[2].y());
   EXPECT_LT(model.fingertips[0].x(), 0);  // left hand: thumb at negative x
   EXPECT_GT(model.fingertips[4].x(), 0);
   for (int i = 0; i < 4; ++i) EXPECT_LT(model.fingertips[i].x(), model.fingertips[i + 1].x());
@@ -95,7 +95,10 @@ TEST(HandModel, NonFiniteNumbersAreRejected) {
 }
 
 TEST(HandModel, FromPointsExpressesAMeasuredLayoutInTheHandFrame) {
-  const HandModel truth = LoadHandModel(DataPath(kDefaultHandModel));
+  HandModel truth;  // a layout whose y axis points at the middle tip, as calibrate-hand's does
+  truth.fingertips = {Eigen::Vector3d(-72, 45, 15), Eigen::Vector3d(-27, 117, 0),
+                      Eigen::Vector3d(0, 128, 0), Eigen::Vector3d(24, 118, 0),
+                      Eigen::Vector3d(48, 92, 0)};
   // The hand placed in some other frame by a rotation and a shift.
   const Eigen::Matrix3d r =
       (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())).toRotationMatrix();

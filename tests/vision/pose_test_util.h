@@ -24,6 +24,16 @@ inline CameraModel TestCamera(double f = 600, cv::Size size = {640, 480}) {
 
 inline HandModel DefaultModel() { return LoadHandModel(DataPath(kDefaultHandModel)); }
 
+// An adult left hand whose y axis points at the middle fingertip, as the layouts that
+// calibrate-hand measures do.
+inline HandModel TipAlignedModel() {
+  HandModel model;
+  model.fingertips = {Eigen::Vector3d(-72, 45, 15), Eigen::Vector3d(-27, 117, 0),
+                      Eigen::Vector3d(0, 128, 0), Eigen::Vector3d(24, 118, 0),
+                      Eigen::Vector3d(48, 92, 0)};
+  return model;
+}
+
 // A pose whose palm faces the camera (or its back, when `palm_faces_camera` is false),
 // tilted up to `max_tilt_deg` and turned in the image plane, at `distance_mm`.
 inline void RandomPose(std::mt19937* rng, double max_tilt_deg, double distance_mm,
