@@ -67,8 +67,9 @@ PoseObservation ObservationFromHand(const Hand& hand, HandSide marker_side,
     obs.present[slot] = true;
     named = true;
   }
-  if (!named && hand.fingertips.size() == 5) {
-    for (int i = 0; i < 5; ++i) {
+  const int unnamed = static_cast<int>(hand.fingertips.size());
+  if (!named && (unnamed == 4 || unnamed == 5)) {
+    for (int i = 0; i < unnamed; ++i) {
       obs.points[i] = hand.fingertips[i].position;
       obs.present[i] = true;
     }
@@ -259,10 +260,15 @@ void HandPoseEstimator::Filter(double t, const Candidate& c, HandPose* pose) {
 void HandPoseEstimator::Process(double t, const PoseObservation& observation, HandPose* pose) {
   *pose = HandPose{};
   pixel_buffer_.clear();
+  int tips = 0;
+  for (int i = 0; i < 5; ++i) tips += observation.present[i];
   for (int i = 0; i < kPosePoints; ++i) {
-    present_[i] = observation.present[i] && (i != kPalmPoint || params_.use_palm_center);
+    present_[i] = observation.present[i];
     pixel_buffer_.push_back(observation.points[i]);
   }
+  // The distance-transform palm centre drifts from the projected palm centre as the hand
+  // tilts (by 5-15 px on the synthetic scenes), so it only stands in for a missing tip.
+  present_[kPalmPoint] = present_[kPalmPoint] && params_.use_palm_center && tips < 5;
   cv::undistortPoints(pixel_buffer_, undistorted_buffer_, camera_.camera_matrix,
                       camera_.distortion);
   for (int i = 0; i < kPosePoints; ++i)
@@ -271,23 +277,45 @@ void HandPoseEstimator::Process(double t, const PoseObservation& observation, Ha
   for (bool p : present_) n += p;
 
   Candidate best;
-  bool solved = n >= 4 && SolveWithOutliers(&best);
-  if (solved && !observation.order_known) {
-    // Unnamed tips: the reverse order (a hand seen from its other side) may fit better.
-    std::swap(normalized_[0], normalized_[4]);
-    std::swap(normalized_[1], normalized_[3]);
-    Candidate reversed;
-    const bool fits_hint = observation.facing_hint != 0 &&
-                           PalmFacesCamera(best.rotation) != (observation.facing_hint > 0);
-    if (SolveWithOutliers(&reversed) &&
-        (Better(reversed, best) ||
-         (fits_hint && reversed.valid &&
-          reversed.cost <= params_.ambiguity_ratio * best.cost + 1.0))) {
-      best = reversed;
-      std::swap(best.error_px[0], best.error_px[4]);
-      std::swap(best.error_px[1], best.error_px[3]);
-      for (int i : {0, 1}) std::swap(present_[i], present_[4 - i]);
+  bool solved = false;
+  if (observation.order_known || n < 4) {
+    solved = n >= 4 && SolveWithOutliers(&best);
+  } else {
+    // Unnamed tips in angular order (slots 0..tips-1): either direction (a hand seen
+    // from its other side runs the other way) and, for four, with the thumb or the
+    // little finger missing. The best fit wins; near ties go to the identity's facing.
+    static constexpr std::array<std::array<int, 5>, 2> kFive = {{{0, 1, 2, 3, 4}, {4, 3, 2, 1, 0}}};
+    static constexpr std::array<std::array<int, 5>, 4> kFour = {
+        {{1, 2, 3, 4, -1}, {0, 1, 2, 3, -1}, {4, 3, 2, 1, -1}, {3, 2, 1, 0, -1}}};
+    const std::array<Eigen::Vector2d, kPosePoints> seen = normalized_;
+    const bool palm = present_[kPalmPoint];
+    const int choices = tips == 5 ? 2 : 4;
+    std::array<bool, kPosePoints> best_present{};
+    for (int c = 0; c < choices; ++c) {
+      const std::array<int, 5>& slot = tips == 5 ? kFive[c] : kFour[c];
+      present_.fill(false);
+      present_[kPalmPoint] = palm;
+      for (int j = 0; j < tips; ++j) {
+        normalized_[slot[j]] = seen[j];
+        present_[slot[j]] = true;
+      }
+      Candidate candidate;
+      if (!SolveWithOutliers(&candidate)) continue;
+      const bool fits_hint = observation.facing_hint != 0 &&
+                             PalmFacesCamera(candidate.rotation) == (observation.facing_hint > 0);
+      const bool near_tie = candidate.valid && best.valid &&
+                            candidate.cost <= params_.ambiguity_ratio * best.cost + 1.0 &&
+                            best.cost <= params_.ambiguity_ratio * candidate.cost + 1.0;
+      const bool best_fits_hint = observation.facing_hint != 0 &&
+                                  PalmFacesCamera(best.rotation) == (observation.facing_hint > 0);
+      const bool take = near_tie && fits_hint != best_fits_hint ? fits_hint : Better(candidate, best);
+      if (!solved || take) {
+        best = candidate;
+        best_present = present_;
+        solved = true;
+      }
     }
+    present_ = best_present;
   }
 
   if (n < 4)

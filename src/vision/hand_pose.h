@@ -10,9 +10,12 @@
 //
 // The palm/back flip: with the fingers named, the correspondences fix which side faces
 // the camera, so a hand showing its back gets the true pose with z away from the
-// camera, not a mirrored one. When five tips come in angular order without names, both
-// directions are tried and the one that fits (ties: the side the identity stage
-// reports) is kept.
+// camera, not a mirrored one. When four or five tips come in angular order without
+// names, both directions (and for four, thumb or little finger missing) are tried and
+// the one that fits best (near ties: the side the identity stage reports) is kept.
+//
+// The palm centre only stands in for a missing fingertip: the distance-transform centre
+// drifts from the projection of the model's palm centre as the hand tilts.
 //
 // The output pose passes a One Euro filter (translation per axis, rotation as a unit
 // quaternion), reset after a loss of more than max_lost_frames.
@@ -34,11 +37,11 @@
 namespace handar {
 
 struct HandPoseParams {
-  double inlier_px = 12;           // a point farther than this from its projection is an outlier
+  double inlier_px = 8;            // a point farther than this from its projection is an outlier
   double clean_px = 3;             // all points this close: no outlier search
   double max_rms_px = 8;           // a pose whose inliers fit worse than this is not tracked
   int max_outliers = 2;            // points that may be left out (never below four)
-  bool use_palm_center = true;     // the palm centre is a sixth correspondence
+  bool use_palm_center = true;     // the palm centre stands in for a missing fingertip
   double ambiguity_ratio = 1.6;    // two solutions within this error ratio: the prior decides
   double min_distance_mm = 80;     // hand closer than this to the camera: not a pose
   double max_distance_mm = 5000;   // ... or farther than this
@@ -60,7 +63,8 @@ struct HandPoseParams {
     v("max_rms_px", self.max_rms_px, RealRange{0.1, 1000},
       "largest RMS reprojection error of the inliers for a tracked pose, px");
     v("max_outliers", self.max_outliers, IntRange{0, 2}, "points that may be left out as wrong");
-    v("use_palm_center", self.use_palm_center, "the palm centre is a correspondence");
+    v("use_palm_center", self.use_palm_center,
+      "the palm centre is a correspondence when fewer than five fingertips are seen");
     v("ambiguity_ratio", self.ambiguity_ratio, RealRange{1, 100},
       "two planar solutions this close in error are told apart by the previous pose");
     v("min_distance_mm", self.min_distance_mm, RealRange{0, 1e6},
@@ -93,13 +97,13 @@ inline constexpr int kPosePoints = 6;
 struct PoseObservation {
   std::array<cv::Point2f, kPosePoints> points{};  // thumb→little, then the palm centre
   std::array<bool, kPosePoints> present{};
-  // False when the tips are in angular order but unnamed: thumb→little or the reverse.
+  // False when four or five tips are in angular order (slots 0..n-1) but unnamed.
   bool order_known = true;
   int facing_hint = 0;  // +1 palm toward the camera, -1 back, 0 unknown (identity stage)
 };
 
-// The observation of `hand`: named tips at their finger's slot; five unnamed tips in
-// their angular order (order_known false). The facing hint comes from the side the
+// The observation of `hand`: named tips at their finger's slot; four or five unnamed
+// tips in their angular order (order_known false). The facing hint comes from the side the
 // identity stage gave (it assumes `identity_palm_faces_camera`) against the marker side.
 PoseObservation ObservationFromHand(const Hand& hand, HandSide marker_side,
                                     bool identity_palm_faces_camera);
