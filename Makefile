@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: all deps configure build demo test bench eval eval-synth clean
+.PHONY: all deps configure build demo test bench eval eval-synth eval-pose clean
 
 all: build
 
@@ -33,6 +33,18 @@ eval: build
 # The foundation's detector and tracker on synthetic scenes with exact ground truth.
 eval-synth: build
 	$(BUILD)/bench/eval_synth
+
+# Hand pose against synthetic ground truth (1000 frames: smooth, fast, flip and leave
+# sequences with the ArUco marker beside the hand), and anchor jitter on a still hand.
+POSE_EVAL = $(BUILD)/eval-pose
+eval-pose: build
+	@for seq in smooth fast flip leave; do \
+	  $(BUILD)/handar synth --out $(POSE_EVAL)/$$seq --frames 250 --seed 11 --sequence $$seq --marker || exit 1; \
+	done
+	$(BUILD)/handar synth --out $(POSE_EVAL)/static --frames 150 --seed 12 --sequence static
+	$(BUILD)/handar eval-pose --out $(POSE_EVAL)/result \
+	  --scenes $(POSE_EVAL)/smooth $(POSE_EVAL)/fast $(POSE_EVAL)/flip $(POSE_EVAL)/leave
+	$(BUILD)/handar eval-pose --static --out $(POSE_EVAL)/static-result --scenes $(POSE_EVAL)/static
 
 clean:
 	rm -rf $(BUILD)

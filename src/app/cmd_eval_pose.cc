@@ -25,7 +25,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct EvalOptions {
-  std::string scenes, out, hand_model;
+  std::vector<std::string> scenes;
+  std::string out, hand_model;
   int max_frames = 0;
   bool is_static = false;
 };
@@ -57,7 +58,8 @@ double Median(std::vector<double> v) {
 }
 
 struct FrameResult {
-  int frame = 0;
+  int scene = 0, frame = 0;
+  bool in_view = true;  // some of the hand is in the image
   bool tracked = false;
   double rotation_deg = 0, translation_rel = 0, anchor_px = 0;
   cv::Point2f anchor;
@@ -111,22 +113,23 @@ cv::Mat PlotTrajectories(const std::vector<FrameResult>& frames) {
   return plot;
 }
 
-int RunEvalPose(const EvalOptions& options, const Config& config) {
-  const std::string gt_path = (fs::path(options.scenes) / "gt.jsonl").string();
+// Appends the results of the frames of `scenes` (one `handar synth` folder).
+void EvaluateScenes(const std::string& scenes, int scene_index, const Config& config,
+                    const HandModel& model, const EvalOptions& options,
+                    std::vector<FrameResult>* results) {
+  const std::string gt_path = (fs::path(scenes) / "gt.jsonl").string();
   std::ifstream gt(gt_path);
   if (!gt) throw InputError(gt_path + ": no ground truth (make scenes with `handar synth`)");
-  const HandModel model = LoadHandModel(options.hand_model);
   std::unique_ptr<MarkerPosePipeline> pipeline;
   CameraModel camera;
   const cv::Ptr<cv::aruco::Dictionary> dictionary =
       cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
-  std::vector<FrameResult> results;
   std::string line;
-  int line_number = 0;
+  int line_number = 0, evaluated = 0;
   while (std::getline(gt, line)) {
     ++line_number;
     if (line.empty()) continue;
-    if (options.max_frames > 0 && static_cast<int>(results.size()) >= options.max_frames) break;
+    if (options.max_frames > 0 && evaluated >= options.max_frames) break;
     nlohmann::json truth;
     try {
       truth = nlohmann::json::parse(line);
@@ -140,21 +143,23 @@ int RunEvalPose(const EvalOptions& options, const Config& config) {
       camera.image_size = {k["width"].get<int>(), k["height"].get<int>()};
       pipeline = std::make_unique<MarkerPosePipeline>(config, model, camera, true);
     }
-    const std::string image_path = (fs::path(options.scenes) / truth["image"].get<std::string>()).string();
+    const std::string image_path =
+        (fs::path(scenes) / truth["image"].get<std::string>()).string();
     const cv::Mat image = LoadBgrImage(image_path);
-    const double t = truth.value("t", results.size() / 30.0);
+    const double t = truth.value("t", evaluated / 30.0);
+    ++evaluated;
     pipeline->Process(image, t, image_path);
     const HandPose& pose = pipeline->pose();
     FrameResult r;
+    r.scene = scene_index;
     r.frame = truth["frame"].get<int>();
+    r.in_view = truth.value("in_view", true);
     r.tracked = pose.tracked;
     const Rigid hand_truth = Rigid::From(Vec3(truth["rvec"]), Vec3(truth["tvec"]));
     const Rigid hand_est = Rigid::From(pose.rvec, pose.tvec);
     if (pose.tracked) {
       r.rotation_deg = RotationErrorDeg(hand_est.r, hand_truth.r);
       r.translation_rel = cv::norm(hand_est.t - hand_truth.t) / cv::norm(hand_truth.t);
-      std::array<cv::Point2f, kPosePoints> px;
-      pipeline->estimator().Project(pose.rvec, pose.tvec, &px);
       // The anchor is the hand frame's origin, projected.
       std::vector<cv::Point3d> origin = {{0, 0, 0}};
       std::vector<cv::Point2d> anchor;
@@ -184,17 +189,27 @@ int RunEvalPose(const EvalOptions& options, const Config& config) {
         r.aruco_translation_rel = cv::norm(aruco.t - marker_truth.t) / cv::norm(marker_truth.t);
       }
     }
-    results.push_back(r);
-    if (results.size() % 50 == 0) std::cerr << "\reval-pose: " << results.size() << " frames" << std::flush;
+    results->push_back(r);
+    if (results->size() % 50 == 0)
+      std::cerr << "\reval-pose: " << results->size() << " frames" << std::flush;
   }
+}
+
+int RunEvalPose(const EvalOptions& options, const Config& config) {
+  const HandModel model = LoadHandModel(options.hand_model);
+  std::vector<FrameResult> results;
+  for (size_t i = 0; i < options.scenes.size(); ++i)
+    EvaluateScenes(options.scenes[i], static_cast<int>(i), config, model, options, &results);
   std::cerr << "\r";
-  if (results.empty()) throw InputError(gt_path + ": no frames of the left (marker) hand");
+  if (results.empty()) throw InputError("no frames of the left (marker) hand in the scenes");
 
   std::vector<double> rot, trans, anchor, marker_hand_mm, aruco_rot, aruco_trans, aruco_mm;
-  int tracked = 0, with_marker = 0, aruco_found = 0;
+  int tracked = 0, with_marker = 0, aruco_found = 0, in_view = 0, tracked_out_of_view = 0;
   cv::Point2d anchor_mean(0, 0);
   for (const auto& r : results) {
-    if (r.tracked) {
+    in_view += r.in_view;
+    if (r.tracked && !r.in_view) ++tracked_out_of_view;
+    if (r.tracked && r.in_view) {
       ++tracked;
       rot.push_back(r.rotation_deg);
       trans.push_back(r.translation_rel);
@@ -212,8 +227,10 @@ int RunEvalPose(const EvalOptions& options, const Config& config) {
   }
   nlohmann::ordered_json summary = {
       {"frames", results.size()},
+      {"frames_in_view", in_view},
       {"tracked", tracked},
-      {"tracked_fraction", RoundTo(static_cast<double>(tracked) / results.size(), 0.0001)},
+      {"tracked_fraction", RoundTo(static_cast<double>(tracked) / std::max(in_view, 1), 0.0001)},
+      {"tracked_out_of_view", tracked_out_of_view},
       {"median_rotation_deg", RoundTo(Median(rot), 0.001)},
       {"median_translation_rel", RoundTo(Median(trans), 0.0001)},
       {"median_anchor_px", RoundTo(Median(anchor), 0.001)}};
@@ -221,7 +238,7 @@ int RunEvalPose(const EvalOptions& options, const Config& config) {
     anchor_mean *= 1.0 / tracked;
     double sum = 0;
     for (const auto& r : results)
-      if (r.tracked) sum += std::pow(cv::norm(cv::Point2d(r.anchor) - anchor_mean), 2);
+      if (r.tracked && r.in_view) sum += std::pow(cv::norm(cv::Point2d(r.anchor) - anchor_mean), 2);
     summary["jitter_rms_px"] = RoundTo(std::sqrt(sum / tracked), 0.0001);
   }
   if (with_marker > 0) {
@@ -252,7 +269,7 @@ int RunEvalPose(const EvalOptions& options, const Config& config) {
   WriteFileAtomically((out / "frames.csv").string(), csv.str());
   std::ostringstream table;
   table << "| what | hand pose | ArUco marker |\n| --- | --- | --- |\n";
-  table << "| frames tracked / found | " << tracked << "/" << results.size() << " | "
+  table << "| frames tracked / found (hand in view) | " << tracked << "/" << in_view << " | "
         << (with_marker ? std::to_string(aruco_found) + "/" + std::to_string(with_marker) : "-")
         << " |\n";
   table << "| median rotation error (deg) | " << summary["median_rotation_deg"] << " | "
@@ -268,7 +285,10 @@ int RunEvalPose(const EvalOptions& options, const Config& config) {
   WriteFileAtomically((out / "table.md").string(), table.str());
   if (with_marker) {
     std::vector<uchar> png;
-    cv::imencode(".png", PlotTrajectories(results), png);
+    std::vector<FrameResult> first;  // one scene folder: one continuous trajectory
+    for (const auto& r : results)
+      if (r.scene == 0) first.push_back(r);
+    cv::imencode(".png", PlotTrajectories(first), png);
     WriteFileAtomically((out / "trajectories.png").string(), std::string(png.begin(), png.end()));
   }
   std::cout << table.str();
@@ -283,7 +303,8 @@ void AddEvalPoseCommand(CLI::App& app, int* exit_code) {
   CLI::App* command = AddCommand(
       app, "eval-pose", "hand pose (and the ArUco marker) against synthetic ground truth", common,
       exit_code, [options](const Config& config) { return RunEvalPose(*options, config); });
-  command->add_option("--scenes", options->scenes, "folder written by `handar synth`")->required();
+  command->add_option("--scenes", options->scenes, "folder(s) written by `handar synth`")
+      ->required();
   command->add_option("--out", options->out, "folder for the summary, table and plot")->required();
   command->add_option("--max-frames", options->max_frames, "evaluate at most this many frames");
   command->add_flag("--static", options->is_static, "the hand holds still: report anchor jitter");
