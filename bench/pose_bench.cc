@@ -58,10 +58,9 @@ void EstimatePose(benchmark::State& state, const HandPoseParams& params, bool ou
 
 void RegisterPoseBenchmarks(const HandPoseParams& params, int repetitions) {
   for (const bool outlier : {false, true}) {
-    benchmark::RegisterBenchmark(outlier ? "pose/one_outlier" : "pose/clean",
-                                 [params, outlier](benchmark::State& state) {
-                                   EstimatePose(state, params, outlier);
-                                 })
+    benchmark::RegisterBenchmark(
+        outlier ? "pose/one_outlier" : "pose/clean",
+        [params, outlier](benchmark::State& state) { EstimatePose(state, params, outlier); })
         ->Unit(benchmark::kMillisecond)
         ->Repetitions(repetitions)
         ->ReportAggregatesOnly(true)

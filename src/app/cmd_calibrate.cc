@@ -72,8 +72,8 @@ struct CameraOptions {
 // Views from a stream, taken when the board has held still somewhere new.
 void CollectSteadyViews(FrameSource* source, ChessboardDetector* detector,
                         SteadyBoardCollector* collector, int wanted,
-                        std::vector<std::vector<cv::Point2f>>* views, std::vector<std::string>* names,
-                        cv::Size* size) {
+                        std::vector<std::vector<cv::Point2f>>* views,
+                        std::vector<std::string>* names, cv::Size* size) {
   Frame frame;
   while (static_cast<int>(views->size()) < wanted && source->Read(frame)) {
     if (!size->empty() && frame.image.size() != *size)

@@ -49,7 +49,9 @@ double RotationErrorDeg(const cv::Matx33d& a, const cv::Matx33d& b) {
   return std::acos(c) * 180 / M_PI;
 }
 
-cv::Vec3d Vec3(const nlohmann::json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
+cv::Vec3d Vec3(const nlohmann::json& j) {
+  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
+}
 
 double Median(std::vector<double> v) {
   if (v.empty()) return std::nan("");
@@ -90,12 +92,13 @@ cv::Mat PlotTrajectories(const std::vector<FrameResult>& frames) {
                        top + static_cast<int>(panel_h * (hi - v) / (hi - lo)));
     };
     const std::array<std::pair<int, cv::Scalar>, 3> series = {
-        std::pair{0, cv::Scalar(150, 150, 150)}, {1, cv::Scalar(200, 80, 0)},
+        std::pair{0, cv::Scalar(150, 150, 150)},
+        {1, cv::Scalar(200, 80, 0)},
         {2, cv::Scalar(0, 0, 220)}};
     for (const auto& [which, color] : series) {
       std::optional<cv::Point> last;
       for (int i = 0; i < n; ++i) {
-        const auto& p = which == 0 ? frames[i].marker_truth
+        const auto& p = which == 0   ? frames[i].marker_truth
                         : which == 1 ? frames[i].marker_aruco
                                      : frames[i].marker_hand;
         if (!p) {
@@ -143,8 +146,7 @@ void EvaluateScenes(const std::string& scenes, int scene_index, const Config& co
       camera.image_size = {k["width"].get<int>(), k["height"].get<int>()};
       pipeline = std::make_unique<MarkerPosePipeline>(config, model, camera, true);
     }
-    const std::string image_path =
-        (fs::path(scenes) / truth["image"].get<std::string>()).string();
+    const std::string image_path = (fs::path(scenes) / truth["image"].get<std::string>()).string();
     const cv::Mat image = LoadBgrImage(image_path);
     const double t = truth.value("t", evaluated / 30.0);
     ++evaluated;
@@ -258,8 +260,10 @@ int RunEvalPose(const EvalOptions& options, const Config& config) {
          "marker_truth_z,aruco_x,aruco_y,aruco_z,hand_x,hand_y,hand_z\n";
   const auto xyz = [&](const std::optional<cv::Vec3d>& p) {
     std::ostringstream s;
-    if (p) s << (*p)[0] << "," << (*p)[1] << "," << (*p)[2];
-    else s << ",,";
+    if (p)
+      s << (*p)[0] << "," << (*p)[1] << "," << (*p)[2];
+    else
+      s << ",,";
     return s.str();
   };
   for (const auto& r : results)

@@ -22,10 +22,10 @@ void PrintSummary(int64_t frame, const HandPose& pose) {
     std::cout << "not tracked (" << PoseStatusName(pose.status) << ")\n";
     return;
   }
-  std::cout << "tvec (" << RoundTo(pose.tvec[0], 0.1) << ", " << RoundTo(pose.tvec[1], 0.1)
-            << ", " << RoundTo(pose.tvec[2], 0.1) << ") mm, "
-            << (pose.palm_faces_camera ? "palm" : "back") << " toward the camera, "
-            << pose.inliers << " points, " << RoundTo(pose.reproj_px, 0.01) << " px\n";
+  std::cout << "tvec (" << RoundTo(pose.tvec[0], 0.1) << ", " << RoundTo(pose.tvec[1], 0.1) << ", "
+            << RoundTo(pose.tvec[2], 0.1) << ") mm, " << (pose.palm_faces_camera ? "palm" : "back")
+            << " toward the camera, " << pose.inliers << " points, "
+            << RoundTo(pose.reproj_px, 0.01) << " px\n";
 }
 
 int RunPose(const PoseOptions& options, const Config& config) {
@@ -56,9 +56,9 @@ void AddHandModelOption(CLI::App* command, std::string* path) {
 void AddPoseCommand(CLI::App& app, int* exit_code) {
   auto common = std::make_shared<CommonOptions>();
   auto options = std::make_shared<PoseOptions>();
-  CLI::App* command = AddCommand(
-      app, "pose", "pose of the marker hand per frame of a recording", common, exit_code,
-      [options](const Config& config) { return RunPose(*options, config); });
+  CLI::App* command =
+      AddCommand(app, "pose", "pose of the marker hand per frame of a recording", common, exit_code,
+                 [options](const Config& config) { return RunPose(*options, config); });
   command->add_option("--images", options->images, "folder of frames, sorted by name (30 fps)");
   command->add_option("--video", options->video, "video file");
   command->add_option("--intrinsics", options->intrinsics, "camera file (calibrate-camera)")

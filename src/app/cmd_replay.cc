@@ -32,14 +32,15 @@ struct ReplayOptions {
 cv::Matx44d ModelOnPalm(const GltfModel& model, double size_mm) {
   glm::vec3 lo(1e30f), hi(-1e30f);
   for (const GltfMesh& mesh : model.meshes)
-    for (const GltfPrimitive& p : mesh.primitives) lo = glm::min(lo, p.min), hi = glm::max(hi, p.max);
+    for (const GltfPrimitive& p : mesh.primitives)
+      lo = glm::min(lo, p.min), hi = glm::max(hi, p.max);
   const glm::vec3 extent = hi - lo;
   const double largest = std::max({extent.x, extent.y, extent.z, 1e-6f});
   const double s = size_mm / largest;
   const double cx = (lo.x + hi.x) / 2, cz = (lo.z + hi.z) / 2;
   // hand = s * Rx(90°) * (model - base): x → x, y → z, z → -y.
-  return cv::Matx44d(s, 0, 0, -s * cx,   //
-                     0, 0, -s, s * cz,   //
+  return cv::Matx44d(s, 0, 0, -s * cx,    //
+                     0, 0, -s, s * cz,    //
                      0, s, 0, -s * lo.y,  //
                      0, 0, 0, 1);
 }
@@ -51,8 +52,8 @@ void AddPoseOverlay(const HandPose& pose, const Hand* hand, const CameraIntrinsi
     for (const Fingertip& tip : hand->fingertips)
       overlay->AddPoint(tip.position, 4, cv::Scalar(0, 255, 255));
   if (pose.tracked) overlay->AddAxes(intrinsics, pose.rvec, pose.tvec, 40, 2);
-  overlay->AddText({8, 20}, pose.tracked ? "tracked" : std::string(PoseStatusName(pose.status)),
-                   16, pose.tracked ? cv::Scalar(0, 255, 0) : cv::Scalar(0, 0, 255));
+  overlay->AddText({8, 20}, pose.tracked ? "tracked" : std::string(PoseStatusName(pose.status)), 16,
+                   pose.tracked ? cv::Scalar(0, 255, 0) : cv::Scalar(0, 0, 255));
 }
 
 int RunReplay(const ReplayOptions& options, const Config& config) {
@@ -66,8 +67,12 @@ int RunReplay(const ReplayOptions& options, const Config& config) {
   MarkerPosePipeline pipeline(config, hand_model, camera, /*track=*/true);
   const std::unique_ptr<RenderContext> context = CreateOsmesaContext(camera.image_size);
   Renderer renderer(context.get());
-  const CameraIntrinsics intrinsics{camera.fx(), camera.fy(), camera.cx(), camera.cy(),
-                                    camera.image_size.width, camera.image_size.height};
+  const CameraIntrinsics intrinsics{camera.fx(),
+                                    camera.fy(),
+                                    camera.cx(),
+                                    camera.cy(),
+                                    camera.image_size.width,
+                                    camera.image_size.height};
   renderer.SetCamera(intrinsics, 10, 10000);  // mm
   const auto gpu = renderer.Upload(model);
   ModelPose model_pose(model);
@@ -85,7 +90,8 @@ int RunReplay(const ReplayOptions& options, const Config& config) {
     pipeline.Process(frame.image, frame.t, source->Name());
     const HandPose& pose = pipeline.pose();
     renderer.BeginFrame(frame.image);
-    if (pose.tracked) renderer.DrawModel(*gpu, model_pose, PoseMatrix(pose.rvec, pose.tvec) * on_palm);
+    if (pose.tracked)
+      renderer.DrawModel(*gpu, model_pose, PoseMatrix(pose.rvec, pose.tvec) * on_palm);
     AddPoseOverlay(pose, pipeline.marker_hand(), intrinsics, &overlay);
     renderer.DrawOverlay(overlay);
     renderer.EndFrame();
@@ -130,8 +136,8 @@ void AddReplayCommand(CLI::App& app, int* exit_code) {
   auto options = std::make_shared<ReplayOptions>();
   options->model = DataPath("assets/models/teapot.glb");
   CLI::App* command = AddCommand(
-      app, "replay", "a recording with the model drawn on the marker hand (MP4 + events)",
-      common, exit_code, [options](const Config& config) { return RunReplay(*options, config); });
+      app, "replay", "a recording with the model drawn on the marker hand (MP4 + events)", common,
+      exit_code, [options](const Config& config) { return RunReplay(*options, config); });
   command->add_option("--images", options->images, "folder of frames, sorted by name (30 fps)");
   command->add_option("--video", options->video, "video file");
   command->add_option("--intrinsics", options->intrinsics, "camera file (calibrate-camera)")

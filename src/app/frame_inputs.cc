@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 
 bool IsImageFile(const fs::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   for (const char* known : {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff"})
     if (ext == known) return true;
   return false;
@@ -75,7 +76,8 @@ std::vector<std::string> ListImageFiles(const std::string& dir) {
   if (!fs::is_directory(dir)) throw InputError(dir + ": no such image folder");
   std::vector<std::string> files;
   for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.is_regular_file() && IsImageFile(entry.path())) files.push_back(entry.path().string());
+    if (entry.is_regular_file() && IsImageFile(entry.path()))
+      files.push_back(entry.path().string());
   if (files.empty()) throw InputError(dir + ": no image files in the folder");
   std::sort(files.begin(), files.end());
   return files;

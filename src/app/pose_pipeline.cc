@@ -28,8 +28,8 @@ void MarkerPosePipeline::Process(const cv::Mat& frame, double t, const std::stri
   marker_ = FindMarkerHand(hands_, marker_side_);
   PoseObservation observation;
   if (marker_)
-    observation = ObservationFromHand(*marker_, marker_side_,
-                                      config_.features.identity.palm_faces_camera);
+    observation =
+        ObservationFromHand(*marker_, marker_side_, config_.features.identity.palm_faces_camera);
   estimator_.Process(t, observation, &pose_);
 }
 
@@ -40,15 +40,15 @@ nlohmann::ordered_json PoseJson(int64_t frame, double t, const HandPose& pose, c
   nlohmann::ordered_json tips = nlohmann::ordered_json::array();
   if (hand)
     for (const Fingertip& tip : hand->fingertips) tips.push_back(PointJson(tip.position));
-  nlohmann::ordered_json line = {{"frame", frame}, {"t", RoundTo(t, 0.0001)},
-                                 {"tracked", pose.tracked}};
+  nlohmann::ordered_json line = {
+      {"frame", frame}, {"t", RoundTo(t, 0.0001)}, {"tracked", pose.tracked}};
   line["rvec"] = pose.tracked ? vec(pose.rvec, 1e-5) : nlohmann::ordered_json(nullptr);
   line["tvec"] = pose.tracked ? vec(pose.tvec, 0.01) : nlohmann::ordered_json(nullptr);
   line["reproj_px"] = pose.tracked ? nlohmann::ordered_json(RoundTo(pose.reproj_px, 0.001))
                                    : nlohmann::ordered_json(nullptr);
   line["fingertips"] = tips;
-  line["palm_faces_camera"] =
-      pose.tracked ? nlohmann::ordered_json(pose.palm_faces_camera) : nlohmann::ordered_json(nullptr);
+  line["palm_faces_camera"] = pose.tracked ? nlohmann::ordered_json(pose.palm_faces_camera)
+                                           : nlohmann::ordered_json(nullptr);
   line["inliers"] = pose.inliers;
   line["status"] = std::string(PoseStatusName(pose.status));
   return line;

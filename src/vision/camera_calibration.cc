@@ -54,7 +54,8 @@ BoardView ChessboardDetector::Detect(const cv::Mat& image) {
   const int half = (params_.subpix_window - 1) / 2;
   cv::cornerSubPix(gray_, view.corners, cv::Size(half, half), cv::Size(-1, -1),
                    cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 40, 0.01));
-  view.edge_width_px = cv::estimateChessboardSharpness(gray_, board_.inner_corners, view.corners)[0];
+  view.edge_width_px =
+      cv::estimateChessboardSharpness(gray_, board_.inner_corners, view.corners)[0];
   if (!(view.edge_width_px <= params_.max_edge_width_px)) {
     char why[128];
     std::snprintf(why, sizeof why, "board too blurred (edge width %.1f px > %.1f px)",

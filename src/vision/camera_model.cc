@@ -45,8 +45,7 @@ CameraModel ReadCameraModel(const std::string& path) {
   } catch (const cv::Exception&) {
     throw InputError(path + ": not an OpenCV FileStorage (YAML/XML) camera file");
   }
-  if (!fs.isOpened())
-    throw InputError(path + ": not an OpenCV FileStorage (YAML/XML) camera file");
+  if (!fs.isOpened()) throw InputError(path + ": not an OpenCV FileStorage (YAML/XML) camera file");
   CameraModel model;
   const cv::Mat k = ReadMatrix(fs, "camera_matrix", path);
   if (k.rows != 3 || k.cols != 3) throw InputError(path + ": 'camera_matrix' must be 3x3");

@@ -79,9 +79,9 @@ HandCalibrationResult CalibrateHand(const CameraModel& camera, const BoardSpec& 
   const Eigen::Vector3d palm_normal(0, 0, camera_side < 0 ? 1.0 : -1.0);
   std::array<Eigen::Vector3d, 5> tips;
   for (int i = 0; i < 5; ++i) tips[i] = points[i];
-  result.model = HandModelFromPoints(tips, points[5], palm_normal,
-                                     "calibrate-hand: triangulated from " +
-                                         std::to_string(views.size()) + " views on the board");
+  result.model = HandModelFromPoints(
+      tips, points[5], palm_normal,
+      "calibrate-hand: triangulated from " + std::to_string(views.size()) + " views on the board");
   // Reprojection of the triangulated points (board frame) in every view.
   std::vector<cv::Point3d> object;
   for (const auto& p : points) object.emplace_back(p.x(), p.y(), p.z());
@@ -92,8 +92,8 @@ HandCalibrationResult CalibrateHand(const CameraModel& camera, const BoardSpec& 
     cv::projectPoints(object, rvecs[v], tvecs[v], camera.camera_matrix, camera.distortion,
                       projected);
     for (int i = 0; i < 6; ++i) {
-      const cv::Point2d seen = i < 5 ? cv::Point2d(views[v].fingertips[i])
-                                     : cv::Point2d(views[v].palm_center);
+      const cv::Point2d seen =
+          i < 5 ? cv::Point2d(views[v].fingertips[i]) : cv::Point2d(views[v].palm_center);
       const cv::Point2d d = projected[i] - seen;
       sum += d.dot(d);
       ++n;

@@ -101,8 +101,8 @@ nlohmann::ordered_json HandModelToJson(const HandModel& model) {
 }
 
 HandModel HandModelFromPoints(const std::array<Eigen::Vector3d, 5>& fingertips,
-                              const Eigen::Vector3d& palm_center, const Eigen::Vector3d& palm_normal,
-                              const std::string& source) {
+                              const Eigen::Vector3d& palm_center,
+                              const Eigen::Vector3d& palm_normal, const std::string& source) {
   const Eigen::Vector3d z = palm_normal.normalized();
   Eigen::Vector3d y = fingertips[2] - palm_center;
   y = (y - y.dot(z) * z).normalized();

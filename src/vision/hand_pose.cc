@@ -165,7 +165,8 @@ bool HandPoseEstimator::SolveSubset(const std::array<bool, kPosePoints>& use, Ca
   // The model's best-fit plane: IPPE needs exactly planar points; LM then uses the true ones.
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
   for (int i = 0; i < kPosePoints; ++i)
-    if (use[i]) scatter += (model_points_[i] - centroid) * (model_points_[i] - centroid).transpose();
+    if (use[i])
+      scatter += (model_points_[i] - centroid) * (model_points_[i] - centroid).transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
   Eigen::Matrix3d to_plane;
   const Eigen::Vector3d e1 = eigen.eigenvectors().col(2), e2 = eigen.eigenvectors().col(1);
@@ -184,8 +185,8 @@ bool HandPoseEstimator::SolveSubset(const std::array<bool, kPosePoints>& use, Ca
                                             rvecs, tvecs, false, cv::SOLVEPNP_IPPE);
   object_buffer_.clear();
   for (int i = 0; i < kPosePoints; ++i)
-    if (use[i]) object_buffer_.emplace_back(model_points_[i].x(), model_points_[i].y(),
-                                            model_points_[i].z());
+    if (use[i])
+      object_buffer_.emplace_back(model_points_[i].x(), model_points_[i].y(), model_points_[i].z());
   bool any = false;
   for (int s = 0; s < solutions; ++s) {
     const Eigen::Matrix3d r_plane = RotationFromRvec(cv::Vec3d(rvecs[s]));
@@ -195,9 +196,9 @@ bool HandPoseEstimator::SolveSubset(const std::array<bool, kPosePoints>& use, Ca
     c.rotation = r_plane * to_plane;
     c.translation = t_plane - c.rotation * centroid;
     cv::Vec3d rvec = RvecFromRotation(c.rotation), tvec = ToCv(c.translation);
-    cv::solvePnPRefineLM(object_buffer_, image_buffer_, identity, cv::noArray(), rvec, tvec,
-                         cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 20,
-                                          1e-10));
+    cv::solvePnPRefineLM(
+        object_buffer_, image_buffer_, identity, cv::noArray(), rvec, tvec,
+        cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 20, 1e-10));
     c.rotation = RotationFromRvec(rvec);
     c.translation = {tvec[0], tvec[1], tvec[2]};
     Score(&c);
@@ -308,7 +309,8 @@ void HandPoseEstimator::Process(double t, const PoseObservation& observation, Ha
                             best.cost <= params_.ambiguity_ratio * candidate.cost + 1.0;
       const bool best_fits_hint = observation.facing_hint != 0 &&
                                   PalmFacesCamera(best.rotation) == (observation.facing_hint > 0);
-      const bool take = near_tie && fits_hint != best_fits_hint ? fits_hint : Better(candidate, best);
+      const bool take =
+          near_tie && fits_hint != best_fits_hint ? fits_hint : Better(candidate, best);
       if (!solved || take) {
         best = candidate;
         best_present = present_;

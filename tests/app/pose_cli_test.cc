@@ -67,15 +67,14 @@ class PoseCli : public ::testing::Test {
 
 TEST_F(PoseCli, CalibrateCameraWritesOpenCvYamlAndNamesRejectedViews) {
   std::string images;
-  for (const char* n : {"01", "02", "03", "04", "05", "06", "07", "08", "09", "11", "12", "13",
-                        "14"})
+  for (const char* n :
+       {"01", "02", "03", "04", "05", "06", "07", "08", "09", "11", "12", "13", "14"})
     images += " " + kBoards + "/left" + n + ".jpg";
   cv::imwrite(P("blank.png"), cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 90, 90)));
-  const CommandRun run = Handar("calibrate-camera --board 9x6 --square-mm 25 --out " + P("cam.yml") +
-                         " --images" + images + " " + P("blank.png"));
+  const CommandRun run = Handar("calibrate-camera --board 9x6 --square-mm 25 --out " +
+                                P("cam.yml") + " --images" + images + " " + P("blank.png"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_NE(run.err.find("skipping " + P("blank.png") + ": no 9x6 board found"),
-            std::string::npos)
+  EXPECT_NE(run.err.find("skipping " + P("blank.png") + ": no 9x6 board found"), std::string::npos)
       << run.err;
   EXPECT_NE(run.out.find("left02.jpg: "), std::string::npos) << run.out;  // per-view error
   cv::FileStorage fs(P("cam.yml"), cv::FileStorage::READ);
@@ -94,8 +93,8 @@ TEST_F(PoseCli, CalibrateCameraWritesOpenCvYamlAndNamesRejectedViews) {
 
 TEST_F(PoseCli, CalibrateCameraWithoutUsableViewsLeavesNoFile) {
   cv::imwrite(P("blank.png"), cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 90, 90)));
-  const CommandRun run = Handar("calibrate-camera --board 9x6 --square-mm 25 --out " + P("cam.yml") +
-                         " --images " + P("blank.png"));
+  const CommandRun run = Handar("calibrate-camera --board 9x6 --square-mm 25 --out " +
+                                P("cam.yml") + " --images " + P("blank.png"));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("handar: error: only 0 usable view(s)"), std::string::npos) << run.err;
   EXPECT_FALSE(fs::exists(P("cam.yml")));
@@ -146,8 +145,8 @@ class SilhouetteRecording : public PoseCli {
 };
 
 TEST_F(SilhouetteRecording, PoseFollowsTheDrawnHand) {
-  const CommandRun run = Handar("pose --json --images " + P("frames") + " --intrinsics " + P("cam.yml") +
-                         " --hand-model " + P("hand.json"));
+  const CommandRun run = Handar("pose --json --images " + P("frames") + " --intrinsics " +
+                                P("cam.yml") + " --hand-model " + P("hand.json"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   ASSERT_EQ(run.json_lines.size(), 12u) << run.out;
   for (size_t f = 0; f < run.json_lines.size(); ++f) {
@@ -170,7 +169,7 @@ TEST_F(SilhouetteRecording, PoseFollowsTheDrawnHand) {
 
 TEST_F(SilhouetteRecording, DetectAddsThePose) {
   const CommandRun run = Handar("detect --json --intrinsics " + P("cam.yml") + " --hand-model " +
-                         P("hand.json") + " " + P("frames/000.png"));
+                                P("hand.json") + " " + P("frames/000.png"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   ASSERT_EQ(run.json_lines.size(), 1u);
   const auto& pose = run.json_lines[0]["pose"];
@@ -221,7 +220,8 @@ TEST_F(PoseCli, FewerThanFourPointsAreNotTracked) {
   DrawHandSilhouette(spec, &mask);
   cv::imwrite(P("frames/0.png"), PaintSkin(mask, cv::Mat(480, 640, CV_8UC3, cv::Scalar(60, 70, 65)),
                                            cv::Scalar(105, 140, 196), 2.0, 1));
-  const CommandRun run = Handar("pose --json --images " + P("frames") + " --intrinsics " + P("cam.yml"));
+  const CommandRun run =
+      Handar("pose --json --images " + P("frames") + " --intrinsics " + P("cam.yml"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   ASSERT_EQ(run.json_lines.size(), 1u);
   EXPECT_FALSE(run.json_lines[0]["tracked"].get<bool>());

@@ -2,6 +2,8 @@
 // corners) against the intrinsics OpenCV ships beside them, the blur and no-board
 // rejections, the camera file's round trip and errors, and steady-view collection on an
 // image sequence.
+#include "vision/camera_calibration.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,7 +12,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/errors.h"
-#include "vision/camera_calibration.h"
 #include "vision/camera_model.h"
 
 namespace handar {
@@ -162,7 +163,7 @@ TEST(SteadyBoardCollector, TakesOneViewPerStillNewPlace) {
     return shifted;
   };
   std::vector<cv::Point2d> places;
-  for (int f = 0; f < 8; ++f) places.emplace_back(0.1 * (f % 2), 0);  // still (sub-pixel)
+  for (int f = 0; f < 8; ++f) places.emplace_back(0.1 * (f % 2), 0);   // still (sub-pixel)
   for (int f = 0; f < 6; ++f) places.emplace_back(10.0 * f, 4.0 * f);  // moving
   for (int f = 0; f < 8; ++f) places.emplace_back(60, 24);             // still, new place
   for (int f = 0; f < 8; ++f) places.emplace_back(0, 0);               // still, old place

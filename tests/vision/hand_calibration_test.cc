@@ -1,6 +1,8 @@
 // calibrate-hand's core on synthetic views: a known hand layout lying palm down on a
 // 9x6 board, seen by four cameras; projected board corners and fingertips (with 0.3 px
 // noise) give back the layout.
+#include "vision/hand_calibration.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -9,7 +11,6 @@
 
 #include "core/errors.h"
 #include "tests/vision/pose_test_util.h"
-#include "vision/hand_calibration.h"
 
 namespace handar {
 namespace {

@@ -1,6 +1,8 @@
 // The hand model file: the default loads and is a left hand in the documented frame;
 // corrupt files, missing fields, non-finite or degenerate points are errors naming the
 // file; HandModelFromPoints puts measured points into the hand frame.
+#include "vision/hand_model.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -9,7 +11,6 @@
 
 #include "core/errors.h"
 #include "core/paths.h"
-#include "vision/hand_model.h"
 
 namespace handar {
 namespace {
@@ -68,15 +69,18 @@ TEST_F(HandModelFile, BadFilesAreErrorsNamingTheFile) {
             std::string::npos);
   EXPECT_NE(ErrorOf(Model("[0,0]", kTips)).find("palm_center"), std::string::npos);
   EXPECT_NE(ErrorOf(Model("[0,0,0]", R"([[1,2,3]])")).find("five points"), std::string::npos);
-  EXPECT_NE(ErrorOf(Model("[0,0,0]", R"([["nan",45,15],[-27,117,0],[0,128,0],[24,118,0],[48,92,0]])"))
-                .find("thumb"),
-            std::string::npos);
-  EXPECT_NE(ErrorOf(Model("[0,0,0]", R"([[1e999,45,15],[-27,117,0],[0,128,0],[24,118,0],[48,92,0]])"))
-                .find("not valid JSON"),
-            std::string::npos);
-  EXPECT_NE(ErrorOf(Model("[0,0,0]", R"([[-72,45,15],[-27,117,0],[-25,118,0],[24,118,0],[48,92,0]])"))
-                .find("within 10 mm"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf(Model("[0,0,0]", R"([["nan",45,15],[-27,117,0],[0,128,0],[24,118,0],[48,92,0]])"))
+          .find("thumb"),
+      std::string::npos);
+  EXPECT_NE(
+      ErrorOf(Model("[0,0,0]", R"([[1e999,45,15],[-27,117,0],[0,128,0],[24,118,0],[48,92,0]])"))
+          .find("not valid JSON"),
+      std::string::npos);
+  EXPECT_NE(
+      ErrorOf(Model("[0,0,0]", R"([[-72,45,15],[-27,117,0],[-25,118,0],[24,118,0],[48,92,0]])"))
+          .find("within 10 mm"),
+      std::string::npos);
   const std::string missing = (dir_ / "nope.json").string();
   EXPECT_THROW(LoadHandModel(missing), Error);
 }
