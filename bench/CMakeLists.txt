@@ -3,7 +3,8 @@ add_library(handar_bench_cases STATIC
   render_bench.cc
   sign_digits_eval.cc
   gesture_eval.cc
-  capture_bench.cc)
+  capture_bench.cc
+  pose_bench.cc)
 target_include_directories(handar_bench_cases PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(handar_bench_cases PUBLIC
   handar_vision

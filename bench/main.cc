@@ -2,6 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench/capture_bench.h"
+#include "bench/pose_bench.h"
 #include "bench/render_bench.h"
 #include "bench/vision_bench.h"
 
@@ -10,6 +11,7 @@ int main(int argc, char** argv) {
   handar::RegisterVisionBenchmarks(handar::HandFeatureParams{}, 5);
   handar::RegisterRenderBenchmarks(5);
   handar::RegisterCaptureBenchmarks(5);
+  handar::RegisterPoseBenchmarks(handar::HandPoseParams{}, 5);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

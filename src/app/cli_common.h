@@ -46,5 +46,13 @@ void AddRecordTemplatesCommand(CLI::App& app, int* exit_code);
 void AddClassifyCommand(CLI::App& app, int* exit_code);
 void AddDevicesCommand(CLI::App& app, int* exit_code);
 void AddSynthCommand(CLI::App& app, int* exit_code);
+void AddCalibrateCameraCommand(CLI::App& app, int* exit_code);
+void AddCalibrateHandCommand(CLI::App& app, int* exit_code);
+void AddPoseCommand(CLI::App& app, int* exit_code);
+void AddReplayCommand(CLI::App& app, int* exit_code);
+void AddEvalPoseCommand(CLI::App& app, int* exit_code);
+
+// --hand-model FILE, defaulting to the bundled hand model.
+void AddHandModelOption(CLI::App* command, std::string* path);
 
 }  // namespace handar

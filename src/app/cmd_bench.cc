@@ -10,6 +10,7 @@
 #include "app/cli_common.h"
 #include "app/json_out.h"
 #include "bench/capture_bench.h"
+#include "bench/pose_bench.h"
 #include "bench/render_bench.h"
 #include "bench/vision_bench.h"
 
@@ -45,6 +46,7 @@ int RunBench(const BenchOptions& options, const Config& config) {
   RegisterVisionBenchmarks(config.features, options.repetitions);
   RegisterRenderBenchmarks(options.repetitions);
   RegisterCaptureBenchmarks(options.repetitions);
+  RegisterPoseBenchmarks(config.pose, options.repetitions);
   MedianCollector collector;
   benchmark::RunSpecifiedBenchmarks(&collector);
   benchmark::ClearRegisteredBenchmarks();

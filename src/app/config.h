@@ -10,8 +10,10 @@
 #include "gesture/hand_template.h"
 #include "io/capture_params.h"
 #include "synth/scene_generator.h"
+#include "vision/camera_calibration.h"
 #include "vision/fingertip_tracker.h"
 #include "vision/hand_features.h"
+#include "vision/hand_pose.h"
 
 namespace handar {
 
@@ -22,6 +24,8 @@ struct Config {
   GestureClassifierParams classifier;
   CaptureParams camera;
   SynthParams synth;
+  HandPoseParams pose;
+  ChessboardParams calibration;
 };
 
 // Visits (section name, Params&) for every section of the config, in file order.
@@ -37,6 +41,8 @@ void ForEachSection(Self& config, F&& f) {
   f("classifier", config.classifier);
   f("camera", config.camera);
   f("synth", config.synth);
+  f("pose", config.pose);
+  f("calibration", config.calibration);
 }
 
 Config LoadConfig(const std::string& path);  // throws InputError
