@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: all deps configure build demo test bench eval clean
+.PHONY: all deps configure build demo test bench eval eval-thermal clean
 
 all: build
 
@@ -29,6 +29,10 @@ bench: build
 # Accuracy on real photos: finger counts and skin chrominance of the sign-digit set.
 eval: build
 	$(BUILD)/bench/eval_sign_digits
+
+# Thermal touch: Kurz's Table 1 protocol on simulated sequences, ours vs the 4.2 baseline.
+eval-thermal: build
+	$(BUILD)/bench/eval_thermal
 
 clean:
 	rm -rf $(BUILD)

@@ -2,12 +2,14 @@
 #include <benchmark/benchmark.h>
 
 #include "bench/render_bench.h"
+#include "bench/thermal_bench.h"
 #include "bench/vision_bench.h"
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   handar::RegisterVisionBenchmarks(handar::HandFeatureParams{}, 5);
   handar::RegisterRenderBenchmarks(5);
+  handar::RegisterThermalBenchmarks(handar::TouchDetectorParams{}, 5);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -5,7 +5,8 @@ add_library(handar_core STATIC
   core/json_params.cc
   core/paths.cc
   core/types.cc
-  io/image_io.cc)
+  io/image_io.cc
+  io/thermal_sequence.cc)
 target_include_directories(handar_core PUBLIC ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(handar_core PRIVATE HANDAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(handar_core PUBLIC nlohmann_json::nlohmann_json ${OpenCV_LIBS})
@@ -27,8 +28,20 @@ add_library(handar_gesture STATIC
 target_link_libraries(handar_gesture PUBLIC handar_core ${OpenCV_LIBS})
 
 add_library(handar_synth STATIC
-  synth/silhouette.cc)
+  synth/silhouette.cc
+  synth/thermal_material.cc
+  synth/thermal_protocol.cc
+  synth/thermal_scene.cc
+  synth/thermal_surface.cc)
 target_link_libraries(handar_synth PUBLIC handar_core ${OpenCV_LIBS})
+
+# Thermal touch (src/thermal/): the Kurz 4.2 baseline (OpenCV's SimpleBlobDetector) and
+# the touch detector with its residual-heat memory (features2d imported like calib3d below).
+add_library(handar_thermal STATIC
+  thermal/contrast_components.cc
+  thermal/kurz_detector.cc
+  thermal/touch_detector.cc)
+target_link_libraries(handar_thermal PUBLIC handar_core ${OpenCV_LIBS} opencv_features2d)
 
 # The renderer (src/render/): GL entry points are loaded at run time (render/gl_api.h),
 # so neither libGL nor libOSMesa's gl* symbols are linked; only OSMesa's context
@@ -73,8 +86,11 @@ add_library(handar_app STATIC
   app/cmd_config.cc
   app/cmd_bench.cc
   app/cmd_gesture.cc
-  app/cmd_render_snapshots.cc)
+  app/cmd_render_snapshots.cc
+  app/cmd_touch.cc
+  app/cmd_synth_thermal.cc)
 target_link_libraries(handar_app PUBLIC handar_vision handar_gesture handar_render handar_bench_cases
+                      handar_thermal handar_synth
                       CLI11::CLI11)
 
 add_executable(handar app/main.cc)

@@ -44,5 +44,7 @@ void AddBenchCommand(CLI::App& app, int* exit_code);
 void AddRenderSnapshotsCommand(CLI::App& app, int* exit_code);
 void AddRecordTemplatesCommand(CLI::App& app, int* exit_code);
 void AddClassifyCommand(CLI::App& app, int* exit_code);
+void AddTouchCommand(CLI::App& app, int* exit_code);
+void AddSynthThermalCommand(CLI::App& app, int* exit_code);
 
 }  // namespace handar

@@ -10,6 +10,7 @@
 #include "app/cli_common.h"
 #include "app/json_out.h"
 #include "bench/render_bench.h"
+#include "bench/thermal_bench.h"
 #include "bench/vision_bench.h"
 
 namespace handar {
@@ -43,6 +44,7 @@ int RunBench(const BenchOptions& options, const Config& config) {
   benchmark::Initialize(&argc, argv);
   RegisterVisionBenchmarks(config.features, options.repetitions);
   RegisterRenderBenchmarks(options.repetitions);
+  RegisterThermalBenchmarks(config.touch, options.repetitions);
   MedianCollector collector;
   benchmark::RunSpecifiedBenchmarks(&collector);
   benchmark::ClearRegisteredBenchmarks();

@@ -8,6 +8,8 @@
 
 #include "gesture/gesture_classifier.h"
 #include "gesture/hand_template.h"
+#include "thermal/kurz_detector.h"
+#include "thermal/touch_detector.h"
 #include "vision/fingertip_tracker.h"
 #include "vision/hand_features.h"
 
@@ -18,6 +20,8 @@ struct Config {
   FingertipTrackerParams tracker;
   HandTemplateParams hand_template;
   GestureClassifierParams classifier;
+  TouchDetectorParams touch;
+  KurzDetectorParams kurz;
 };
 
 // Visits (section name, Params&) for every section of the config, in file order.
@@ -31,6 +35,8 @@ void ForEachSection(Self& config, F&& f) {
   f("tracker", config.tracker);
   f("template", config.hand_template);
   f("classifier", config.classifier);
+  f("touch", config.touch);
+  f("kurz", config.kurz);
 }
 
 Config LoadConfig(const std::string& path);  // throws InputError

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   handar::AddRenderSnapshotsCommand(app, &exit_code);
   handar::AddRecordTemplatesCommand(app, &exit_code);
   handar::AddClassifyCommand(app, &exit_code);
+  handar::AddTouchCommand(app, &exit_code);
+  handar::AddSynthThermalCommand(app, &exit_code);
   // CLI11 would call a stray first word or option a missing subcommand; name it instead.
   if (argc > 1) {
     const std::string first = argv[1];
