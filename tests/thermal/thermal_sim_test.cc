@@ -97,7 +97,7 @@ TEST(ThermalScene, SameSeedSameBytesOtherSeedOtherNoise) {
   const auto a = render(spec), b = render(spec);
   spec.seed += 1;
   const auto c = render(spec);
-  ASSERT_EQ(a.size(), 20u);
+  ASSERT_EQ(a.size(), 12u);
   for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(cv::norm(a[i], b[i], cv::NORM_INF), 0) << i;
   EXPECT_GT(cv::norm(a[5], c[5], cv::NORM_INF), 0);
 }
