@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: all deps configure build demo test bench eval eval-gestures eval-synth eval-pose clean
+.PHONY: all deps configure build demo test bench eval eval-gestures eval-synth eval-pose eval-thermal clean
 
 all: build
 
@@ -49,6 +49,10 @@ eval-pose: build
 	$(BUILD)/handar eval-pose --out $(POSE_EVAL)/result \
 	  --scenes $(POSE_EVAL)/smooth $(POSE_EVAL)/fast $(POSE_EVAL)/flip $(POSE_EVAL)/leave
 	$(BUILD)/handar eval-pose --static --out $(POSE_EVAL)/static-result --scenes $(POSE_EVAL)/static
+
+# Thermal touch: Kurz's Table 1 protocol on simulated sequences, ours vs the 4.2 baseline.
+eval-thermal: build
+	$(BUILD)/bench/eval_thermal
 
 clean:
 	rm -rf $(BUILD)

@@ -4,7 +4,9 @@ add_library(handar_bench_cases STATIC
   sign_digits_eval.cc
   gesture_eval.cc
   capture_bench.cc
-  pose_bench.cc)
+  pose_bench.cc
+  thermal_eval.cc
+  thermal_bench.cc)
 target_include_directories(handar_bench_cases PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(handar_bench_cases PUBLIC
   handar_vision
@@ -13,6 +15,7 @@ target_link_libraries(handar_bench_cases PUBLIC
   handar_scenes
   handar_render
   handar_io
+  handar_thermal
   benchmark::benchmark)
 
 add_executable(handar_bench main.cc)
@@ -26,3 +29,6 @@ target_link_libraries(eval_gestures PRIVATE handar_app)
 # The foundation measured on synthetic scenes (make eval-synth).
 add_executable(eval_synth eval_synth.cc)
 target_link_libraries(eval_synth PRIVATE handar_scenes handar_vision)
+# Thermal touch, Table 1 protocol (make eval-thermal).
+add_executable(eval_thermal thermal_eval_main.cc)
+target_link_libraries(eval_thermal PRIVATE handar_bench_cases)

@@ -4,6 +4,7 @@
 #include "bench/capture_bench.h"
 #include "bench/pose_bench.h"
 #include "bench/render_bench.h"
+#include "bench/thermal_bench.h"
 #include "bench/vision_bench.h"
 
 int main(int argc, char** argv) {
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   handar::RegisterRenderBenchmarks(5);
   handar::RegisterCaptureBenchmarks(5);
   handar::RegisterPoseBenchmarks(handar::HandPoseParams{}, 5);
+  handar::RegisterThermalBenchmarks(handar::TouchDetectorParams{}, 5);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

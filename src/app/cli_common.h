@@ -54,5 +54,7 @@ void AddEvalPoseCommand(CLI::App& app, int* exit_code);
 
 // --hand-model FILE, defaulting to the bundled hand model.
 void AddHandModelOption(CLI::App* command, std::string* path);
+void AddTouchCommand(CLI::App& app, int* exit_code);
+void AddSynthThermalCommand(CLI::App& app, int* exit_code);
 
 }  // namespace handar

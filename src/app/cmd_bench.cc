@@ -12,6 +12,7 @@
 #include "bench/capture_bench.h"
 #include "bench/pose_bench.h"
 #include "bench/render_bench.h"
+#include "bench/thermal_bench.h"
 #include "bench/vision_bench.h"
 
 namespace handar {
@@ -47,6 +48,7 @@ int RunBench(const BenchOptions& options, const Config& config) {
   RegisterRenderBenchmarks(options.repetitions);
   RegisterCaptureBenchmarks(options.repetitions);
   RegisterPoseBenchmarks(config.pose, options.repetitions);
+  RegisterThermalBenchmarks(config.touch, options.repetitions);
   MedianCollector collector;
   benchmark::RunSpecifiedBenchmarks(&collector);
   benchmark::ClearRegisteredBenchmarks();

@@ -11,6 +11,8 @@
 #include "io/capture_params.h"
 #include "synth/scene_generator.h"
 #include "vision/camera_calibration.h"
+#include "thermal/kurz_detector.h"
+#include "thermal/touch_detector.h"
 #include "vision/fingertip_tracker.h"
 #include "vision/hand_features.h"
 #include "vision/hand_pose.h"
@@ -26,6 +28,8 @@ struct Config {
   SynthParams synth;
   HandPoseParams pose;
   ChessboardParams calibration;
+  TouchDetectorParams touch;
+  KurzDetectorParams kurz;
 };
 
 // Visits (section name, Params&) for every section of the config, in file order.
@@ -43,6 +47,8 @@ void ForEachSection(Self& config, F&& f) {
   f("synth", config.synth);
   f("pose", config.pose);
   f("calibration", config.calibration);
+  f("touch", config.touch);
+  f("kurz", config.kurz);
 }
 
 Config LoadConfig(const std::string& path);  // throws InputError
