@@ -2,7 +2,9 @@
 // paper's protocol and by leave-one-out, with confusion matrices.
 //   eval_gestures [DIR] [--config FILE] [--per-template N] [--misses] [--mosaic PNG] [--synth]
 // --synth adds the synthetic-scene protocol (about a minute).
+#include <algorithm>
 #include <cstring>
+#include <sstream>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
@@ -61,6 +63,15 @@ int main(int argc, char** argv) {
                 << r.none_frames << " with a debounced command active\n"
                 << "no hand (background photos): " << r.empty_labelled << "/" << r.empty_frames
                 << " frames labelled\n";
+      auto percentiles = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        std::ostringstream out;
+        for (double q : {0.02, 0.1, 0.5, 0.9, 0.98})
+          out << " " << (v.empty() ? 0.0 : v[std::min(v.size() - 1, size_t(q * v.size()))]);
+        return out.str();
+      };
+      std::cout << "score percentiles 2/10/50/90/98 %: gestures" << percentiles(r.gesture_scores)
+                << "; other shapes" << percentiles(r.none_scores) << "\n";
       if (misses)
         for (const auto& m : r.confusion.misses) std::cout << "  miss " << m << "\n";
     }

@@ -248,6 +248,10 @@ SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
         s.path = params.gesture + " seed " + std::to_string(5000 + run) + " frame " +
                  std::to_string(f);
         Score(s, classifier, &result.confusion);
+        if (!s.normalized.empty()) {
+          classifier.Classify(s.normalized, s.fingers, &scores);
+          result.gesture_scores.push_back(scores.score);
+        }
       }
     }
   }
@@ -259,7 +263,10 @@ SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
       generator.Render(f, &bgr, &mask, &truth);
       sample(0, &s);
       scores = GestureScores{};
-      if (!s.normalized.empty()) classifier.Classify(s.normalized, s.fingers, &scores);
+      if (!s.normalized.empty()) {
+        classifier.Classify(s.normalized, s.fingers, &scores);
+        result.none_scores.push_back(scores.score);
+      }
       debouncer.Process(scores.label);
       ++result.none_frames;
       result.none_labelled += scores.label.has_value();

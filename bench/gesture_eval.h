@@ -69,6 +69,7 @@ struct SynthGestureResult {
   int none_frames = 0, none_labelled = 0;      // other hand shapes: per-frame labels
   int none_commanded = 0;                      // ... frames with a debounced command active
   int empty_frames = 0, empty_labelled = 0;    // no hand
+  std::vector<double> gesture_scores, none_scores;  // best score of each frame with a hand
 };
 SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
                                         const HandTemplateParams& normalizer,

@@ -63,6 +63,10 @@ std::vector<NamedPose> MakeNamedPoses() {
                    "",
                    {{folded_thumb, Finger(0, 0, 0, 10), Finger(0, 0, 0, 1), Finger(0, 0, 0, -9),
                      Finger(0, 0, 0, -20)}}});
+  poses.push_back(
+      {"thumb_up", "", {{Finger(0, 0, 0, 25), curled, curled, curled, curled}}});
+  poses.push_back(
+      {"little_finger", "", {{folded_thumb, curled, curled, curled, Finger(0, 0, 0, -12)}}});
   return poses;
 }
 

@@ -73,7 +73,8 @@ struct NamedPose {
 // "outstretched" (the marker: fingers straight and spread), "relaxed", "fist",
 // "open_palm" (zoom_in), "o_shape" (zoom_out), "one_finger" (rotate_x, index),
 // "two_fingers" (rotate_y, index + middle), "three_fingers" (rotate_z, index + middle +
-// ring), "four_fingers" (no command: thumb folded).
+// ring), "four_fingers" (no command: thumb folded), "thumb_up" and "little_finger" (no
+// command: the one finger held out is the thumb or the little finger).
 const std::vector<NamedPose>& NamedPoses();
 // InputError listing the names for an unknown one.
 const NamedPose& FindNamedPose(const std::string& name);

@@ -37,7 +37,8 @@ constexpr double kNearMm = 30, kFarMm = 5000;
 constexpr double kOcclusionMm = 12;
 // Shapes of the "none" and two-hands cycles hold this long, blending over the first 0.3 s.
 constexpr double kShapeHoldS = 1.5, kShapeBlendS = 0.3;
-const char* const kNullPoses[] = {"relaxed", "fist", "four_fingers"};
+// The fist is not among them: it is the hand mouse's "O/fist" shape of zoom_out.
+const char* const kNullPoses[] = {"relaxed", "four_fingers", "thumb_up", "little_finger"};
 // Real photos; the first three hold large regions the static skin box takes for skin
 // (beige walls, brick), the last two none (tests/synth measures the hand stages on these).
 const char* const kBundledBackgrounds[] = {"home.jpg", "building.jpg", "leuven.jpg", "board.jpg",

@@ -17,7 +17,8 @@
 // Without a gesture the hand is the outstretched LEFT hand, the AR marker. With
 // gesture = a command name (zoom_in, zoom_out, rotate_x, rotate_y, rotate_z) it is the
 // RIGHT hand in that shape; with gesture = "none" the right hand changes every 1.5 s
-// between shapes that are no command (relaxed, fist, four_fingers), labelled null.
+// between shapes that are no command (relaxed, four_fingers, thumb_up, little_finger),
+// labelled null.
 #pragma once
 
 #include <array>

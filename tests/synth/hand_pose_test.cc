@@ -102,7 +102,9 @@ TEST_P(HandPose, NamedPosesHoldOutTheirFingers) {
       {"one_finger", {false, true, false, false, false}},
       {"two_fingers", {false, true, true, false, false}},
       {"three_fingers", {false, true, true, true, false}},
-      {"four_fingers", {false, true, true, true, true}}};
+      {"four_fingers", {false, true, true, true, true}},
+      {"thumb_up", {true, false, false, false, false}},
+      {"little_finger", {false, false, false, false, true}}};
   for (const auto& [name, fingers] : expected) {
     const HandShape& shape = FindNamedPose(name).shape;
     for (size_t f = 0; f < 5; ++f) EXPECT_EQ(IsExtended(shape.fingers[f]), fingers[f]) << name << f;
