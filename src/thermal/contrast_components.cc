@@ -10,42 +10,62 @@ void ContrastComponents::Label(const cv::Mat& contrast, float threshold,
   CV_Assert(contrast.type() == CV_32F);
   labels_.create(contrast.size(), CV_32S);
   labels_.setTo(0);
-  stack_.reserve(contrast.total());
+  stack_.reserve(3 * contrast.total());
   components->clear();
   const int w = contrast.cols, h = contrast.rows;
   const float* c = contrast.ptr<float>(0);
   int* labels = labels_.ptr<int>(0);
   CV_Assert(contrast.isContinuous() && labels_.isContinuous());
-  for (int start = 0; start < w * h; ++start) {
-    const int sign = c[start] > threshold ? 1 : (c[start] < -threshold ? -1 : 0);
-    if (sign == 0 || labels[start] != 0) continue;
-    ContrastComponent comp;
-    comp.label = static_cast<int>(components->size()) + 1;
-    comp.sign = sign;
-    int x0 = w, y0 = h, x1 = -1, y1 = -1;
-    stack_.clear();
-    stack_.push_back(start);
-    labels[start] = comp.label;
-    while (!stack_.empty()) {
-      const int i = stack_.back();
-      stack_.pop_back();
-      const int x = i % w, y = i / w;
-      ++comp.area;
-      comp.peak = std::max(comp.peak, sign * c[i]);
-      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int nx = x + dx, ny = y + dy;
-          if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-          const int j = ny * w + nx;
-          if (labels[j] == 0 && sign * c[j] > threshold) {
-            labels[j] = comp.label;
-            stack_.push_back(j);
+  for (int sy = 0; sy < h; ++sy) {
+    const float* row = c + static_cast<size_t>(sy) * w;
+    for (int sx = 0; sx < w; ++sx) {
+      const float v = row[sx];
+      if (!(v > threshold) && !(v < -threshold)) continue;
+      const int start = sy * w + sx;
+      if (labels[start] != 0) continue;
+      const int sign = v > threshold ? 1 : -1;
+      const float s = static_cast<float>(sign);
+      ContrastComponent comp;
+      comp.label = static_cast<int>(components->size()) + 1;
+      comp.sign = sign;
+      int x0 = w, y0 = h, x1 = -1, y1 = -1;
+      int area = 0;
+      float peak = 0;
+      // The stack holds pixel indices; x and y of a popped pixel are found without a
+      // division by keeping them next to it.
+      stack_.clear();
+      stack_.push_back(start);
+      stack_.push_back(sx);
+      stack_.push_back(sy);
+      labels[start] = comp.label;
+      while (!stack_.empty()) {
+        const int y = stack_.back();
+        stack_.pop_back();
+        const int x = stack_.back();
+        stack_.pop_back();
+        const int i = stack_.back();
+        stack_.pop_back();
+        ++area;
+        peak = std::max(peak, s * c[i]);
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+        const int ya = y > 0 ? -1 : 0, yb = y < h - 1 ? 1 : 0;
+        const int xa = x > 0 ? -1 : 0, xb = x < w - 1 ? 1 : 0;
+        for (int dy = ya; dy <= yb; ++dy)
+          for (int dx = xa; dx <= xb; ++dx) {
+            const int j = i + dy * w + dx;
+            if (labels[j] == 0 && s * c[j] > threshold) {
+              labels[j] = comp.label;
+              stack_.push_back(j);
+              stack_.push_back(x + dx);
+              stack_.push_back(y + dy);
+            }
           }
-        }
+      }
+      comp.area = area;
+      comp.peak = peak;
+      comp.bbox = cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+      components->push_back(comp);
     }
-    comp.bbox = cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
-    components->push_back(comp);
   }
 }
 

@@ -22,7 +22,7 @@ void TouchDetectorParams::CheckConsistency(const std::string& section) const {
 }
 
 TouchDetector::TouchDetector(const TouchDetectorParams& params, double mm_per_px)
-    : params_(params), mm_per_px_(mm_per_px), histogram_(65536 / kHistogramBin + 1) {
+    : params_(params), mm_per_px_(mm_per_px), histogram_(4 * (65536 / kHistogramBin + 1)) {
   ValidateParams(params_, "touch");
   if (!(mm_per_px > 0)) throw InputError("the surface scale (mm per px) must be positive");
   const int side = 2 * params_.hand_clearance_px + 1;
@@ -51,45 +51,76 @@ void TouchDetector::Prepare(const cv::Mat& frame) {
   prints_.clear();
 }
 
-// The surface is most of the view: its temperature is the median of the frame.
+// The surface is most of the view: its temperature is the median of the frame. The
+// histogram covers only the bins between the frame's extremes, counted into four
+// interleaved copies so that neighbouring pixels (usually in the same bin) do not wait on
+// each other's increments.
 float TouchDetector::SurfaceTemperature(const cv::Mat& frame) {
-  std::fill(histogram_.begin(), histogram_.end(), 0);
+  if (frame.empty()) return 0;
+  double lowest = 0, highest = 0;
+  cv::minMaxLoc(frame, &lowest, &highest);
+  const int first_bin = static_cast<int>(lowest) / kHistogramBin;
+  const int bins = static_cast<int>(highest) / kHistogramBin - first_bin + 1;
+  std::fill(histogram_.begin(), histogram_.begin() + 4 * bins, 0);
+  int* h0 = histogram_.data() - first_bin;
+  int* h1 = h0 + bins;
+  int* h2 = h1 + bins;
+  int* h3 = h2 + bins;
   for (int y = 0; y < frame.rows; ++y) {
     const uint16_t* row = frame.ptr<uint16_t>(y);
-    for (int x = 0; x < frame.cols; ++x) ++histogram_[row[x] / kHistogramBin];
+    int x = 0;
+    for (; x + 4 <= frame.cols; x += 4) {
+      ++h0[row[x] / kHistogramBin];
+      ++h1[row[x + 1] / kHistogramBin];
+      ++h2[row[x + 2] / kHistogramBin];
+      ++h3[row[x + 3] / kHistogramBin];
+    }
+    for (; x < frame.cols; ++x) ++h0[row[x] / kHistogramBin];
   }
   const int half = static_cast<int>(frame.total() / 2);
   int sum = 0;
-  for (size_t bin = 0; bin < histogram_.size(); ++bin) {
-    sum += histogram_[bin];
+  for (int bin = first_bin; bin < first_bin + bins; ++bin) {
+    sum += h0[bin] + h1[bin] + h2[bin] + h3[bin];
     if (sum > half) return static_cast<float>((bin + 0.5) * kHistogramBin);
   }
   return 0;
 }
 
 // Regions too large to be a print are the hand (or arm); they stamp the time and their
-// contrast into each pixel they cover.
+// contrast into each pixel they cover. Only the box around them (and the clearance
+// around that) is touched; elsewhere nothing is near the hand.
 void TouchDetector::MarkHand(double t) {
   const double px_area_cm2 = mm_per_px_ * mm_per_px_ / 100;
   const int largest_print = static_cast<int>(std::ceil(2 * params_.max_area_cm2 / px_area_cm2));
+  const cv::Mat& labels = labeller_.labels();
   hand_.setTo(0);
+  near_hand_.setTo(0);
+  cv::Rect hand_box;
   for (const ContrastComponent& c : components_) {
     if (c.area <= largest_print) continue;
-    const cv::Mat labels = labeller_.labels();
+    hand_box |= c.bbox;
     for (int y = c.bbox.y; y < c.bbox.y + c.bbox.height; ++y) {
       const int* l = labels.ptr<int>(y);
       uint8_t* h = hand_.ptr<uint8_t>(y);
       for (int x = c.bbox.x; x < c.bbox.x + c.bbox.width; ++x) h[x] = h[x] | (l[x] == c.label);
     }
   }
-  cv::dilate(hand_, near_hand_, dilate_kernel_);
+  if (hand_box.empty()) return;
+  const int r = params_.hand_clearance_px;
+  const cv::Rect near_box =
+      cv::Rect(hand_box.x - r, hand_box.y - r, hand_box.width + 2 * r, hand_box.height + 2 * r) &
+      cv::Rect(0, 0, hand_.cols, hand_.rows);
+  // hand_ is zero outside hand_box, so dilating near_box (which reads up to r beyond it,
+  // inside the frame) is the dilation of the whole frame there, and zero elsewhere.
+  cv::Mat near_roi = near_hand_(near_box);
+  cv::dilate(hand_(near_box), near_roi, dilate_kernel_);
   const float now = static_cast<float>(t - time_origin_);
-  for (int y = 0; y < hand_.rows; ++y) {
+  for (int y = hand_box.y; y < hand_box.y + hand_box.height; ++y) {
     const uint8_t* h = hand_.ptr<uint8_t>(y);
     const float* c = contrast_.ptr<float>(y);
     float* when = hand_time_.ptr<float>(y);
     float* how = hand_contrast_.ptr<float>(y);
-    for (int x = 0; x < hand_.cols; ++x)
+    for (int x = hand_box.x; x < hand_box.x + hand_box.width; ++x)
       if (h[x]) when[x] = now, how[x] = c[x];
   }
 }
