@@ -35,7 +35,77 @@ double AngleBetween(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
 
 bool PalmFacesCamera(const Eigen::Matrix3d& rotation) { return rotation(2, 2) < 0; }
 
+// Sum of squared residuals of the projections; false when a point is not in front.
+bool ProjectionCost(const Eigen::Vector3d* object, const Eigen::Vector2d* image, int n,
+                    const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation,
+                    double* cost) {
+  double sum = 0;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d x = rotation * object[i] + translation;
+    if (!(x.z() > 1e-9)) return false;
+    const Eigen::Vector2d r = x.head<2>() / x.z() - image[i];
+    sum += r.squaredNorm();
+  }
+  *cost = sum;
+  return true;
+}
+
 }  // namespace
+
+double RefinePoseLM(const Eigen::Vector3d* object, const Eigen::Vector2d* image, int n,
+                    int max_iterations, Eigen::Matrix3d* rotation, Eigen::Vector3d* translation) {
+  using Matrix6d = Eigen::Matrix<double, 6, 6>;
+  using Vector6d = Eigen::Matrix<double, 6, 1>;
+  double cost = 0;
+  if (!ProjectionCost(object, image, n, *rotation, *translation, &cost)) return 1e300;
+  double lambda = 1e-3;
+  for (int iteration = 0; iteration < max_iterations && cost > 1e-30; ++iteration) {
+    // Normal equations of the residuals r_i = pi(R p_i + t) - u_i in (w, t), where a
+    // rotation update is R <- exp([w]x) R, so d(Rp)/dw = -[Rp]x.
+    Matrix6d jtj = Matrix6d::Zero();
+    Vector6d jtr = Vector6d::Zero();
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector3d rp = *rotation * object[i];
+      const Eigen::Vector3d x = rp + *translation;
+      const double iz = 1.0 / x.z(), u = x.x() * iz, v = x.y() * iz;
+      Eigen::Matrix<double, 2, 3> a;
+      a << iz, 0, -u * iz, 0, iz, -v * iz;
+      Eigen::Matrix3d skew;
+      skew << 0, -rp.z(), rp.y(), rp.z(), 0, -rp.x(), -rp.y(), rp.x(), 0;
+      Eigen::Matrix<double, 2, 6> j;
+      j.leftCols<3>() = -a * skew;
+      j.rightCols<3>() = a;
+      const Eigen::Vector2d r(u - image[i].x(), v - image[i].y());
+      jtj.noalias() += j.transpose() * j;
+      jtr.noalias() += j.transpose() * r;
+    }
+    bool accepted = false, converged = false;
+    while (!accepted && lambda < 1e12) {
+      Matrix6d damped = jtj;
+      for (int k = 0; k < 6; ++k) damped(k, k) += lambda * std::max(jtj(k, k), 1e-12);
+      const Vector6d delta = damped.ldlt().solve(-jtr);
+      const Eigen::Vector3d w = delta.head<3>();
+      const double angle = w.norm();
+      Eigen::Matrix3d r_new = *rotation;
+      if (angle > 0) r_new = Eigen::AngleAxisd(angle, w / angle).toRotationMatrix() * *rotation;
+      const Eigen::Vector3d t_new = *translation + delta.tail<3>();
+      double new_cost = 0;
+      if (ProjectionCost(object, image, n, r_new, t_new, &new_cost) && new_cost <= cost) {
+        converged = angle < 1e-12 && delta.tail<3>().norm() < 1e-10 * (1 + translation->norm());
+        converged = converged || cost - new_cost <= 1e-14 * cost;
+        *rotation = r_new;
+        *translation = t_new;
+        cost = new_cost;
+        lambda = std::max(lambda * 0.1, 1e-9);
+        accepted = true;
+      } else {
+        lambda *= 10;
+      }
+    }
+    if (!accepted || converged) break;
+  }
+  return cost;
+}
 
 std::string_view PoseStatusName(PoseStatus status) {
   switch (status) {
@@ -183,10 +253,12 @@ bool HandPoseEstimator::SolveSubset(const std::array<bool, kPosePoints>& use, Ca
   const cv::Matx33d identity = cv::Matx33d::eye();
   const int solutions = cv::solvePnPGeneric(object_buffer_, image_buffer_, identity, cv::noArray(),
                                             rvecs, tvecs, false, cv::SOLVEPNP_IPPE);
-  object_buffer_.clear();
+  // LM on the true (not flattened) model points.
+  std::array<Eigen::Vector3d, kPosePoints> object;
+  std::array<Eigen::Vector2d, kPosePoints> image;
+  int m = 0;
   for (int i = 0; i < kPosePoints; ++i)
-    if (use[i])
-      object_buffer_.emplace_back(model_points_[i].x(), model_points_[i].y(), model_points_[i].z());
+    if (use[i]) object[m] = model_points_[i], image[m++] = normalized_[i];
   bool any = false;
   for (int s = 0; s < solutions; ++s) {
     const Eigen::Matrix3d r_plane = RotationFromRvec(cv::Vec3d(rvecs[s]));
@@ -195,12 +267,7 @@ bool HandPoseEstimator::SolveSubset(const std::array<bool, kPosePoints>& use, Ca
     Candidate c;
     c.rotation = r_plane * to_plane;
     c.translation = t_plane - c.rotation * centroid;
-    cv::Vec3d rvec = RvecFromRotation(c.rotation), tvec = ToCv(c.translation);
-    cv::solvePnPRefineLM(
-        object_buffer_, image_buffer_, identity, cv::noArray(), rvec, tvec,
-        cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 20, 1e-10));
-    c.rotation = RotationFromRvec(rvec);
-    c.translation = {tvec[0], tvec[1], tvec[2]};
+    RefinePoseLM(object.data(), image.data(), m, 20, &c.rotation, &c.translation);
     Score(&c);
     if (!any || Better(c, *best)) *best = c;
     any = true;

@@ -108,6 +108,15 @@ struct PoseObservation {
 PoseObservation ObservationFromHand(const Hand& hand, HandSide marker_side,
                                     bool identity_palm_faces_camera);
 
+// Levenberg-Marquardt on the reprojection error of n points (model points → normalised,
+// undistorted image coordinates) with the analytic Jacobian of the pinhole projection; the
+// rotation is updated on the left by the exponential of a small rotation vector. Refines
+// rotation and translation in place and returns the final sum of squared residuals (in
+// normalised units). A step that would put a point behind the camera is refused.
+// Allocation-free; n is at most kPosePoints.
+double RefinePoseLM(const Eigen::Vector3d* object, const Eigen::Vector2d* image, int n,
+                    int max_iterations, Eigen::Matrix3d* rotation, Eigen::Vector3d* translation);
+
 enum class PoseStatus { kTracked, kTooFewPoints, kPoorFit, kOutOfRange };
 std::string_view PoseStatusName(PoseStatus status);
 

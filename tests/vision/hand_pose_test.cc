@@ -270,3 +270,89 @@ TEST(HandPose, ParamsAreValidated) {
 
 }  // namespace
 }  // namespace handar
+
+namespace handar {
+namespace {
+
+// Exact normalised projections of the model's points under (rotation, translation).
+void ProjectNormalized(const std::array<Eigen::Vector3d, kPosePoints>& object,
+                       const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation,
+                       std::array<Eigen::Vector2d, kPosePoints>* image) {
+  for (int i = 0; i < kPosePoints; ++i) {
+    const Eigen::Vector3d x = rotation * object[i] + translation;
+    (*image)[i] = x.head<2>() / x.z();
+  }
+}
+
+std::array<Eigen::Vector3d, kPosePoints> ModelPoints(const HandModel& model) {
+  std::array<Eigen::Vector3d, kPosePoints> object;
+  for (int i = 0; i < 5; ++i) object[i] = model.fingertips[i];
+  object[kPalmPoint] = model.palm_center;
+  return object;
+}
+
+Eigen::Matrix3d ToEigen(const cv::Vec3d& rvec) {
+  cv::Matx33d r;
+  cv::Rodrigues(rvec, r);
+  Eigen::Matrix3d out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out(i, j) = r(i, j);
+  return out;
+}
+
+TEST(RefinePoseLM, RecoversKnownPosesFromExactCorrespondences) {
+  const std::array<Eigen::Vector3d, kPosePoints> object = ModelPoints(DefaultModel());
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> axis(-1, 1), shift(-20, 20);
+  for (int i = 0; i < 200; ++i) {
+    cv::Vec3d rvec, tvec;
+    RandomPose(&rng, 60, 250 + 5 * i, i % 2 == 0, &rvec, &tvec);
+    const Eigen::Matrix3d rotation = ToEigen(rvec);
+    const Eigen::Vector3d translation(tvec[0], tvec[1], tvec[2]);
+    std::array<Eigen::Vector2d, kPosePoints> image;
+    ProjectNormalized(object, rotation, translation, &image);
+    // Start up to ~9 degrees and 20 mm (each axis) away.
+    const Eigen::Vector3d w(axis(rng), axis(rng), axis(rng));
+    Eigen::Matrix3d r = Eigen::AngleAxisd(0.15 * axis(rng), w.normalized()) * rotation;
+    Eigen::Vector3d t = translation + Eigen::Vector3d(shift(rng), shift(rng), shift(rng));
+    const int n = i % 3 == 0 ? 4 : (i % 3 == 1 ? 5 : 6);  // 4, 5 and 6 points
+    const double cost = RefinePoseLM(object.data(), image.data(), n, 50, &r, &t);
+    EXPECT_LT(cost, 1e-20) << i;
+    EXPECT_LT(Eigen::Quaterniond(r).angularDistance(Eigen::Quaterniond(rotation)), 1e-6) << i;
+    EXPECT_LT((t - translation).norm(), 1e-6) << i;
+  }
+}
+
+TEST(RefinePoseLM, ReachesTheSameMinimumAsOpenCVOnNoisyPoints) {
+  const std::array<Eigen::Vector3d, kPosePoints> object = ModelPoints(DefaultModel());
+  std::mt19937 rng(12);
+  std::normal_distribution<double> noise(0, 1.0 / 600);  // one pixel at f = 600
+  std::vector<cv::Point3d> object_cv;
+  for (const auto& p : object) object_cv.emplace_back(p.x(), p.y(), p.z());
+  for (int i = 0; i < 100; ++i) {
+    cv::Vec3d rvec, tvec;
+    RandomPose(&rng, 45, 400, true, &rvec, &tvec);
+    const Eigen::Matrix3d rotation = ToEigen(rvec);
+    const Eigen::Vector3d translation(tvec[0], tvec[1], tvec[2]);
+    std::array<Eigen::Vector2d, kPosePoints> image;
+    ProjectNormalized(object, rotation, translation, &image);
+    std::vector<cv::Point2d> image_cv;
+    for (auto& p : image) {
+      p += Eigen::Vector2d(noise(rng), noise(rng));
+      image_cv.emplace_back(p.x(), p.y());
+    }
+    Eigen::Matrix3d r = rotation;
+    Eigen::Vector3d t = translation;
+    RefinePoseLM(object.data(), image.data(), kPosePoints, 50, &r, &t);
+    cv::Vec3d rvec_cv = rvec, tvec_cv = tvec;
+    cv::solvePnPRefineLM(object_cv, image_cv, cv::Matx33d::eye(), cv::noArray(), rvec_cv, tvec_cv,
+                         cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 100,
+                                          1e-14));
+    EXPECT_LT(Eigen::Quaterniond(r).angularDistance(Eigen::Quaterniond(ToEigen(rvec_cv))), 1e-6)
+        << i;
+    EXPECT_LT((t - Eigen::Vector3d(tvec_cv[0], tvec_cv[1], tvec_cv[2])).norm(), 1e-4) << i;
+  }
+}
+
+}  // namespace
+}  // namespace handar
