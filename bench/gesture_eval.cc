@@ -48,12 +48,15 @@ std::vector<GestureTemplate> MakeTemplates(const std::vector<GestureSample>& sam
   return templates;
 }
 
-void Score(const GestureSample& sample, GestureClassifier& classifier, Confusion* confusion) {
+// Classifies `sample` into `confusion`; its best score goes to `best` when given.
+void Score(const GestureSample& sample, GestureClassifier& classifier, Confusion* confusion,
+           std::vector<double>* best = nullptr) {
   const int none = static_cast<int>(DefaultGestures().size());
   int predicted = none;
   GestureScores scores;
   if (!sample.normalized.empty()) {
     classifier.Classify(sample.normalized, sample.fingers, &scores);
+    if (best) best->push_back(scores.score);
     for (int c = 0; c < none && scores.label; ++c)
       if (*scores.label == DefaultGestures()[c].command) predicted = c;
   }
@@ -247,11 +250,7 @@ SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
         sample(static_cast<int>(c), &s);
         s.path = params.gesture + " seed " + std::to_string(5000 + run) + " frame " +
                  std::to_string(f);
-        Score(s, classifier, &result.confusion);
-        if (!s.normalized.empty()) {
-          classifier.Classify(s.normalized, s.fingers, &scores);
-          result.gesture_scores.push_back(scores.score);
-        }
+        Score(s, classifier, &result.confusion, &result.gesture_scores);
       }
     }
   }

@@ -31,7 +31,11 @@ GestureClassifier::GestureClassifier(const GestureClassifierParams& params,
 
 void GestureClassifier::Classify(const cv::Mat& normalized, int fingers, GestureScores* scores) {
   scores->by_command.resize(commands_.size());
-  for (size_t c = 0; c < commands_.size(); ++c) scores->by_command[c] = {commands_[c], -1.0};
+  for (size_t c = 0; c < commands_.size(); ++c) {
+    auto& [name, r] = scores->by_command[c];
+    if (name != commands_[c]) name = commands_[c];  // set once per output, not per frame
+    r = -1.0;
+  }
   scores->label.reset();
   scores->score = -1;
   if (normalized.total() != static_cast<size_t>(forms_.cols) || !PearsonForm(normalized, &form_))
