@@ -61,7 +61,8 @@ target_link_libraries(handar_synth PUBLIC handar_core ${OpenCV_LIBS})
 add_library(handar_thermal STATIC
   thermal/contrast_components.cc
   thermal/kurz_detector.cc
-  thermal/touch_detector.cc)
+  thermal/touch_detector.cc
+  thermal/widget_layout.cc)
 target_link_libraries(handar_thermal PUBLIC handar_core ${OpenCV_LIBS} opencv_features2d)
 
 # The renderer (src/render/): GL entry points are loaded at run time (render/gl_api.h),
