@@ -6,7 +6,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 export CCACHE_BASEDIR ?= $(CURDIR)
 export CCACHE_NOHASHDIR ?= 1
 
-.PHONY: all deps configure build demo test bench eval eval-gestures eval-synth eval-pose eval-thermal clean
+.PHONY: all deps configure build demo test bench eval eval-gestures eval-synth eval-pose eval-thermal eval-numpad clean
 
 all: build
 
@@ -56,6 +56,10 @@ eval-pose: build
 # Thermal touch: Kurz's Table 1 protocol on simulated sequences, ours vs the 4.2 baseline.
 eval-thermal: build
 	$(BUILD)/bench/eval_thermal
+
+# Thermal touch: the numpad experiment of Kurz 5.2.2 (100 touches on 25 mm keys) in simulation.
+eval-numpad: build
+	$(BUILD)/bench/eval_numpad
 
 clean:
 	rm -rf $(BUILD)

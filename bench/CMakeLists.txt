@@ -6,7 +6,8 @@ add_library(handar_bench_cases STATIC
   capture_bench.cc
   pose_bench.cc
   thermal_eval.cc
-  thermal_bench.cc)
+  thermal_bench.cc
+  numpad_eval.cc)
 target_include_directories(handar_bench_cases PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(handar_bench_cases PUBLIC
   handar_vision
@@ -32,3 +33,6 @@ target_link_libraries(eval_synth PRIVATE handar_scenes handar_vision)
 # Thermal touch, Table 1 protocol (make eval-thermal).
 add_executable(eval_thermal thermal_eval_main.cc)
 target_link_libraries(eval_thermal PRIVATE handar_bench_cases)
+# The numpad experiment of Kurz 5.2.2 in simulation (make eval-numpad).
+add_executable(eval_numpad numpad_eval_main.cc)
+target_link_libraries(eval_numpad PRIVATE handar_bench_cases)

@@ -53,8 +53,11 @@ add_library(handar_synth STATIC
   synth/thermal_material.cc
   synth/thermal_protocol.cc
   synth/thermal_scene.cc
-  synth/thermal_surface.cc)
+  synth/thermal_surface.cc
+  synth/thermal_rig.cc)
 target_link_libraries(handar_synth PUBLIC handar_core ${OpenCV_LIBS})
+# The simulated visible/thermal rig renders through the calibrated camera models.
+target_link_libraries(handar_synth PUBLIC handar_thermal)
 
 # Thermal touch (src/thermal/): the Kurz 4.2 baseline (OpenCV's SimpleBlobDetector) and
 # the touch detector with its residual-heat memory (features2d imported like calib3d below).
@@ -62,8 +65,13 @@ add_library(handar_thermal STATIC
   thermal/contrast_components.cc
   thermal/kurz_detector.cc
   thermal/touch_detector.cc
-  thermal/widget_layout.cc)
+  thermal/widget_layout.cc
+  thermal/surface_mapper.cc
+  thermal/surface_target.cc
+  thermal/thermal_calibration.cc)
 target_link_libraries(handar_thermal PUBLIC handar_core ${OpenCV_LIBS} opencv_features2d)
+# Surface mapping: camera models and chessboard calibration (vision), ArUco surface targets.
+target_link_libraries(handar_thermal PUBLIC handar_vision opencv_aruco)
 
 # The renderer (src/render/): GL entry points are loaded at run time (render/gl_api.h),
 # so neither libGL nor libOSMesa's gl* symbols are linked; only OSMesa's context

@@ -10,7 +10,7 @@ namespace {
 
 bool AllFinite(const cv::Mat& m) { return cv::checkRange(m, true, nullptr, -1e12, 1e12); }
 
-cv::Mat ReadMatrix(const cv::FileStorage& fs, const char* key, const std::string& path) {
+cv::Mat ReadMatrix(const cv::FileNode& fs, const char* key, const std::string& path) {
   const cv::FileNode node = fs[key];
   if (node.empty()) throw InputError(path + ": camera file has no '" + key + "'");
   cv::Mat m;
@@ -25,7 +25,7 @@ cv::Mat ReadMatrix(const cv::FileStorage& fs, const char* key, const std::string
   return m;
 }
 
-int ReadPositiveInt(const cv::FileStorage& fs, const char* key, const std::string& path) {
+int ReadPositiveInt(const cv::FileNode& fs, const char* key, const std::string& path) {
   const cv::FileNode node = fs[key];
   if (node.empty() || !node.isInt())
     throw InputError(path + ": camera file has no integer '" + key + "'");
@@ -46,6 +46,10 @@ CameraModel ReadCameraModel(const std::string& path) {
     throw InputError(path + ": not an OpenCV FileStorage (YAML/XML) camera file");
   }
   if (!fs.isOpened()) throw InputError(path + ": not an OpenCV FileStorage (YAML/XML) camera file");
+  return ReadCameraModel(fs.root(), path);
+}
+
+CameraModel ReadCameraModel(const cv::FileNode& fs, const std::string& path) {
   CameraModel model;
   const cv::Mat k = ReadMatrix(fs, "camera_matrix", path);
   if (k.rows != 3 || k.cols != 3) throw InputError(path + ": 'camera_matrix' must be 3x3");
@@ -67,20 +71,24 @@ CameraModel ReadCameraModel(const std::string& path) {
 
 std::string CameraModelYaml(const CameraModel& model, const CalibrationReport* report) {
   cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
-  fs << "image_width" << model.image_size.width;
-  fs << "image_height" << model.image_size.height;
   if (report) {
     fs << "board_width" << report->board_cols;
     fs << "board_height" << report->board_rows;
     fs << "square_size_mm" << report->square_mm;
     fs << "nframes" << static_cast<int>(report->per_view_errors.size());
   }
-  fs << "camera_matrix" << cv::Mat(model.camera_matrix);
-  fs << "distortion_coefficients" << model.distortion;
-  fs << "avg_reprojection_error" << model.avg_reprojection_error;
+  WriteCameraModel(model, &fs);
   if (report && !report->per_view_errors.empty())
     fs << "per_view_reprojection_errors" << cv::Mat(report->per_view_errors);
   return fs.releaseAndGetString();
+}
+
+void WriteCameraModel(const CameraModel& model, cv::FileStorage* fs) {
+  *fs << "image_width" << model.image_size.width;
+  *fs << "image_height" << model.image_size.height;
+  *fs << "camera_matrix" << cv::Mat(model.camera_matrix);
+  *fs << "distortion_coefficients" << model.distortion;
+  *fs << "avg_reprojection_error" << model.avg_reprojection_error;
 }
 
 void CheckFrameSize(const CameraModel& model, cv::Size frame_size, const std::string& origin) {

@@ -35,6 +35,13 @@ struct CalibrationReport {
 // values), image_width or image_height, or holds non-finite or non-positive values.
 CameraModel ReadCameraModel(const std::string& path);
 
+// The same fields read from a map inside a file (e.g. one camera of a camera pair);
+// `origin` names the file and the map in errors.
+CameraModel ReadCameraModel(const cv::FileNode& node, const std::string& origin);
+
+// Writes the fields of `model` into the map being written (the keys ReadCameraModel reads).
+void WriteCameraModel(const CameraModel& model, cv::FileStorage* fs);
+
 // The YAML text of `model` (and `report` when given).
 std::string CameraModelYaml(const CameraModel& model, const CalibrationReport* report = nullptr);
 
