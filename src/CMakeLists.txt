@@ -136,7 +136,9 @@ add_library(handar_app STATIC
   app/cmd_replay.cc
   app/cmd_eval_pose.cc
   app/cmd_touch.cc
-  app/cmd_synth_thermal.cc)
+  app/cmd_synth_thermal.cc
+  app/cmd_calibrate_thermal.cc
+  app/cmd_locate_surface.cc)
 target_link_libraries(handar_app PUBLIC
   handar_vision
   handar_gesture

@@ -17,7 +17,10 @@ add_executable(handar_tests
   thermal/thermal_sim_test.cc
   thermal/touch_detector_test.cc
   app/thermal_cli_test.cc
-  thermal/widget_layout_test.cc)
+  thermal/widget_layout_test.cc
+  thermal/surface_mapping_test.cc
+  thermal/touch_bad_input_test.cc
+  app/surface_cli_test.cc)
 target_link_libraries(handar_tests PRIVATE handar_app handar_synth GTest::gtest GTest::gtest_main)
 target_compile_definitions(handar_tests PRIVATE
   HANDAR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

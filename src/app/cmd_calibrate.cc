@@ -36,19 +36,6 @@ void AddBoardOptions(CLI::App* command, BoardOptions* options) {
   command->add_option("--out", options->out, "output file")->required();
 }
 
-// Files as given; a directory stands for its image files, sorted.
-std::vector<std::string> ExpandImages(const std::vector<std::string>& paths) {
-  std::vector<std::string> files;
-  for (const std::string& path : paths) {
-    if (!fs::is_directory(path)) {
-      files.push_back(path);
-      continue;
-    }
-    for (std::string& file : ListImageFiles(path)) files.push_back(std::move(file));
-  }
-  return files;
-}
-
 // Chessboard photos are often grey; any 8-bit image will do.
 cv::Mat LoadGrayImage(const std::string& path) {
   if (!fs::exists(path)) throw InputError("no such file");

@@ -15,6 +15,9 @@ namespace handar {
 // holds no image.
 std::vector<std::string> ListImageFiles(const std::string& dir);
 
+// Files as given; a directory stands for its image files, sorted.
+std::vector<std::string> ExpandImages(const std::vector<std::string>& paths);
+
 // Every image file (.png .jpg .jpeg .bmp .tif .tiff) in `dir`, sorted by name; frame i
 // at t = i / fps. InputError when the folder is missing or holds no image.
 std::unique_ptr<FrameSource> OpenImageFolder(const std::string& dir, double fps = 30.0);
@@ -24,7 +27,6 @@ std::unique_ptr<FrameSource> OpenImageFolder(const std::string& dir, double fps 
 std::unique_ptr<FrameSource> OpenVideoFile(const std::string& path);
 
 // One of the two, whichever option was given; InputError when neither or both.
-std::unique_ptr<FrameSource> OpenRecording(const std::string& images_dir,
-                                           const std::string& video);
+std::unique_ptr<FrameSource> OpenRecording(const std::string& images_dir, const std::string& video);
 
 }  // namespace handar

@@ -1,8 +1,11 @@
 #include "thermal/surface_mapper.h"
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <opencv2/calib3d.hpp>
+
+#include "core/errors.h"
 
 namespace handar {
 
@@ -95,6 +98,68 @@ std::optional<cv::Matx23d> SurfaceMapper::LocalImageToSurface(const cv::Point2d&
   const cv::Vec3d& c = centre->point_mm;
   return cv::Matx23d(dx[0], dy[0], c[0] - dx[0] * thermal_px.x - dy[0] * thermal_px.y,  //
                      dx[1], dy[1], c[1] - dx[1] * thermal_px.x - dy[1] * thermal_px.y);
+}
+
+SurfaceMapper SurfaceMapping::Mapper() const {
+  SurfaceMapper mapper(thermal, PlaneMesh(plane_mm));
+  mapper.SetSurfacePose(surface_to_thermal);
+  return mapper;
+}
+
+std::string SurfaceMappingYaml(const SurfaceMapping& mapping) {
+  cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+  fs << "thermal"
+     << "{";
+  WriteCameraModel(mapping.thermal, &fs);
+  fs << "}";
+  fs << "surface_rvec" << cv::Mat(mapping.surface_to_thermal.Rvec());
+  fs << "surface_tvec" << cv::Mat(mapping.surface_to_thermal.translation);
+  const cv::Rect2d& p = mapping.plane_mm;
+  fs << "plane_mm" << std::vector<double>{p.x, p.y, p.width, p.height};
+  fs << "markers" << mapping.markers;
+  fs << "reproj_px" << mapping.reproj_px;
+  return fs.releaseAndGetString();
+}
+
+SurfaceMapping ReadSurfaceMapping(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such surface file");
+  cv::FileStorage fs;
+  try {
+    fs.open(path, cv::FileStorage::READ);
+  } catch (const cv::Exception&) {
+  }
+  if (!fs.isOpened()) throw InputError(path + ": not an OpenCV FileStorage (YAML/XML) file");
+  if (!fs["thermal"].isMap()) throw InputError(path + ": no 'thermal' camera map");
+  SurfaceMapping mapping;
+  mapping.thermal = ReadCameraModel(fs["thermal"], path + " (thermal)");
+  cv::Mat rvec, tvec;
+  std::vector<double> plane;
+  try {
+    fs["surface_rvec"] >> rvec;
+    fs["surface_tvec"] >> tvec;
+    fs["plane_mm"] >> plane;
+  } catch (const cv::Exception&) {
+  }
+  if (rvec.total() != 3 || tvec.total() != 3 || !cv::checkRange(rvec) || !cv::checkRange(tvec))
+    throw InputError(path + ": needs 'surface_rvec' and 'surface_tvec' (3 values each)");
+  if (plane.size() != 4 || !std::isfinite(plane[0]) || !std::isfinite(plane[1]) ||
+      !(plane[2] > 0 && plane[3] > 0 && std::isfinite(plane[2]) && std::isfinite(plane[3])))
+    throw InputError(path + ": 'plane_mm' must be [x, y, width, height] with a positive size");
+  rvec.convertTo(rvec, CV_64F);
+  tvec.convertTo(tvec, CV_64F);
+  mapping.surface_to_thermal =
+      RigidPose::FromRvecTvec(cv::Vec3d(rvec.reshape(1, 3)), cv::Vec3d(tvec.reshape(1, 3)));
+  mapping.plane_mm = cv::Rect2d(plane[0], plane[1], plane[2], plane[3]);
+  if (fs["markers"].isInt()) mapping.markers = static_cast<int>(fs["markers"]);
+  if (fs["reproj_px"].isReal()) mapping.reproj_px = static_cast<double>(fs["reproj_px"]);
+  return mapping;
+}
+
+std::optional<double> MmPerPixelAt(const SurfaceMapper& mapper, const cv::Point2d& thermal_px) {
+  const auto local = mapper.LocalImageToSurface(thermal_px);
+  if (!local) return std::nullopt;
+  const cv::Matx23d& m = *local;
+  return std::sqrt(std::abs(m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0)));
 }
 
 }  // namespace handar

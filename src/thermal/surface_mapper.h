@@ -56,6 +56,7 @@ class SurfaceMapper {
     surface_to_thermal_ = surface_to_thermal;
   }
   const RigidPose& surface_pose() const { return surface_to_thermal_; }
+  const CameraModel& thermal() const { return thermal_; }
   // The surface point seen at a thermal pixel; nullopt when the ray misses the mesh.
   std::optional<SurfaceHit> MapPixel(const cv::Point2d& thermal_px) const;
   // The thermal pixel where a surface point appears (with lens distortion).
@@ -69,5 +70,27 @@ class SurfaceMapper {
   SurfaceMesh mesh_;
   RigidPose surface_to_thermal_;
 };
+
+// A located surface for a fixed thermal camera: the thermal camera, the surface's pose in
+// it and the plane's extent. File: OpenCV FileStorage YAML with a `thermal` camera map,
+// `surface_rvec`, `surface_tvec` (surface → thermal camera, mm), `plane_mm` [x, y, w, h],
+// and `markers`, `reproj_px` from the tracking that located it.
+struct SurfaceMapping {
+  CameraModel thermal;
+  RigidPose surface_to_thermal;
+  cv::Rect2d plane_mm;
+  int markers = 0;
+  double reproj_px = 0;
+
+  SurfaceMapper Mapper() const;
+};
+
+std::string SurfaceMappingYaml(const SurfaceMapping& mapping);
+// InputError naming the file when it is missing, not FileStorage or lacks a field.
+SurfaceMapping ReadSurfaceMapping(const std::string& path);
+
+// Surface millimetres per thermal pixel around `thermal_px` (the square root of the local
+// map's area factor); nullopt off the mesh.
+std::optional<double> MmPerPixelAt(const SurfaceMapper& mapper, const cv::Point2d& thermal_px);
 
 }  // namespace handar
