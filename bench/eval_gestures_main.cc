@@ -1,12 +1,14 @@
 // `make eval-gestures`: the five default gestures on the sign-digit photos, by the
 // paper's protocol and by leave-one-out, with confusion matrices.
 //   eval_gestures [DIR] [--config FILE] [--per-template N] [--misses] [--mosaic PNG] [--synth]
-// --synth adds the synthetic-scene protocol (about a minute).
+//                 [--none-templates RUNS]
+// --synth adds the synthetic-scene protocol (a few minutes); --none-templates sets how
+// many runs of no-command shapes give it rejection templates (default 3; 0: none).
 #include <algorithm>
 #include <cstring>
-#include <sstream>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 #include <string>
 
 #include "app/config.h"
@@ -18,6 +20,7 @@ int main(int argc, char** argv) {
   std::string root = handar::DataPath("tests/data/sign-digits"), config_path, mosaic;
   bool misses = false, synth = false;
   int per_template = 6;
+  handar::SynthGestureSetup setup;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--config") && i + 1 < argc)
       config_path = argv[++i];
@@ -25,6 +28,8 @@ int main(int argc, char** argv) {
       per_template = std::stoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--mosaic") && i + 1 < argc)
       mosaic = argv[++i];
+    else if (!std::strcmp(argv[i], "--none-templates") && i + 1 < argc)
+      setup.none_template_runs = std::stoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--synth"))
       synth = true;
     else if (!std::strcmp(argv[i], "--misses"))
@@ -35,8 +40,7 @@ int main(int argc, char** argv) {
   try {
     const handar::Config config =
         config_path.empty() ? handar::Config{} : handar::LoadConfig(config_path);
-    const auto samples =
-        handar::LoadGestureSamples(root, config.features, config.hand_template);
+    const auto samples = handar::LoadGestureSamples(root, config.features, config.hand_template);
     if (!mosaic.empty()) cv::imwrite(mosaic, handar::SampleMosaic(samples));
     const auto paper = handar::PaperProtocol(samples, per_template, config.classifier);
     std::cout << "paper protocol: templates from the first " << per_template
@@ -51,17 +55,23 @@ int main(int argc, char** argv) {
     if (misses)
       for (const auto& m : loo.misses) std::cout << "  miss " << m << "\n";
     if (synth) {
-      const std::vector<std::string> backgrounds = {
-          handar::DataPath("assets/backgrounds/board.jpg"),
-          handar::DataPath("assets/backgrounds/starry_night.jpg")};
+      setup.backgrounds = {handar::DataPath("assets/backgrounds/board.jpg"),
+                           handar::DataPath("assets/backgrounds/starry_night.jpg")};
       const auto r = handar::SynthGestureProtocol(config.features, config.hand_template,
-                                                  config.classifier, backgrounds, 5, 6, 4, 40);
-      std::cout << "\nsynthetic scenes: 5 templates per command (5 runs, 6 frames each), 4 other "
-                   "runs of 40 frames per command classified\n"
-                << r.confusion.Table() << "other hand shapes: " << r.none_labelled << "/"
-                << r.none_frames << " frames labelled, " << r.none_commanded << "/"
-                << r.none_frames << " with a debounced command active\n"
-                << "no hand (background photos): " << r.empty_labelled << "/" << r.empty_frames
+                                                  config.classifier, setup);
+      std::cout << "\nsynthetic scenes: " << setup.template_runs << " templates per command ("
+                << setup.template_runs << " runs, " << setup.per_template << " frames each), "
+                << r.none_templates << " \"none\" templates (" << setup.none_template_runs
+                << " runs of no-command shapes); " << setup.test_runs << " other runs of "
+                << setup.test_frames << " frames per command classified\n"
+                << r.confusion.Table() << "other hand shapes (" << setup.none_test_runs
+                << " runs of " << setup.none_test_frames << " frames): " << r.none_labelled << "/"
+                << r.none_frames << " frames labelled, " << r.none_commanded << "/" << r.none_frames
+                << " with a debounced command active (";
+      for (size_t k = 0; k < r.none_by_shape.size(); ++k)
+        std::cout << (k ? ", " : "") << r.none_by_shape[k].first << " "
+                  << r.none_by_shape[k].second.first << "/" << r.none_by_shape[k].second.second;
+      std::cout << ")\nno hand (background photos): " << r.empty_labelled << "/" << r.empty_frames
                 << " frames labelled\n";
       auto percentiles = [](std::vector<double> v) {
         std::sort(v.begin(), v.end());
@@ -72,8 +82,10 @@ int main(int argc, char** argv) {
       };
       std::cout << "score percentiles 2/10/50/90/98 %: gestures" << percentiles(r.gesture_scores)
                 << "; other shapes" << percentiles(r.none_scores) << "\n";
-      if (misses)
+      if (misses) {
         for (const auto& m : r.confusion.misses) std::cout << "  miss " << m << "\n";
+        for (const auto& m : r.none_misses) std::cout << "  commanded " << m << "\n";
+      }
     }
   } catch (const handar::Error& e) {
     std::cerr << "eval: error: " << e.what() << "\n";

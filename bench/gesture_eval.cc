@@ -1,9 +1,11 @@
 #include "bench/gesture_eval.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <iomanip>
+#include <map>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
@@ -15,12 +17,10 @@ namespace handar {
 namespace {
 
 GestureTemplate MeanTemplate(const std::vector<const GestureSample*>& group, int command) {
-  cv::Mat sum = cv::Mat::zeros(group.front()->normalized.size(), CV_32F);
-  std::vector<int> fingers;
-  for (const GestureSample* s : group) sum += s->normalized, fingers.push_back(s->fingers);
-  const std::string name = DefaultGestures()[command].command;
-  return {name, name, static_cast<int>(group.size()), sum / static_cast<double>(group.size()),
-          TypicalFingerCount(fingers)};
+  TemplateAverager averager;
+  for (const GestureSample* s : group) averager.Add(s->input);
+  const std::string name = command < 0 ? kNoGestureName : DefaultGestures()[command].command;
+  return averager.Make(name, name);
 }
 
 // Templates from the usable samples that `take` accepts, `per_template` at a time per
@@ -34,7 +34,7 @@ std::vector<GestureTemplate> MakeTemplates(const std::vector<GestureSample>& sam
     int used = 0;
     for (size_t i = 0; i < samples.size() && used < max_per_command; ++i) {
       const GestureSample& s = samples[i];
-      if (s.command != static_cast<int>(c) || s.normalized.empty() || !take(i)) continue;
+      if (s.command != static_cast<int>(c) || s.input.normalized.empty() || !take(i)) continue;
       group.push_back(&s);
       ++used;
       if (static_cast<int>(group.size()) == per_template) {
@@ -54,8 +54,8 @@ void Score(const GestureSample& sample, GestureClassifier& classifier, Confusion
   const int none = static_cast<int>(DefaultGestures().size());
   int predicted = none;
   GestureScores scores;
-  if (!sample.normalized.empty()) {
-    classifier.Classify(sample.normalized, sample.fingers, &scores);
+  if (!sample.input.normalized.empty()) {
+    classifier.Classify(sample.input, &scores);
     if (best) best->push_back(scores.score);
     for (int c = 0; c < none && scores.label; ++c)
       if (*scores.label == DefaultGestures()[c].command) predicted = c;
@@ -102,14 +102,10 @@ std::vector<GestureSample> LoadGestureSamples(const std::string& root,
       if (entry.is_regular_file()) files.push_back(entry.path().string());
     std::sort(files.begin(), files.end());
     for (const std::string& path : files) {
-      GestureSample sample{path, static_cast<int>(c), {}, -1};
+      GestureSample sample{path, static_cast<int>(c), {}};
       const cv::Mat image = LoadBgrImage(path);
       extractor.Process(image, &hands);
-      const Hand* hand = GestureHand(hands);
-      if (!PoorSegmentation(hand, image.size())) {
-        normalizer.Process(*hand, image, &sample.normalized);
-        sample.fingers = static_cast<int>(hand->fingertips.size());
-      }
+      MakeGestureInput(hands, image, &normalizer, &sample.input);
       samples.push_back(std::move(sample));
     }
   }
@@ -121,18 +117,18 @@ cv::Mat SampleMosaic(const std::vector<GestureSample>& samples) {
   int size = 1, most = 1;
   std::vector<int> per_command(DefaultGestures().size(), 0);
   for (const GestureSample& s : samples) {
-    if (!s.normalized.empty()) size = s.normalized.rows;
+    if (!s.input.normalized.empty()) size = s.input.normalized.rows;
     most = std::max(most, ++per_command[s.command]);
   }
   const int lines = (most + kColumns - 1) / kColumns;  // per command
-  cv::Mat mosaic = cv::Mat::zeros(size * lines * static_cast<int>(per_command.size()),
-                                  size * kColumns, CV_8UC1);
+  cv::Mat mosaic =
+      cv::Mat::zeros(size * lines * static_cast<int>(per_command.size()), size * kColumns, CV_8UC1);
   std::fill(per_command.begin(), per_command.end(), 0);
   for (const GestureSample& s : samples) {
     const int k = per_command[s.command]++;
     const cv::Rect cell(size * (k % kColumns), size * (lines * s.command + k / kColumns), size,
                         size);
-    if (!s.normalized.empty()) s.normalized.convertTo(mosaic(cell), CV_8U, 255);
+    if (!s.input.normalized.empty()) s.input.normalized.convertTo(mosaic(cell), CV_8U, 255);
   }
   return mosaic;
 }
@@ -154,7 +150,8 @@ std::string Confusion::Table() const {
   std::ostringstream out;
   out << std::setw(10) << "true \\ got";
   for (const DefaultGesture& g : DefaultGestures()) out << std::setw(10) << g.command;
-  out << std::setw(10) << "none" << std::setw(10) << "correct" << "\n";
+  out << std::setw(10) << "none" << std::setw(10) << "correct"
+      << "\n";
   for (size_t c = 0; c < counts.size(); ++c) {
     out << std::setw(10) << DefaultGestures()[c].command;
     int row_total = 0;
@@ -196,34 +193,27 @@ Confusion LeaveOneOut(const std::vector<GestureSample>& samples, int per_templat
 SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
                                         const HandTemplateParams& normalizer_params,
                                         const GestureClassifierParams& classifier_params,
-                                        const std::vector<std::string>& backgrounds,
-                                        int template_runs, int per_template, int test_runs,
-                                        int test_frames) {
+                                        const SynthGestureSetup& setup) {
   HandFeatureExtractor extractor(features);
   HandNormalizer normalizer(normalizer_params);
   std::vector<Hand> hands;
   cv::Mat bgr, mask;
   FrameTruth truth;
   SynthParams params;
-  params.backgrounds = backgrounds;
-  // The gesture image of one frame, as record-templates and classify make it.
+  params.backgrounds = setup.backgrounds;
+  // The gesture input of one frame, as record-templates and classify make it.
   auto sample = [&](int command, GestureSample* s) {
     extractor.Process(bgr, &hands);
-    const Hand* hand = GestureHand(hands);
     s->command = command;
-    s->normalized.release();
-    s->fingers = -1;
-    if (PoorSegmentation(hand, bgr.size())) return;
-    normalizer.Process(*hand, bgr, &s->normalized);
-    s->fingers = static_cast<int>(hand->fingertips.size());
+    MakeGestureInput(hands, bgr, &normalizer, &s->input);
   };
 
   std::vector<GestureSample> recorded;
   for (size_t c = 0; c < DefaultGestures().size(); ++c) {
     params.gesture = DefaultGestures()[c].command;
-    for (int run = 0; run < template_runs; ++run) {
+    for (int run = 0; run < setup.template_runs; ++run) {
       SceneGenerator generator(params, 1000 + run);
-      for (int f = 0; f < per_template; ++f) {
+      for (int f = 0; f < setup.per_template; ++f) {
         generator.Render(5 * f, &bgr, &mask, &truth);  // a sixth of a second apart
         GestureSample s;
         sample(static_cast<int>(c), &s);
@@ -232,61 +222,95 @@ SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
       }
     }
   }
-  GestureClassifier classifier(classifier_params,
-                               MakeTemplates(recorded, per_template,
-                                             static_cast<int>(recorded.size()),
-                                             [](size_t) { return true; }));
-
+  std::vector<GestureTemplate> templates = MakeTemplates(
+      recorded, setup.per_template, static_cast<int>(recorded.size()), [](size_t) { return true; });
   SynthGestureResult result;
+  // Rejection templates: frames a sixth of a second apart while one no-command shape is
+  // held (the generator labels a shape once its blend from the last one is done).
+  params.gesture = "none";
+  for (int run = 0; run < setup.none_template_runs; ++run) {
+    SceneGenerator generator(params, 1000 + run);
+    std::vector<GestureSample> group;
+    std::string shape;
+    for (int f = 0; f < 360; f += 5) {
+      generator.Render(f, &bgr, &mask, &truth);
+      const bool settled =
+          !truth.hands.empty() && truth.hands[0].pose == shape && std::fmod(truth.t, 1.5) >= 0.35;
+      if (!truth.hands.empty()) shape = truth.hands[0].pose;
+      if (!settled) group.clear();
+      if (!settled) continue;
+      GestureSample s;
+      sample(-1, &s);
+      if (s.input.normalized.empty()) continue;
+      group.push_back(std::move(s));
+      if (static_cast<int>(group.size()) < setup.per_template) continue;
+      std::vector<const GestureSample*> members;
+      for (const GestureSample& g : group) members.push_back(&g);
+      templates.push_back(MeanTemplate(members, -1));
+      ++result.none_templates;
+      group.clear();
+    }
+  }
+  GestureClassifier classifier(classifier_params, templates);
+
   result.confusion = EmptyConfusion();
   GestureScores scores;
   GestureSample s;
   for (size_t c = 0; c < DefaultGestures().size(); ++c) {
     params.gesture = DefaultGestures()[c].command;
-    for (int run = 0; run < test_runs; ++run) {
+    for (int run = 0; run < setup.test_runs; ++run) {
       SceneGenerator generator(params, 5000 + run);
-      for (int f = 0; f < test_frames; ++f) {
+      for (int f = 0; f < setup.test_frames; ++f) {
         generator.Render(f, &bgr, &mask, &truth);
         sample(static_cast<int>(c), &s);
-        s.path = params.gesture + " seed " + std::to_string(5000 + run) + " frame " +
-                 std::to_string(f);
+        s.path =
+            params.gesture + " seed " + std::to_string(5000 + run) + " frame " + std::to_string(f);
         Score(s, classifier, &result.confusion, &result.gesture_scores);
       }
     }
   }
   params.gesture = "none";
-  for (int run = 0; run < test_runs; ++run) {
+  std::map<std::string, std::pair<int, int>> by_shape;
+  for (int run = 0; run < setup.none_test_runs; ++run) {
     SceneGenerator generator(params, 5000 + run);
     GestureDebouncer debouncer(classifier_params.debounce_frames);
-    for (int f = 0; f < test_frames; ++f) {
+    for (int f = 0; f < setup.none_test_frames; ++f) {
       generator.Render(f, &bgr, &mask, &truth);
-      sample(0, &s);
-      scores = GestureScores{};
-      if (!s.normalized.empty()) {
-        classifier.Classify(s.normalized, s.fingers, &scores);
-        result.none_scores.push_back(scores.score);
-      }
+      sample(-1, &s);
+      classifier.Classify(s.input, &scores);
+      if (!s.input.normalized.empty()) result.none_scores.push_back(scores.score);
       debouncer.Process(scores.label);
+      const std::string shape = truth.hands.empty() ? "out of view" : truth.hands[0].pose;
+      const bool commanded = debouncer.active().has_value();
       ++result.none_frames;
       result.none_labelled += scores.label.has_value();
-      result.none_commanded += debouncer.active().has_value();
+      result.none_commanded += commanded;
+      ++by_shape[shape].second;
+      by_shape[shape].first += commanded;
+      if (commanded) {
+        std::ostringstream miss;
+        miss << shape << " seed " << 5000 + run << " frame " << f << ": " << *debouncer.active()
+             << " (r " << std::fixed << std::setprecision(3) << scores.score << ")";
+        result.none_misses.push_back(miss.str());
+      }
     }
   }
+  result.none_by_shape.assign(by_shape.begin(), by_shape.end());
   // No hand: crops of the background photos, the frame size the generator uses.
   cv::RNG rng(77);
-  const int empty_per_photo = std::max(1, test_runs * test_frames / int(backgrounds.size()));
-  for (const std::string& path : backgrounds) {
+  const int empty_per_photo =
+      std::max(1, setup.none_test_runs * setup.none_test_frames / int(setup.backgrounds.size()));
+  for (const std::string& path : setup.backgrounds) {
     const cv::Mat photo = LoadBgrImage(path);
     for (int k = 0; k < empty_per_photo; ++k) {
       const double zoom = rng.uniform(1.0, 2.0);
       const int w = std::max(32, std::min(photo.cols, cvRound(photo.cols / zoom)));
       const int h = std::min(photo.rows, w * params.height / params.width);
-      const cv::Rect rect(rng.uniform(0, photo.cols - w + 1), rng.uniform(0, photo.rows - h + 1),
-                          w, h);
+      const cv::Rect rect(rng.uniform(0, photo.cols - w + 1), rng.uniform(0, photo.rows - h + 1), w,
+                          h);
       cv::resize(photo(rect), bgr, cv::Size(params.width, params.height));
-      sample(0, &s);
-      scores = GestureScores{};
-      if (!s.normalized.empty()) classifier.Classify(s.normalized, s.fingers, &scores);
+      sample(-1, &s);
+      classifier.Classify(s.input, &scores);
       ++result.empty_frames;
       result.empty_labelled += scores.label.has_value();
     }

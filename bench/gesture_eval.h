@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "gesture/gesture_classifier.h"
+#include "gesture/gesture_hand.h"
 #include "gesture/hand_template.h"
 #include "vision/hand_features.h"
 
@@ -24,9 +25,8 @@ const std::vector<DefaultGesture>& DefaultGestures();
 
 struct GestureSample {
   std::string path;
-  int command = 0;       // index into DefaultGestures()
-  cv::Mat normalized;    // empty when no usable hand was found
-  int fingers = -1;      // extended fingers found
+  int command = 0;     // index into DefaultGestures(); -1 for a shape that is no command
+  GestureInput input;  // input.normalized empty when no usable hand was found
 };
 
 // Every photo of the five digits under root/<digit>/, sorted by name within a command.
@@ -62,20 +62,28 @@ Confusion LeaveOneOut(const std::vector<GestureSample>& samples, int per_templat
 // the generator varies them, over `backgrounds`): each command's templates come from
 // `template_runs` runs (seeds 1000+k), `per_template` frames of a run averaged into one;
 // `test_runs` other runs (seeds 5000+k) of `test_frames` frames each are classified.
-// Frames with no gesture: `test_runs` runs of the generator's "none" shapes, and as many
-// frames of the bare background photos (no hand at all).
+// Rejection templates ("none"): from `none_template_runs` runs (seeds 1000+k) of the
+// generator's no-command shapes, `per_template` frames of one held shape each. Frames
+// with no gesture: `none_test_runs` runs (seeds 5000+k) of `none_test_frames` frames of
+// those shapes, and as many frames of the bare background photos (no hand at all).
+struct SynthGestureSetup {
+  std::vector<std::string> backgrounds;
+  int template_runs = 5, per_template = 6, test_runs = 4, test_frames = 40;
+  int none_template_runs = 3, none_test_runs = 8, none_test_frames = 120;
+};
 struct SynthGestureResult {
   Confusion confusion;
-  int none_frames = 0, none_labelled = 0;      // other hand shapes: per-frame labels
-  int none_commanded = 0;                      // ... frames with a debounced command active
-  int empty_frames = 0, empty_labelled = 0;    // no hand
+  int none_templates = 0;
+  int none_frames = 0, none_labelled = 0;  // other hand shapes: per-frame labels
+  int none_commanded = 0;                  // ... frames with a debounced command active
+  std::vector<std::string> none_misses;    // "pose seed frame: label (score)", commanded
+  std::vector<std::pair<std::string, std::pair<int, int>>> none_by_shape;  // commanded/frames
+  int empty_frames = 0, empty_labelled = 0;                                // no hand
   std::vector<double> gesture_scores, none_scores;  // best score of each frame with a hand
 };
 SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
                                         const HandTemplateParams& normalizer,
                                         const GestureClassifierParams& classifier,
-                                        const std::vector<std::string>& backgrounds,
-                                        int template_runs, int per_template, int test_runs,
-                                        int test_frames);
+                                        const SynthGestureSetup& setup);
 
 }  // namespace handar

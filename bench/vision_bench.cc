@@ -7,6 +7,7 @@
 
 #include "core/paths.h"
 #include "gesture/gesture_classifier.h"
+#include "gesture/gesture_hand.h"
 #include "synth/silhouette.h"
 #include "vision/hand_features.h"
 
@@ -82,12 +83,15 @@ void Gesture(benchmark::State& state, cv::Size size, const HandFeatureParams& pa
   }
   HandNormalizer normalizer(store.params());
   GestureClassifier classifier(GestureClassifierParams{}, templates);
-  cv::Mat normalized;
+  GestureInput input;
   GestureScores scores;
-  normalizer.Process(hands[0], frame, &normalized);
+  if (const auto why = MakeGestureInput(hands, frame, &normalizer, &input)) {
+    state.SkipWithError(("the bench frame's hand is unusable: " + *why).c_str());
+    return;
+  }
   for (auto _ : state) {
-    if (!scores_only) normalizer.Process(hands[0], frame, &normalized);
-    classifier.Classify(normalized, static_cast<int>(hands[0].fingertips.size()), &scores);
+    if (!scores_only) MakeGestureInput(hands, frame, &normalizer, &input);
+    classifier.Classify(input, &scores);
     benchmark::DoNotOptimize(scores.score);
   }
   if (!scores.label || *scores.label != "zoom_in")

@@ -127,7 +127,9 @@ add_library(handar_app STATIC
   app/cmd_replay.cc
   app/cmd_eval_pose.cc
   app/cmd_touch.cc
-  app/cmd_synth_thermal.cc)
+  app/cmd_synth_thermal.cc
+  app/cmd_record_templates.cc
+  app/mask_preview.cc)
 target_link_libraries(handar_app PUBLIC
   handar_vision
   handar_gesture

@@ -9,6 +9,7 @@ add_executable(handar_tests
   vision/sign_digits_test.cc
   vision/skin_segmenter_test.cc
   gesture/gesture_test.cc
+  gesture/record_cli_test.cc
   vision/camera_calibration_test.cc
   vision/hand_model_test.cc
   vision/hand_pose_test.cc

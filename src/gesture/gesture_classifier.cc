@@ -21,15 +21,26 @@ GestureClassifier::GestureClassifier(const GestureClassifierParams& params,
     if (!PearsonForm(templates[i].image, &form_))
       throw InputError("template " + templates[i].file + " is flat (one grey level)");
     form_.copyTo(row);
+    fingers_.push_back(templates[i].fingers);
+    thumb_.push_back(templates[i].thumb);
+    if (templates[i].name == kNoGestureName) {
+      command_of_.push_back(-1);
+      continue;
+    }
     auto it = std::find(commands_.begin(), commands_.end(), templates[i].name);
     if (it == commands_.end()) it = commands_.insert(commands_.end(), templates[i].name);
     command_of_.push_back(static_cast<int>(it - commands_.begin()));
-    fingers_.push_back(templates[i].fingers);
   }
+  if (commands_.empty()) throw InputError("the template store holds only \"none\" templates");
   products_.create(forms_.rows, 1, CV_32F);
 }
 
-void GestureClassifier::Classify(const cv::Mat& normalized, int fingers, GestureScores* scores) {
+void GestureClassifier::Classify(const GestureInput& input, GestureScores* scores) {
+  Classify(input.normalized, input.fingers, scores, input.thumb);
+}
+
+void GestureClassifier::Classify(const cv::Mat& normalized, int fingers, GestureScores* scores,
+                                 int thumb) {
   scores->by_command.resize(commands_.size());
   for (size_t c = 0; c < commands_.size(); ++c) {
     auto& [name, r] = scores->by_command[c];
@@ -38,7 +49,9 @@ void GestureClassifier::Classify(const cv::Mat& normalized, int fingers, Gesture
   }
   scores->label.reset();
   scores->score = -1;
-  if (normalized.total() != static_cast<size_t>(forms_.cols) || !PearsonForm(normalized, &form_))
+  scores->none_score = -1;
+  if (normalized.empty() || normalized.total() != static_cast<size_t>(forms_.cols) ||
+      !PearsonForm(normalized, &form_))
     return;
   // r = dot(form, template form) for every template at once (eq. 8): one vectorised
   // matrix-vector product over the pre-normalised rows.
@@ -48,13 +61,18 @@ void GestureClassifier::Classify(const cv::Mat& normalized, int fingers, Gesture
   Eigen::Map<Eigen::VectorXf>(products_.ptr<float>(), forms_.rows).noalias() = forms * form;
   for (int t = 0; t < forms_.rows; ++t) {
     double score = products_.at<float>(t);
-    if (fingers >= 0 && fingers_[t] >= 0) score -= params_.finger_penalty * std::abs(fingers - fingers_[t]);
-    double& best = scores->by_command[command_of_[t]].second;
+    if (fingers >= 0 && fingers_[t] >= 0)
+      score -= params_.finger_penalty * std::abs(fingers - fingers_[t]);
+    if (thumb >= 0 && thumb_[t] >= 0 && thumb != thumb_[t]) score -= params_.thumb_penalty;
+    double& best =
+        command_of_[t] < 0 ? scores->none_score : scores->by_command[command_of_[t]].second;
     best = std::max(best, std::max(-1.0, score));
   }
   for (const auto& [name, r] : scores->by_command)
     if (r > scores->score) scores->score = r, scores->label = name;
-  if (scores->score < params_.min_score) scores->label.reset();
+  if (scores->score < params_.min_score ||
+      scores->score < scores->none_score + params_.reject_margin)
+    scores->label.reset();
 }
 
 GestureDebouncer::Change GestureDebouncer::Process(const std::optional<std::string>& label) {

@@ -1,8 +1,10 @@
 // The hand mouse (004 section 4.2): a normalised hand image is compared with every
 // template by Pearson's correlation (eq. 8), computed as one dot product per template
 // on pre-normalised vectors; a command's score is its best template's. Below the
-// rejection threshold the label is none. A debouncer turns per-frame labels into
-// commands that start after k stable frames and end cleanly.
+// rejection threshold the label is none, and so it is when a rejection template (name
+// "none": a hand shape that is no command) scores as well as the best command. A
+// debouncer turns per-frame labels into commands that start after k stable frames and
+// end cleanly.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -12,14 +14,20 @@
 #include <vector>
 
 #include "core/params.h"
+#include "gesture/gesture_hand.h"
 #include "gesture/template_store.h"
 
 namespace handar {
 
+// Templates of this name are hand shapes that give no command.
+inline constexpr const char* kNoGestureName = "none";
+
 struct GestureClassifierParams {
-  double min_score = 0.55;  // Pearson r below this: no command
-  int debounce_frames = 3;  // frames a label must hold before its command starts
+  double min_score = 0.55;      // Pearson r below this: no command
+  int debounce_frames = 3;      // frames a label must hold before its command starts
   double finger_penalty = 0.1;  // taken off r per finger a template's count differs by
+  double thumb_penalty = 0.1;   // taken off r when the thumb is out in one of template/frame
+  double reject_margin = 0.0;   // a command must beat the best "none" template by this
 
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
@@ -28,16 +36,23 @@ struct GestureClassifierParams {
       "frames a gesture must hold before its command starts (and be gone before it ends)");
     v("finger_penalty", self.finger_penalty, RealRange{0, 2},
       "score taken off per extended finger by which a template's count differs from the frame's");
+    v("thumb_penalty", self.thumb_penalty, RealRange{0, 2},
+      "score taken off when the thumb is extended in the template's frames but not the frame's, "
+      "or the other way round");
+    v("reject_margin", self.reject_margin, RealRange{-1, 1},
+      "a command is given only when it scores this much above the best \"none\" template");
   }
 };
 
 // A template's score is its Pearson r with the frame, less finger_penalty for every
-// extended finger by which the counts of template and frame differ (when both are known):
-// the silhouette is dominated by the palm, the count by the fingers.
+// extended finger by which the counts of template and frame differ and thumb_penalty
+// when one shows the thumb and the other not (each when both are known): the
+// silhouette is dominated by the palm, the count and the thumb by the fingers.
 struct GestureScores {
   std::optional<std::string> label;                        // none when rejected
   double score = 0;                                        // the best command's score
   std::vector<std::pair<std::string, double>> by_command;  // best per command, store order
+  double none_score = -1;  // the best rejection template's score (-1 when there is none)
 };
 
 class GestureClassifier {
@@ -48,15 +63,19 @@ class GestureClassifier {
   GestureClassifier(const GestureClassifierParams& params,
                     const std::vector<GestureTemplate>& templates);
 
+  // A frame's gesture hand (MakeGestureInput); no usable hand: no label.
+  void Classify(const GestureInput& input, GestureScores* scores);
   // normalized: a HandNormalizer image of the store's size; fingers: the frame's
-  // extended-finger count (-1 when unknown: no finger term).
-  void Classify(const cv::Mat& normalized, int fingers, GestureScores* scores);
+  // extended-finger count, thumb whether the thumb is among them (-1 when unknown: no
+  // finger or thumb term).
+  void Classify(const cv::Mat& normalized, int fingers, GestureScores* scores, int thumb = -1);
 
  private:
   GestureClassifierParams params_;
   std::vector<std::string> commands_;  // distinct names, store order
-  std::vector<int> command_of_;        // template -> command index
+  std::vector<int> command_of_;        // template -> command index, -1 a rejection template
   std::vector<int> fingers_;           // template -> its finger count, -1 unknown
+  std::vector<int> thumb_;             // template -> thumb out (1), not (0), -1 unknown
   cv::Mat forms_;                      // one Pearson form per row
   cv::Mat form_, products_;
 };

@@ -1,5 +1,7 @@
 #include "gesture/gesture_hand.h"
 
+#include <algorithm>
+
 namespace handar {
 
 const Hand* GestureHand(const std::vector<Hand>& hands) {
@@ -19,6 +21,22 @@ std::optional<std::string> PoorSegmentation(const Hand* hand, const cv::Size& fr
     return "the hand is too small";
   const cv::Rect inside(0, 0, frame.width, frame.height);
   if ((hand->bbox & inside) == inside) return "the hand fills the whole frame";
+  return std::nullopt;
+}
+
+std::optional<std::string> MakeGestureInput(const std::vector<Hand>& hands, const cv::Mat& bgr,
+                                            HandNormalizer* normalizer, GestureInput* input) {
+  const Hand* hand = GestureHand(hands);
+  auto why = PoorSegmentation(hand, bgr.size());
+  if (why) {
+    input->normalized.release();
+    input->fingers = input->thumb = -1;
+    return why;
+  }
+  normalizer->Process(*hand, bgr, &input->normalized);
+  input->fingers = static_cast<int>(hand->fingertips.size());
+  input->thumb = std::any_of(hand->fingertips.begin(), hand->fingertips.end(),
+                             [](const Fingertip& t) { return t.finger == Finger::kThumb; });
   return std::nullopt;
 }
 

@@ -47,6 +47,7 @@ TemplateStore TemplateStore::Load(const std::string& dir) {
       t.file = entry.at("file").get<std::string>();
       t.frames = entry.at("frames").get<int>();
       if (entry.contains("fingers")) t.fingers = entry.at("fingers").get<int>();
+      if (entry.contains("thumb")) t.thumb = entry.at("thumb").get<bool>() ? 1 : 0;
       if (t.name.empty() || t.file.empty() || t.file.find('/') != std::string::npos || t.frames < 1)
         throw InputError(index_path + ": an entry has an empty name, a bad file name or no frames");
       if (t.fingers < -1 || t.fingers > kMaxFingertips)
@@ -74,22 +75,48 @@ int TypicalFingerCount(std::vector<int> counts) {
   return counts[counts.size() / 2];
 }
 
+void TemplateAverager::Add(const GestureInput& input) {
+  if (input.normalized.empty()) return;
+  if (sum_.empty()) sum_ = cv::Mat::zeros(input.normalized.size(), CV_32F);
+  sum_ += input.normalized;
+  counts_.push_back(input.fingers);
+  if (input.thumb >= 0) thumbs_ += input.thumb, ++thumbs_known_;
+}
+
+GestureTemplate TemplateAverager::Make(const std::string& name, const std::string& file) const {
+  if (counts_.empty()) throw InputError("template '" + name + "': no frames to average");
+  GestureTemplate t;
+  t.name = name;
+  t.file = file;
+  t.frames = frames();
+  t.image = sum_ / static_cast<double>(frames());
+  t.fingers = TypicalFingerCount(counts_);
+  t.thumb = thumbs_known_ ? (2 * thumbs_ > thumbs_known_ ? 1 : 0) : -1;
+  return t;
+}
+
 std::string TemplateStore::Add(const std::string& name, const cv::Mat& image, int frames,
                                int fingers) {
+  return Add(GestureTemplate{name, {}, frames, image, fingers});
+}
+
+std::string TemplateStore::Add(GestureTemplate made) {
   fs::create_directories(dir_);
   std::string file;
   for (int k = 1;; ++k) {
-    file = name + "_" + std::to_string(k) + ".png";
+    file = made.name + "_" + std::to_string(k) + ".png";
     bool taken = fs::exists(fs::path(dir_) / file);
     for (const GestureTemplate& t : templates_) taken = taken || t.file == file;
     if (!taken) break;
   }
   cv::Mat png;
-  image.convertTo(png, CV_8U, 255);
+  made.image.convertTo(png, CV_8U, 255);
   std::vector<uchar> bytes;
   cv::imencode(".png", png, bytes);
   WriteFileAtomically((fs::path(dir_) / file).string(), std::string(bytes.begin(), bytes.end()));
-  templates_.push_back({name, file, frames, image.clone(), fingers});
+  made.file = file;
+  made.image = made.image.clone();
+  templates_.push_back(std::move(made));
   WriteIndex();
   return file;
 }
@@ -101,6 +128,7 @@ void TemplateStore::WriteIndex() const {
   for (const GestureTemplate& t : templates_) {
     nlohmann::ordered_json entry = {{"name", t.name}, {"file", t.file}, {"frames", t.frames}};
     if (t.fingers >= 0) entry["fingers"] = t.fingers;
+    if (t.thumb >= 0) entry["thumb"] = t.thumb == 1;
     index["templates"].push_back(entry);
   }
   WriteFileAtomically((fs::path(dir_) / "index.json").string(), index.dump(2) + "\n");

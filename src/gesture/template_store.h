@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "gesture/gesture_hand.h"
 #include "gesture/hand_template.h"
 
 namespace handar {
@@ -18,10 +19,26 @@ struct GestureTemplate {
   int frames = 0;    // frames averaged into it
   cv::Mat image;     // CV_32F, 0..1
   int fingers = -1;  // extended fingers typical of the gesture (median of its frames), -1 unknown
+  int thumb = -1;    // the thumb is out in most of its frames (1) or not (0), -1 unknown
 };
 
 // The finger count typical of a gesture's frames: their median (-1 for no frames).
 int TypicalFingerCount(std::vector<int> counts);
+
+// Averages the inputs of frames showing one gesture into a template: the mean image,
+// the median finger count, whether the thumb is out in most of them.
+class TemplateAverager {
+ public:
+  void Add(const GestureInput& input);
+  int frames() const { return static_cast<int>(counts_.size()); }
+  // The template of the frames added so far (name and file as given). Needs a frame.
+  GestureTemplate Make(const std::string& name, const std::string& file = {}) const;
+
+ private:
+  cv::Mat sum_;
+  std::vector<int> counts_;
+  int thumbs_ = 0, thumbs_known_ = 0;
+};
 
 class TemplateStore {
  public:
@@ -37,6 +54,8 @@ class TemplateStore {
 
   // Adds a template and writes its PNG and the index. Returns the file name used.
   std::string Add(const std::string& name, const cv::Mat& image, int frames, int fingers = -1);
+  // The same for a made template (its file name is chosen here).
+  std::string Add(GestureTemplate made);
 
   const std::vector<GestureTemplate>& templates() const { return templates_; }
   const HandTemplateParams& params() const { return params_; }

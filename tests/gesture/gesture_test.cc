@@ -87,19 +87,33 @@ TEST_F(Store, FingerCountsRoundTripAndAreChecked) {
   image(cv::Rect(2, 2, 8, 12)).setTo(1);
   store.Add("rotate_y", image, 6, 2);
   store.Add("zoom_out", image, 6);
+  store.Add(GestureTemplate{kNoGestureName, {}, 6, image, 1, 1});
   const TemplateStore loaded = TemplateStore::Load(dir_.string());
   EXPECT_EQ(loaded.templates()[0].fingers, 2);
+  EXPECT_EQ(loaded.templates()[0].thumb, -1);
   EXPECT_EQ(loaded.templates()[1].fingers, -1);
+  EXPECT_EQ(loaded.templates()[2].file, "none_1.png");
+  EXPECT_EQ(loaded.templates()[2].thumb, 1);
   std::ofstream(dir_ / "index.json")
       << "{\"templates\": [{\"name\": \"a\", \"file\": \"rotate_y_1.png\", \"frames\": 1, "
          "\"fingers\": 99}]}";
   EXPECT_THROW(TemplateStore::Load(dir_.string()), Error);
+  std::ofstream(dir_ / "index.json")
+      << "{\"templates\": [{\"name\": \"a\", \"file\": \"rotate_y_1.png\", \"frames\": 1, "
+         "\"thumb\": 3}]}";
+  try {
+    TemplateStore::Load(dir_.string());
+    FAIL() << "accepted a thumb that is not true or false";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("index.json"), std::string::npos) << e.what();
+  }
 }
 
 TEST(FingerTerm, ScoresAreCorrelationLessThePenaltyPerFinger) {
   // Templates (1, 2, 3, 4) and (1, 3, 2, 4); the frame is (1, 2, 3, 4): r = 1 and 0.8.
-  const std::vector<GestureTemplate> templates = {{"two", "two.png", 1, Image({1, 2, 3, 4}), 2},
-                                                  {"three", "three.png", 1, Image({1, 3, 2, 4}), 3}};
+  const std::vector<GestureTemplate> templates = {
+      {"two", "two.png", 1, Image({1, 2, 3, 4}), 2},
+      {"three", "three.png", 1, Image({1, 3, 2, 4}), 3}};
   GestureClassifierParams params;
   params.finger_penalty = 0.25;
   GestureClassifier classifier(params, templates);
@@ -114,6 +128,61 @@ TEST(FingerTerm, ScoresAreCorrelationLessThePenaltyPerFinger) {
   EXPECT_EQ(*scores.label, "three");
   EXPECT_NEAR(scores.score, 0.8, 1e-5);
   EXPECT_NEAR(scores.by_command[0].second, 0.75, 1e-5);
+}
+
+TEST(FingerTerm, TheThumbTermAndRejectionTemplates) {
+  // Frame (1, 2, 3, 4): r = 1 with "two", 0.8 with "three" and with the "none" template.
+  const std::vector<GestureTemplate> templates = {
+      {"two", "two.png", 1, Image({1, 2, 3, 4}), 2, 1},
+      {"three", "three.png", 1, Image({1, 3, 2, 4}), 2, 0},
+      {kNoGestureName, "none.png", 1, Image({1, 3, 2, 4}), 2, 0}};
+  GestureClassifierParams params;
+  params.thumb_penalty = 0.3;
+  params.reject_margin = 0;
+  GestureClassifier classifier(params, templates);
+  GestureScores scores;
+  classifier.Classify(Image({1, 2, 3, 4}), 2, &scores, 1);  // thumb out, as "two"
+  EXPECT_EQ(*scores.label, "two");
+  ASSERT_EQ(scores.by_command.size(), 2u);  // "none" is no command
+  EXPECT_NEAR(scores.none_score, 0.5, 1e-5);
+  // No thumb: 1 - 0.3 against 0.8, which ties with "none" (reject_margin 0 lets it pass).
+  params.reject_margin = 0;
+  GestureClassifier lenient(params, templates);
+  lenient.Classify(Image({1, 2, 3, 4}), 2, &scores, 0);
+  EXPECT_EQ(*scores.label, "three");
+  EXPECT_NEAR(scores.score, 0.8, 1e-5);
+  params.reject_margin = 0.01;
+  GestureClassifier strict(params, templates);
+  strict.Classify(Image({1, 2, 3, 4}), 2, &scores, 0);
+  EXPECT_FALSE(scores.label.has_value());
+  EXPECT_NEAR(scores.none_score, 0.8, 1e-5);
+  strict.Classify(Image({1, 2, 3, 4}), 2, &scores, 1);
+  EXPECT_EQ(*scores.label, "two");
+  GestureInput no_hand;  // no usable hand: no label, every score -1
+  strict.Classify(no_hand, &scores);
+  EXPECT_FALSE(scores.label.has_value());
+  EXPECT_EQ(scores.score, -1);
+  EXPECT_THROW(GestureClassifier(params, {templates[2]}), Error);  // only "none"
+}
+
+TEST(TemplateAverager, MeanImageMedianCountAndMostFramesThumb) {
+  TemplateAverager averager;
+  const int counts[] = {2, 3, 3};
+  const int thumbs[] = {1, 0, 1};
+  for (int k = 0; k < 3; ++k) {
+    GestureInput input;
+    input.normalized = cv::Mat(2, 2, CV_32F, cv::Scalar(k));
+    input.fingers = counts[k];
+    input.thumb = thumbs[k];
+    averager.Add(input);
+  }
+  averager.Add(GestureInput{});  // no usable hand: not counted
+  const GestureTemplate t = averager.Make("rotate_z");
+  EXPECT_EQ(t.frames, 3);
+  EXPECT_EQ(t.fingers, 3);
+  EXPECT_EQ(t.thumb, 1);
+  EXPECT_FLOAT_EQ(t.image.at<float>(1, 1), 1.0f);  // (0 + 1 + 2) / 3
+  EXPECT_THROW(TemplateAverager().Make("x"), Error);
 }
 
 TEST(DefaultGestures, PaperProtocolAndLeaveOneOutOnTheDevPhotos) {
@@ -141,8 +210,8 @@ TEST(DefaultGestures, TheShippedStoreKnowsEveryCommand) {
   int correct = 0;
   GestureScores scores;
   for (const GestureSample& s : samples) {
-    if (s.normalized.empty()) continue;
-    classifier.Classify(s.normalized, s.fingers, &scores);
+    if (s.input.normalized.empty()) continue;
+    classifier.Classify(s.input, &scores);
     correct += scores.label && *scores.label == DefaultGestures()[s.command].command;
   }
   // These photos made the store (measured 152/156), so this checks the store, not the method.

@@ -1,0 +1,124 @@
+// record-templates from a frame source: an image folder stands in for the camera (the
+// same OpenFrameSource path a webcam or video file takes), then classify with the store.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> Photos(int digit) {
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(std::string(HANDAR_TEST_DATA) + "/sign-digits/" +
+                                              std::to_string(digit)))
+    files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class RecordFromSource : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / "handar_record_from_source";
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // A folder of frames: photos 0..7 of `digit` with a frame without a hand as the fourth.
+  fs::path Folder(int digit) {
+    const fs::path folder = dir_ / ("digit" + std::to_string(digit));
+    fs::create_directories(folder);
+    const auto photos = Photos(digit);
+    int k = 0;
+    for (int i = 0; i < 8; ++i, ++k) {
+      if (k == 3) cv::imwrite((folder / "f03.png").string(), cv::Mat(100, 100, CV_8UC3, 90)), ++k;
+      const cv::Mat photo = cv::imread(photos[i]);
+      char name[16];
+      std::snprintf(name, sizeof name, "f%02d.png", k);
+      cv::imwrite((folder / name).string(), photo);
+    }
+    return folder;
+  }
+
+  int Record(const std::string& name, const fs::path& folder, const std::string& extra = "") {
+    const std::string command = std::string(HANDAR_BINARY) +
+                                " record-templates --no-window --name " + name + " --out " +
+                                (dir_ / "store").string() + " --camera " + folder.string() +
+                                " --frames 6 --countdown 0.05" + extra + " > " +
+                                (dir_ / "out.txt").string() + " 2> " + (dir_ / "err.txt").string();
+    return std::system(command.c_str());
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(RecordFromSource, CountsDownSkipsPoorFramesAndTheStoreClassifies) {
+  const fs::path open = Folder(5), fist = Folder(0);
+  ASSERT_EQ(Record("zoom_in", open), 0) << Slurp(dir_ / "err.txt");
+  std::string err = Slurp(dir_ / "err.txt");
+  // 30 frames a second: the first two fall in the 0.05 s countdown, the blank is skipped.
+  EXPECT_NE(err.find("show 'zoom_in' in 1"), std::string::npos) << err;
+  EXPECT_NE(err.find("skipping frame 3: no hand found"), std::string::npos) << err;
+  EXPECT_NE(Slurp(dir_ / "out.txt").find("zoom_in_1.png: template 'zoom_in' from 6 frame(s)"),
+            std::string::npos);
+  ASSERT_EQ(Record("zoom_out", fist), 0) << Slurp(dir_ / "err.txt");
+  // Again for a name: another template, nothing replaced.
+  ASSERT_EQ(Record("zoom_in", open), 0);
+  EXPECT_TRUE(fs::exists(dir_ / "store" / "zoom_in_1.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "store" / "zoom_in_2.png"));
+  const std::string index = Slurp(dir_ / "store" / "index.json");
+  EXPECT_NE(index.find("\"frames\": 6"), std::string::npos) << index;
+
+  // Photos the templates were not made from.
+  std::string images;
+  for (int digit : {5, 0})
+    for (int i = 8; i < 13; ++i) images += " " + Photos(digit)[i];
+  const fs::path labels = dir_ / "labels.jsonl";
+  const std::string classify = std::string(HANDAR_BINARY) + " classify --json --templates " +
+                               (dir_ / "store").string() + images + " > " + labels.string();
+  ASSERT_EQ(std::system(classify.c_str()), 0);
+  std::ifstream in(labels);
+  std::string line;
+  int lines = 0, right = 0;
+  while (std::getline(in, line)) {
+    ++lines;
+    right += line.find(lines <= 5 ? "\"label\":\"zoom_in\"" : "\"label\":\"zoom_out\"") !=
+             std::string::npos;
+  }
+  EXPECT_EQ(lines, 10);
+  EXPECT_GE(right, 8);
+}
+
+TEST_F(RecordFromSource, ASourceWithoutAHandIsAnErrorAndWritesNothing) {
+  const fs::path blank = dir_ / "blank";
+  fs::create_directories(blank);
+  for (const char* name : {"a.png", "b.png"})
+    cv::imwrite((blank / name).string(), cv::Mat(100, 100, CV_8UC3, 90));
+  EXPECT_EQ(WEXITSTATUS(Record("zoom_in", blank)), 2);
+  EXPECT_NE(Slurp(dir_ / "err.txt").find("handar: error: no usable hand"), std::string::npos)
+      << Slurp(dir_ / "err.txt");
+  EXPECT_FALSE(fs::exists(dir_ / "store" / "index.json"));
+  EXPECT_EQ(WEXITSTATUS(Record("zoom_in", dir_ / "missing")), 2);
+  // --camera without --frames, and both sources at once, are usage errors.
+  const std::string both = std::string(HANDAR_BINARY) + " record-templates --name a --out " +
+                           (dir_ / "store").string() + " --camera " + blank.string() +
+                           " 2> /dev/null";
+  EXPECT_EQ(WEXITSTATUS(std::system(both.c_str())), 2);
+}
+
+}  // namespace
