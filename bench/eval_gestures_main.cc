@@ -3,7 +3,7 @@
 //   eval_gestures [DIR] [--config FILE] [--per-template N] [--misses] [--mosaic PNG] [--synth]
 //                 [--none-templates RUNS]
 // --synth adds the synthetic-scene protocol (a few minutes); --none-templates sets how
-// many runs of no-command shapes give it rejection templates (default 3; 0: none).
+// many runs of no-command shapes give it rejection templates (default 0: none).
 #include <algorithm>
 #include <cstring>
 #include <iostream>

@@ -69,7 +69,7 @@ Confusion LeaveOneOut(const std::vector<GestureSample>& samples, int per_templat
 struct SynthGestureSetup {
   std::vector<std::string> backgrounds;
   int template_runs = 5, per_template = 6, test_runs = 4, test_frames = 40;
-  int none_template_runs = 3, none_test_runs = 8, none_test_frames = 120;
+  int none_template_runs = 0, none_test_runs = 8, none_test_frames = 120;
 };
 struct SynthGestureResult {
   Confusion confusion;
