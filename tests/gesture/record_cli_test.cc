@@ -33,7 +33,10 @@ std::string Slurp(const fs::path& path) {
 class RecordFromSource : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "handar_record_from_source";
+    // One folder per test: ctest runs tests in parallel.
+    dir_ = fs::temp_directory_path() /
+           ("handar_record_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
