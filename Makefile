@@ -6,7 +6,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 export CCACHE_BASEDIR ?= $(CURDIR)
 export CCACHE_NOHASHDIR ?= 1
 
-.PHONY: all deps configure build demo test bench eval eval-gestures eval-synth eval-pose eval-thermal clean
+.PHONY: all deps configure build demo test bench eval eval-gestures eval-synth eval-pose eval-thermal eval-contacts clean
 
 all: build
 
@@ -56,6 +56,10 @@ eval-pose: build
 # Thermal touch: Kurz's Table 1 protocol on simulated sequences, ours vs the 4.2 baseline.
 eval-thermal: build
 	$(BUILD)/bench/eval_thermal
+
+# Contact maps: simulated grasp captures (teapot, four thermal cameras) against their prints.
+eval-contacts: build
+	$(BUILD)/bench/eval_contacts
 
 clean:
 	rm -rf $(BUILD)

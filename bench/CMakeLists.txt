@@ -32,3 +32,6 @@ target_link_libraries(eval_synth PRIVATE handar_scenes handar_vision)
 # Thermal touch, Table 1 protocol (make eval-thermal).
 add_executable(eval_thermal thermal_eval_main.cc)
 target_link_libraries(eval_thermal PRIVATE handar_bench_cases)
+# Contact maps on simulated captures (make eval-contacts).
+add_executable(eval_contacts eval_contacts.cc)
+target_link_libraries(eval_contacts PRIVATE handar_app)

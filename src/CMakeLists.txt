@@ -82,6 +82,8 @@ add_library(handar_render STATIC
   render/gltf_writer.cc
   render/gpu_model.cc
   render/model_pose.cc
+  render/obj_model.cc
+  render/object_views.cc
   render/osmesa_context.cc
   render/overlay.cc
   render/render_context.cc
@@ -109,6 +111,17 @@ add_library(handar_scenes STATIC
   synth/detection_score.cc)
 target_link_libraries(handar_scenes PUBLIC handar_render ${OpenCV_LIBS} opencv_aruco)
 
+# Contact maps (src/contacts/): warm regions per view, ray casts into the mesh, fusion
+# over the cameras (paper 002); the simulated capture beside them.
+add_library(handar_contacts STATIC
+  contacts/contact_mapper.cc
+  contacts/triangle_mesh.cc
+  contacts/warm_regions.cc)
+target_link_libraries(handar_contacts PUBLIC handar_render handar_thermal handar_vision
+  Eigen3::Eigen ${OpenCV_LIBS} opencv_calib3d)
+add_library(handar_contact_capture STATIC synth/contact_capture.cc)
+target_link_libraries(handar_contact_capture PUBLIC handar_contacts handar_models handar_synth)
+
 add_library(handar_app STATIC
   app/config.cc
   app/json_out.cc
@@ -127,7 +140,10 @@ add_library(handar_app STATIC
   app/cmd_replay.cc
   app/cmd_eval_pose.cc
   app/cmd_touch.cc
-  app/cmd_synth_thermal.cc)
+  app/cmd_synth_thermal.cc
+  app/contact_pipeline.cc
+  app/cmd_contacts.cc
+  app/cmd_synth_contacts.cc)
 target_link_libraries(handar_app PUBLIC
   handar_vision
   handar_gesture
@@ -137,6 +153,7 @@ target_link_libraries(handar_app PUBLIC
   handar_thermal
   handar_io
   handar_bench_cases
+  handar_contact_capture
   CLI11::CLI11)
 # Recordings in and MP4 out (frame_inputs, replay); the ArUco comparison of eval-pose.
 target_link_libraries(handar_app PUBLIC opencv_videoio opencv_aruco)

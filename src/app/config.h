@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "contacts/contact_mapper.h"
+#include "contacts/warm_regions.h"
 #include "gesture/gesture_classifier.h"
 #include "gesture/hand_template.h"
 #include "io/capture_params.h"
@@ -30,6 +32,8 @@ struct Config {
   ChessboardParams calibration;
   TouchDetectorParams touch;
   KurzDetectorParams kurz;
+  WarmRegionParams contact_regions;
+  ContactParams contacts;
 };
 
 // Visits (section name, Params&) for every section of the config, in file order.
@@ -49,6 +53,8 @@ void ForEachSection(Self& config, F&& f) {
   f("calibration", config.calibration);
   f("touch", config.touch);
   f("kurz", config.kurz);
+  f("contact_regions", config.contact_regions);
+  f("contacts", config.contacts);
 }
 
 Config LoadConfig(const std::string& path);  // throws InputError
