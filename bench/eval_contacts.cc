@@ -47,7 +47,9 @@ int main(int argc, char** argv) {
         start = comma + 1;
       }
     } else {
-      std::fprintf(stderr, "usage: eval_contacts [--captures N] [--seed S] [--materials a,b] [--verbose] [--config FILE]\n");
+      std::fprintf(stderr,
+                   "usage: eval_contacts [--captures N] [--seed S] [--materials a,b] [--verbose] "
+                   "[--config FILE]\n");
       return 2;
     }
   }
@@ -69,8 +71,7 @@ int main(int argc, char** argv) {
       const handar::ContactCapture capture = handar::SimulateContactCapture(spec, &teapot);
       std::vector<handar::ContactView> views;
       for (size_t k = 0; k < capture.cameras.size(); ++k)
-        views.push_back({"cam" + std::to_string(k), capture.cameras[k],
-                         [&] {
+        views.push_back({"cam" + std::to_string(k), capture.cameras[k], [&] {
                            cv::Mat celsius;
                            capture.frames[k][0].convertTo(celsius, CV_32F, 0.01, -273.15);
                            return celsius;
@@ -87,13 +88,17 @@ int main(int argc, char** argv) {
             double nearest = 1e9;
             for (const handar::Contact& found : result.contacts)
               nearest = std::min(nearest, (found.best.position_mm - p.position_mm).norm());
-            std::fprintf(stderr, "  print r %.1f mm rise %.2f K dwell %.1f age %.1f seen by %zu: nearest %.1f mm\n",
-                         p.radius_mm, p.peak_rise_c, p.dwell_s, p.age_s, p.seen_by.size(), nearest);
+            std::fprintf(
+                stderr,
+                "  print r %.1f mm rise %.2f K dwell %.1f age %.1f seen by %zu: nearest %.1f mm\n",
+                p.radius_mm, p.peak_rise_c, p.dwell_s, p.age_s, p.seen_by.size(), nearest);
           }
           for (const handar::ContactViewReport& v : result.views)
-            std::fprintf(stderr, "  %s: %d regions, %d mapped, rejected %d outside %d occluded %d grazing %d size\n",
-                         v.name.c_str(), v.regions, v.mapped, v.rejected.outside_object,
-                         v.rejected.occluded, v.rejected.grazing, v.rejected.size);
+            std::fprintf(
+                stderr,
+                "  %s: %d regions, %d mapped, rejected %d outside %d occluded %d grazing %d size\n",
+                v.name.c_str(), v.regions, v.mapped, v.rejected.outside_object, v.rejected.occluded,
+                v.rejected.grazing, v.rejected.size);
         }
       }
       score.Add(s);

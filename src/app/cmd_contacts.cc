@@ -46,14 +46,16 @@ GltfModel LoadObjectModel(const std::string& path) {
 int RunContacts(ContactsOptions o, const Config& config) {
   if (!o.capture.empty()) ExpandCapture(&o);
   if (o.mesh.empty()) throw InputError("contacts: give --mesh (or --capture DIR)");
-  if (o.cameras.empty()) throw InputError("contacts: give --camera FILE.yml --thermal PATH per view");
+  if (o.cameras.empty())
+    throw InputError("contacts: give --camera FILE.yml --thermal PATH per view");
   if (o.cameras.size() != o.thermals.size())
     throw InputError("contacts: " + std::to_string(o.cameras.size()) + " --camera but " +
                      std::to_string(o.thermals.size()) + " --thermal; give one of each per view");
   const GltfModel model = LoadObjectModel(o.mesh);
   std::vector<ContactView> views;
   for (size_t k = 0; k < o.cameras.size(); ++k) {
-    views.push_back({o.cameras[k], ReadContactCamera(o.cameras[k]), ReadThermalView(o.thermals[k])});
+    views.push_back(
+        {o.cameras[k], ReadContactCamera(o.cameras[k]), ReadThermalView(o.thermals[k])});
     CheckFrameSize(views.back().camera.model, views.back().celsius.size(),
                    o.thermals[k] + " (camera " + o.cameras[k] + ")");
   }
@@ -71,8 +73,9 @@ int RunContacts(ContactsOptions o, const Config& config) {
   for (const ContactViewReport& v : result.views)
     std::cout << v.name << ": object " << v.object_c << " C, " << v.regions << " warm regions, "
               << v.mapped << " on the object\n";
-  std::cout << result.contacts.size() << " contacts -> " << (fs::path(o.out) / "contacts.json").string()
-            << ", " << (fs::path(o.out) / "contacts.png").string() << "\n";
+  std::cout << result.contacts.size() << " contacts -> "
+            << (fs::path(o.out) / "contacts.json").string() << ", "
+            << (fs::path(o.out) / "contacts.png").string() << "\n";
   return 0;
 }
 
@@ -81,9 +84,9 @@ int RunContacts(ContactsOptions o, const Config& config) {
 void AddContactsCommand(CLI::App& app, int* exit_code) {
   auto common = std::make_shared<CommonOptions>();
   auto o = std::make_shared<ContactsOptions>();
-  CLI::App* command = AddCommand(
-      app, "contacts", "contact points on an object from thermal views after a grasp", common,
-      exit_code, [o](const Config& config) { return RunContacts(*o, config); });
+  CLI::App* command =
+      AddCommand(app, "contacts", "contact points on an object from thermal views after a grasp",
+                 common, exit_code, [o](const Config& config) { return RunContacts(*o, config); });
   command->add_option("--capture", o->capture,
                       "capture folder (mesh.glb, camN.yml + camN/ per camera, as synth-contacts)");
   command->add_option("--mesh", o->mesh, "object mesh in mm (.glb, .gltf or .obj)");

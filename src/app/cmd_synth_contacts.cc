@@ -61,7 +61,8 @@ int RunSynthContacts(SynthContactsOptions o) {
     const std::string name = "cam" + std::to_string(k);
     WriteFileAtomically((dir / (name + ".yml")).string(), ContactCameraYaml(capture.cameras[k]));
     ThermalSequenceWriter writer((dir / name).string(), {9.0, std::nullopt});
-    for (size_t f = 0; f < capture.frames[k].size(); ++f) writer.Write(capture.frames[k][f], f / 9.0);
+    for (size_t f = 0; f < capture.frames[k].size(); ++f)
+      writer.Write(capture.frames[k][f], f / 9.0);
     writer.Finish();
   }
   WriteFileAtomically((dir / "gt.json").string(), TruthJson(capture).dump(1) + "\n");

@@ -122,11 +122,12 @@ ContactMapResult ContactPipeline::Run(const std::vector<ContactView>& views) {
   for (size_t k = 0; k < views.size(); ++k) {
     const ContactView& view = views[k];
     CheckFrameSize(view.camera.model, view.celsius.size(), view.name);
-    renderer_->Depth(PinholeOf(view.camera.model),
-                     PoseMatrix(view.camera.rvec, view.camera.tvec), &depth_);
+    renderer_->Depth(PinholeOf(view.camera.model), PoseMatrix(view.camera.rvec, view.camera.tvec),
+                     &depth_);
     cv::compare(depth_, 0, mask_, cv::CMP_GT);
     if (cv::countNonZero(mask_) == 0)
-      throw InputError(view.name + ": the camera sees nothing of the object (no mesh pixel in "
+      throw InputError(view.name +
+                       ": the camera sees nothing of the object (no mesh pixel in "
                        "its image; check rvec/tvec and the mesh's units, mm)");
     ContactViewReport report;
     report.name = view.name;
@@ -185,7 +186,8 @@ cv::Mat ContactPipeline::Overlay(const std::vector<ContactView>& views,
 nlohmann::ordered_json ContactsJson(const ContactMapResult& result) {
   const auto round = [](double v, double step) { return std::round(v / step) * step; };
   const auto vec = [&](const Eigen::Vector3d& v, double step) {
-    return nlohmann::ordered_json::array({round(v.x(), step), round(v.y(), step), round(v.z(), step)});
+    return nlohmann::ordered_json::array(
+        {round(v.x(), step), round(v.y(), step), round(v.z(), step)});
   };
   nlohmann::ordered_json contacts = nlohmann::ordered_json::array();
   for (size_t i = 0; i < result.contacts.size(); ++i) {

@@ -46,11 +46,12 @@ void ContactMapper::Map(int camera_index, const ContactCamera& camera, const cv:
   for (size_t k = 0; k < regions.size(); ++k) {
     const Eigen::Vector3d ray_camera(normalised[k].x, normalised[k].y, 1.0);
     // The undistorted pixel: where the pinhole depth buffer holds this ray.
-    const int u = static_cast<int>(std::lround(camera.model.fx() * ray_camera.x() + camera.model.cx()));
-    const int v = static_cast<int>(std::lround(camera.model.fy() * ray_camera.y() + camera.model.cy()));
-    const float seen = (u >= 0 && v >= 0 && u < depth.cols && v < depth.rows)
-                           ? depth.at<float>(v, u)
-                           : 0.0f;
+    const int u =
+        static_cast<int>(std::lround(camera.model.fx() * ray_camera.x() + camera.model.cx()));
+    const int v =
+        static_cast<int>(std::lround(camera.model.fy() * ray_camera.y() + camera.model.cy()));
+    const float seen =
+        (u >= 0 && v >= 0 && u < depth.cols && v < depth.rows) ? depth.at<float>(v, u) : 0.0f;
     const Eigen::Vector3d direction = (r.transpose() * ray_camera).normalized();
     RayHit hit;
     if (seen <= 0 || !mesh_->Intersect(center, direction, &hit)) {

@@ -65,7 +65,7 @@ struct MappingRejections {
 };
 
 struct Contact {
-  ContactCandidate best;    // the view kept
+  ContactCandidate best;     // the view kept
   std::vector<int> cameras;  // every camera that saw it, `best.camera` first
 };
 

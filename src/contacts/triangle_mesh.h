@@ -13,8 +13,8 @@
 namespace handar {
 
 struct RayHit {
-  double distance = 0;   // along the (unit) ray direction
-  int triangle = -1;     // index into TriangleMesh::triangles
+  double distance = 0;  // along the (unit) ray direction
+  int triangle = -1;    // index into TriangleMesh::triangles
   Eigen::Vector3d point;
   Eigen::Vector3d normal;  // unit geometric normal, facing the ray's origin
 };
@@ -41,7 +41,7 @@ class TriangleMesh {
  private:
   struct Node {
     Eigen::Vector3f min, max;
-    int first = 0, count = 0;  // leaf: triangles order_[first, first + count)
+    int first = 0, count = 0;   // leaf: triangles order_[first, first + count)
     int left = -1, right = -1;  // inner node: children
   };
   int Build(int first, int count);
@@ -50,7 +50,7 @@ class TriangleMesh {
 
   std::vector<Eigen::Vector3f> vertices_;
   std::vector<Eigen::Vector3i> triangles_;
-  std::vector<int> order_;             // triangle indices, grouped by leaf
+  std::vector<int> order_;  // triangle indices, grouped by leaf
   std::vector<Eigen::Vector3f> centroid_;
   std::vector<Node> nodes_;
   Eigen::Vector3d box_min_{0, 0, 0}, box_max_{0, 0, 0};

@@ -20,7 +20,8 @@ void WarmRegionDetector::Process(const cv::Mat& celsius, const cv::Mat& object_m
   // The object's own temperature: the median of its inner pixels (prints cover little of it).
   const int e = params_.object_erode_px;
   if (e > 0)
-    cv::erode(object_mask, core_, cv::getStructuringElement(cv::MORPH_RECT, {2 * e + 1, 2 * e + 1}));
+    cv::erode(object_mask, core_,
+              cv::getStructuringElement(cv::MORPH_RECT, {2 * e + 1, 2 * e + 1}));
   else
     object_mask.copyTo(core_);
   samples_.clear();

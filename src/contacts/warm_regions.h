@@ -18,11 +18,11 @@ struct WarmRegionParams {
   // Above the object's temperature that makes a region, K: seven times the noise of a 3x3
   // mean of 8-bit frames over 25 K with NETD 0.05 K (about 0.02 K).
   double min_contrast_c = 0.15;
-  double min_peak_c = 0.3;  // a region whose 3x3 mean never reaches this is noise, K
-  int min_area_px = 5;           // pixels at half the peak
+  double min_peak_c = 0.3;          // a region whose 3x3 mean never reaches this is noise, K
+  int min_area_px = 5;              // pixels at half the peak
   double min_inertia_ratio = 0.15;  // smaller over larger second moment (seen obliquely, a
                                     // disc is an ellipse)
-  int object_erode_px = 2;  // the object's rim is left out of its median temperature
+  int object_erode_px = 2;          // the object's rim is left out of its median temperature
 
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
@@ -37,10 +37,10 @@ struct WarmRegionParams {
 };
 
 struct WarmRegion {
-  cv::Point2d center;  // contrast-weighted centroid at half peak, image pixels
+  cv::Point2d center;    // contrast-weighted centroid at half peak, image pixels
   double radius_px = 0;  // of the disc with the half-peak area
   int area_px = 0;
-  double peak_c = 0;     // contrast, K
+  double peak_c = 0;  // contrast, K
 };
 
 class WarmRegionDetector {
@@ -49,8 +49,8 @@ class WarmRegionDetector {
 
   // celsius: CV_32F; object_mask: CV_8U, non-zero where the object is seen. Replaces
   // `regions`. `object_c` receives the object's temperature.
-  void Process(const cv::Mat& celsius, const cv::Mat& object_mask,
-               std::vector<WarmRegion>* regions, double* object_c = nullptr);
+  void Process(const cv::Mat& celsius, const cv::Mat& object_mask, std::vector<WarmRegion>* regions,
+               double* object_c = nullptr);
 
  private:
   WarmRegionParams params_;

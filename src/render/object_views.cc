@@ -26,8 +26,8 @@ void ObjectViewRenderer::Draw(const CameraIntrinsics& camera, const cv::Matx44d&
   CheckRenderSize(size, 8192);
   if (context_->size() != size) context_->Resize(size);
   // Clip planes around the bounding sphere as this camera sees it.
-  const cv::Vec4d c = model_to_camera * cv::Vec4d(bounds_center_[0], bounds_center_[1],
-                                                  bounds_center_[2], 1.0);
+  const cv::Vec4d c =
+      model_to_camera * cv::Vec4d(bounds_center_[0], bounds_center_[1], bounds_center_[2], 1.0);
   const double margin = 1.05 * bounds_radius_ + 1e-3;
   const double far = std::max(c[2] + margin, 1e-2);
   const double near = std::max(c[2] - margin, far * 1e-4);
@@ -44,9 +44,8 @@ void ObjectViewRenderer::Depth(const CameraIntrinsics& camera, const cv::Matx44d
   renderer_->ReadDepth(depth);
 }
 
-void ObjectViewRenderer::Shaded(const CameraIntrinsics& camera,
-                                const cv::Matx44d& model_to_camera, const cv::Mat& background,
-                                const Overlay& overlay, cv::Mat* bgr) {
+void ObjectViewRenderer::Shaded(const CameraIntrinsics& camera, const cv::Matx44d& model_to_camera,
+                                const cv::Mat& background, const Overlay& overlay, cv::Mat* bgr) {
   Draw(camera, model_to_camera, background, &overlay);
   renderer_->ReadColor(bgr);
 }

@@ -35,8 +35,8 @@ std::vector<float> PrintProfile(const ThermalMaterial& material, const ContactPr
     const double dt = std::min(kChunk, print.dwell_s - t);
     // Contact conductance in series with the skin's transient resistance sqrt(pi t)/e,
     // as the thermal scene simulator models a touch.
-    const double h = 1.0 / (1.0 / material.contact_conductance +
-                            std::sqrt(kPi * (t + dt / 2)) / e_skin);
+    const double h =
+        1.0 / (1.0 / material.contact_conductance + std::sqrt(kPi * (t + dt / 2)) / e_skin);
     surface.Advance(dt, {{{half, half}, print.radius_mm, 1.5, h, print.finger_c}});
   }
   for (double t = 0; t < print.age_s - 1e-9; t += 0.5)
@@ -99,10 +99,10 @@ std::vector<int> SeenBy(const Eigen::Vector3d& p, const Eigen::Vector3d& n,
     const CameraFrame f = FrameOf(cameras[k]);
     const Eigen::Vector3d q = f.r * p + f.t;
     if (q.z() <= 0) continue;
-    const int u = static_cast<int>(std::lround(cameras[k].model.fx() * q.x() / q.z() +
-                                               cameras[k].model.cx()));
-    const int v = static_cast<int>(std::lround(cameras[k].model.fy() * q.y() / q.z() +
-                                               cameras[k].model.cy()));
+    const int u = static_cast<int>(
+        std::lround(cameras[k].model.fx() * q.x() / q.z() + cameras[k].model.cx()));
+    const int v = static_cast<int>(
+        std::lround(cameras[k].model.fy() * q.y() / q.z() + cameras[k].model.cy()));
     const cv::Mat& d = depths[k];
     if (u < 0 || v < 0 || u >= d.cols || v >= d.rows) continue;
     if (std::abs(d.at<float>(v, u) - q.z()) > 1.0) continue;
@@ -121,16 +121,16 @@ void PlacePrints(const ContactCaptureSpec& spec, const TriangleMesh& mesh,
   for (int t = 0; t < static_cast<int>(mesh.triangles().size()); ++t)
     cumulative.push_back(total += mesh.TriangleArea(t));
   const int count = spec.min_prints +
-                    static_cast<int>(random->Next() % static_cast<uint64_t>(
-                                                          spec.max_prints - spec.min_prints + 1));
+                    static_cast<int>(random->Next() %
+                                     static_cast<uint64_t>(spec.max_prints - spec.min_prints + 1));
   for (int attempt = 0; attempt < 2000 && static_cast<int>(prints->size()) < count; ++attempt) {
     const double pick = random->Uniform(0, total);
     const int t = static_cast<int>(std::lower_bound(cumulative.begin(), cumulative.end(), pick) -
                                    cumulative.begin());
     double a = random->Uniform(), b = random->Uniform();
     if (a + b > 1) a = 1 - a, b = 1 - b;
-    const Eigen::Vector3i& i = mesh.triangles()[static_cast<size_t>(std::min<size_t>(
-        t, mesh.triangles().size() - 1))];
+    const Eigen::Vector3i& i =
+        mesh.triangles()[static_cast<size_t>(std::min<size_t>(t, mesh.triangles().size() - 1))];
     const Eigen::Vector3d v0 = mesh.vertices()[i[0]].cast<double>();
     const Eigen::Vector3d p = v0 + a * (mesh.vertices()[i[1]].cast<double>() - v0) +
                               b * (mesh.vertices()[i[2]].cast<double>() - v0);
@@ -153,14 +153,13 @@ void PlacePrints(const ContactCaptureSpec& spec, const TriangleMesh& mesh,
 
 // The camera's record of the scene: the surface temperature behind each pixel (from the
 // depth buffer), then optics, noise and discretisation as ThermalSceneSimulator does.
-void RecordFrames(const ContactCaptureSpec& spec, const ContactCamera& camera,
-                  const cv::Mat& depth, const std::vector<ContactPrintTruth>& prints,
+void RecordFrames(const ContactCaptureSpec& spec, const ContactCamera& camera, const cv::Mat& depth,
+                  const std::vector<ContactPrintTruth>& prints,
                   const std::vector<std::vector<float>>& profiles, double emissivity,
                   SceneRandom* random, std::vector<cv::Mat>* frames) {
   const CameraFrame f = FrameOf(camera);
   const Eigen::Matrix3d r_t = f.r.transpose();
-  cv::Mat celsius(depth.size(), CV_32F,
-                  cv::Scalar(spec.ambient_c + spec.background_offset_c));
+  cv::Mat celsius(depth.size(), CV_32F, cv::Scalar(spec.ambient_c + spec.background_offset_c));
   for (int v = 0; v < depth.rows; ++v)
     for (int u = 0; u < depth.cols; ++u) {
       const float z = depth.at<float>(v, u);
@@ -194,8 +193,8 @@ void RecordFrames(const ContactCaptureSpec& spec, const ContactCamera& camera,
     cv::Mat out(depth.size(), CV_16UC1);
     for (int y = 0; y < out.rows; ++y)
       for (int x = 0; x < out.cols; ++x) {
-        double c = blurred.at<float>(y, x) + pattern.at<float>(y, x) +
-                   random->Normal(0, spec.noise_c);
+        double c =
+            blurred.at<float>(y, x) + pattern.at<float>(y, x) + random->Normal(0, spec.noise_c);
         if (spec.quantize_8bit)
           c = low + std::clamp(std::round((c - low) / 25 * 255), 0.0, 255.0) * 25 / 255;
         out.at<uint16_t>(y, x) =
@@ -309,8 +308,8 @@ ContactCapture SimulateContactCapture(const ContactCaptureSpec& spec, const Gltf
   }
   for (size_t k = 0; k < capture.cameras.size(); ++k) {
     capture.frames.emplace_back();
-    RecordFrames(spec, capture.cameras[k], depths[k], capture.prints, profiles,
-                 material.emissivity, &random, &capture.frames.back());
+    RecordFrames(spec, capture.cameras[k], depths[k], capture.prints, profiles, material.emissivity,
+                 &random, &capture.frames.back());
   }
   for (ContactCamera& camera : capture.cameras) PerturbPose(spec, &random, &camera);
   return capture;

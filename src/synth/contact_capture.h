@@ -54,15 +54,15 @@ struct ContactPrintTruth {
   Eigen::Vector3d position_mm{0, 0, 0};
   Eigen::Vector3d normal{0, 0, 1};
   double radius_mm = 0, dwell_s = 0, age_s = 0, finger_c = 0;
-  double peak_rise_c = 0;       // surface rise at the centre when captured, K
-  std::vector<int> seen_by;     // cameras seeing the centre within max_view_angle_deg
+  double peak_rise_c = 0;    // surface rise at the centre when captured, K
+  std::vector<int> seen_by;  // cameras seeing the centre within max_view_angle_deg
 };
 
 struct ContactCapture {
   ContactCaptureSpec spec;
   GltfModel model;  // object coordinates, mm
   TriangleMesh mesh;
-  std::vector<ContactCamera> cameras;  // as calibrated (with the pose error)
+  std::vector<ContactCamera> cameras;        // as calibrated (with the pose error)
   std::vector<std::vector<cv::Mat>> frames;  // per camera: CV_16UC1 centikelvin
   std::vector<ContactPrintTruth> prints;
 };

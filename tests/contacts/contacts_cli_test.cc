@@ -45,8 +45,8 @@ class ContactsCli : public ::testing::Test {
   }
   static void TearDownTestSuite() { fs::remove_all(capture_); }
   void SetUp() override {
-    dir_ = capture_ / ("t_" +
-                       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = capture_ /
+           ("t_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::create_directories(dir_);
   }
   int Run(const std::string& args) {
@@ -83,8 +83,7 @@ fs::path ContactsCli::capture_;
 TEST_F(ContactsCli, MapsTheSimulatedPrintsIntoJsonAndOverlay) {
   const nlohmann::json gt = nlohmann::json::parse(ReadAll(capture_ / "gt.json"));
   ASSERT_EQ(gt["prints"].size(), 4u);
-  ASSERT_EQ(Run("contacts --capture " + capture_.string() + " --out " + (dir_ / "out").string()),
-            0)
+  ASSERT_EQ(Run("contacts --capture " + capture_.string() + " --out " + (dir_ / "out").string()), 0)
       << err_;
   const nlohmann::json result = nlohmann::json::parse(ReadAll(dir_ / "out" / "contacts.json"));
   ASSERT_EQ(result["contacts"].size(), 4u) << result.dump(1);

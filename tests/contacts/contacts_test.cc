@@ -41,6 +41,12 @@ TEST(TriangleMesh, MollerTrumboreHitsAndMissesOneTriangle) {
 TEST(TriangleMesh, HierarchyAgreesWithBruteForceOnTheTeapot) {
   const TriangleMesh mesh = MeshFromGltf(MakeContactTeapot());
   ASSERT_GT(mesh.triangles().size(), 4000u);
+  // Brute force: every triangle as a mesh of its own.
+  std::vector<TriangleMesh> singles;
+  for (const Eigen::Vector3i& t : mesh.triangles())
+    singles.emplace_back(std::vector<Eigen::Vector3f>{mesh.vertices()[t[0]], mesh.vertices()[t[1]],
+                                                      mesh.vertices()[t[2]]},
+                         std::vector<Eigen::Vector3i>{{0, 1, 2}});
   cv::RNG rng(5);
   int hits = 0;
   for (int i = 0; i < 300; ++i) {
@@ -50,11 +56,7 @@ TEST(TriangleMesh, HierarchyAgreesWithBruteForceOnTheTeapot) {
                                  rng.uniform(-40.0, 40.0));
     const Eigen::Vector3d d = (target - origin).normalized();
     double best = std::numeric_limits<double>::infinity();
-    for (size_t t = 0; t < mesh.triangles().size(); ++t) {
-      TriangleMesh one({mesh.vertices()[mesh.triangles()[t][0]],
-                        mesh.vertices()[mesh.triangles()[t][1]],
-                        mesh.vertices()[mesh.triangles()[t][2]]},
-                       {{0, 1, 2}});
+    for (const TriangleMesh& one : singles) {
       RayHit h;
       if (one.Intersect(origin, d, &h)) best = std::min(best, h.distance);
     }
@@ -81,10 +83,9 @@ ContactCandidate Candidate(int camera, Eigen::Vector3d p, double angle) {
 TEST(ContactMapper, FusionKeepsTheViewNearestTheNormalWithin9mm) {
   const TriangleMesh mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}});
   const ContactMapper mapper(ContactParams(), &mesh);
-  const std::vector<Contact> contacts =
-      mapper.Fuse({Candidate(0, {0, 0, 0}, 30), Candidate(1, {5, 0, 0}, 10),
-                   Candidate(2, {30, 0, 0}, 20), Candidate(3, {9.5, 0, 0}, 5),
-                   Candidate(2, {0, 8.5, 0}, 40)});
+  const std::vector<Contact> contacts = mapper.Fuse(
+      {Candidate(0, {0, 0, 0}, 30), Candidate(1, {5, 0, 0}, 10), Candidate(2, {30, 0, 0}, 20),
+       Candidate(3, {9.5, 0, 0}, 5), Candidate(2, {0, 8.5, 0}, 40)});
   // 3 (9.5,0,0) at 5 deg first; 1 (5,0,0) joins it (4.5 mm); 2 (30,0,0) alone; 0 (0,0,0) is
   // 9.5 mm from the first kept point, so starts its own; (0,8.5,0) joins 0.
   ASSERT_EQ(contacts.size(), 3u);
@@ -117,7 +118,8 @@ TEST(WarmRegions, FindsEveryPrintWithItsCentreAgainstTheObjectTemperature) {
   ASSERT_EQ(regions.size(), 3u);
   for (const cv::Point2d& c : centres) {
     double nearest = 1e9;
-    for (const WarmRegion& r : regions) nearest = std::min(nearest, cv::norm(r.center - cv::Point2d(c)));
+    for (const WarmRegion& r : regions)
+      nearest = std::min(nearest, cv::norm(r.center - cv::Point2d(c)));
     EXPECT_LT(nearest, 0.3) << c;
   }
   // A Gaussian of sigma 3 is at half its peak at 1.18 sigma (3x3 mean widens it a little).
