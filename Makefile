@@ -6,7 +6,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 export CCACHE_BASEDIR ?= $(CURDIR)
 export CCACHE_NOHASHDIR ?= 1
 
-.PHONY: all deps configure build demo test bench eval eval-gestures eval-synth eval-pose eval-thermal eval-numpad clean
+.PHONY: all deps configure build demo test bench eval eval-gestures eval-synth eval-pose eval-thermal eval-numpad eval-contacts clean
 
 all: build
 
@@ -60,6 +60,10 @@ eval-thermal: build
 # Thermal touch: the numpad experiment of Kurz 5.2.2 (100 touches on 25 mm keys) in simulation.
 eval-numpad: build
 	$(BUILD)/bench/eval_numpad
+
+# Contact maps: simulated grasp captures (teapot, four thermal cameras) against their prints.
+eval-contacts: build
+	$(BUILD)/bench/eval_contacts
 
 clean:
 	rm -rf $(BUILD)

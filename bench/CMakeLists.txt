@@ -36,3 +36,6 @@ target_link_libraries(eval_thermal PRIVATE handar_bench_cases)
 # The numpad experiment of Kurz 5.2.2 in simulation (make eval-numpad).
 add_executable(eval_numpad numpad_eval_main.cc)
 target_link_libraries(eval_numpad PRIVATE handar_bench_cases)
+# Contact maps on simulated captures (make eval-contacts).
+add_executable(eval_contacts eval_contacts.cc)
+target_link_libraries(eval_contacts PRIVATE handar_app)

@@ -58,5 +58,7 @@ void AddTouchCommand(CLI::App& app, int* exit_code);
 void AddSynthThermalCommand(CLI::App& app, int* exit_code);
 void AddCalibrateThermalCommand(CLI::App& app, int* exit_code);
 void AddLocateSurfaceCommand(CLI::App& app, int* exit_code);
+void AddContactsCommand(CLI::App& app, int* exit_code);
+void AddSynthContactsCommand(CLI::App& app, int* exit_code);
 
 }  // namespace handar
