@@ -127,7 +127,15 @@ add_library(handar_app STATIC
   app/cmd_replay.cc
   app/cmd_eval_pose.cc
   app/cmd_touch.cc
-  app/cmd_synth_thermal.cc)
+  app/cmd_synth_thermal.cc
+  app/command_mapper.cc
+  app/ar_pipeline.cc
+  app/ar_view.cc
+  app/events.cc
+  app/ar_session.cc
+  app/live_loop.cc
+  app/cmd_run.cc
+  app/cmd_demo.cc)
 target_link_libraries(handar_app PUBLIC
   handar_vision
   handar_gesture

@@ -16,12 +16,15 @@ add_executable(handar_tests
   io/thermal_sequence_test.cc
   thermal/thermal_sim_test.cc
   thermal/touch_detector_test.cc
-  app/thermal_cli_test.cc)
+  app/thermal_cli_test.cc
+  app/command_mapper_test.cc
+  app/live_cli_test.cc)
 target_link_libraries(handar_tests PRIVATE handar_app handar_synth GTest::gtest GTest::gtest_main)
 target_compile_definitions(handar_tests PRIVATE
   HANDAR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   # The CLI tests run the built binary.
-  HANDAR_BINARY="$<TARGET_FILE:handar>")
+  HANDAR_BINARY="$<TARGET_FILE:handar>"
+  HANDAR_SOURCE_ROOT="${CMAKE_SOURCE_DIR}")
 add_dependencies(handar_tests handar)
 gtest_discover_tests(handar_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(render)

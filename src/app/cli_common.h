@@ -56,5 +56,7 @@ void AddEvalPoseCommand(CLI::App& app, int* exit_code);
 void AddHandModelOption(CLI::App* command, std::string* path);
 void AddTouchCommand(CLI::App& app, int* exit_code);
 void AddSynthThermalCommand(CLI::App& app, int* exit_code);
+void AddRunCommand(CLI::App& app, int* exit_code);
+void AddDemoCommand(CLI::App& app, int* exit_code);
 
 }  // namespace handar

@@ -29,11 +29,15 @@ struct SynthOptions {
   std::vector<std::string> backgrounds;
   bool marker = false;
   int skin_tone = -1;
+  int jpeg_quality = 0;  // frames as JPEG of this quality; 0: PNG
 };
 
-void WritePng(const cv::Mat& image, const std::string& path) {
+void WritePng(const cv::Mat& image, const std::string& path, int jpeg_quality = 0) {
   std::vector<unsigned char> png;
-  if (!cv::imencode(".png", image, png)) throw RuntimeFailure("synth: cannot encode " + path);
+  const bool ok = jpeg_quality > 0
+                      ? cv::imencode(".jpg", image, png, {cv::IMWRITE_JPEG_QUALITY, jpeg_quality})
+                      : cv::imencode(".png", image, png);
+  if (!ok) throw RuntimeFailure("synth: cannot encode " + path);
   WriteFileAtomically(path, std::string(png.begin(), png.end()));
 }
 
@@ -88,12 +92,13 @@ int RunSynth(const SynthOptions& options, const Config& config) {
   cv::Mat bgr, mask;
   FrameTruth truth;
   for (int i = 0; i < options.frames; ++i) {
-    char name[32];
+    char name[32], frame_name[32];
     std::snprintf(name, sizeof name, "%06d.png", i);
+    std::snprintf(frame_name, sizeof frame_name, "%06d.%s", i, options.jpeg_quality ? "jpg" : "png");
     generator.Render(i, &bgr, &mask, &truth);
-    WritePng(bgr, options.out + "/frames/" + name);
+    WritePng(bgr, options.out + "/frames/" + frame_name, options.jpeg_quality);
     WritePng(mask, options.out + "/masks/" + name);
-    lines += TruthToJson(truth, std::string("frames/") + name).dump() + "\n";
+    lines += TruthToJson(truth, std::string("frames/") + frame_name).dump() + "\n";
     if (progress)
       ShowProgress(i + 1, options.frames,
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
@@ -122,6 +127,9 @@ void AddSynthCommand(CLI::App& app, int* exit_code) {
                       "background photo(s), one picked by the seed (default: assets/backgrounds)");
   command->add_flag("--marker", options->marker, "an ArUco marker fixed in the left hand's frame");
   command->add_option("--size", options->size, "frame size WIDTHxHEIGHT (default 640x480)");
+  command->add_option("--jpeg-quality", options->jpeg_quality,
+                      "write the frames as JPEG of this quality (default: PNG)")
+      ->check(CLI::Range(1, 100));
   command->add_option("--skin-tone", options->skin_tone,
                       "Fitzpatrick type 1-6 (default: drawn from the seed)");
 }

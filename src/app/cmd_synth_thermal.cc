@@ -17,6 +17,8 @@ struct SynthThermalOptions {
   uint64_t seed = 1;
   double fps = 96, mm_per_px = 2.0;
   bool full_range = false;
+  std::vector<double> target_mm;  // where the finger lands, surface mm (default: the protocol's)
+  double t_enter = -1;            // when the hand starts moving in, s (default: the protocol's)
 };
 
 int RunSynthThermal(const SynthThermalOptions& o) {
@@ -33,6 +35,8 @@ int RunSynthThermal(const SynthThermalOptions& o) {
   spec.mm_per_px = o.mm_per_px;
   spec.quantize_8bit = !o.full_range;
   if (o.prior_prints == 0) spec.prior_prints.clear();
+  if (o.target_mm.size() == 2) spec.hand.target_mm = cv::Point2d(o.target_mm[0], o.target_mm[1]);
+  if (o.t_enter >= 0) spec.hand.t_enter = o.t_enter;
   if (!o.distractor.empty()) {
     spec.distractor.kind = o.distractor == "none"      ? DistractorKind::kNone
                            : o.distractor == "sticker" ? DistractorKind::kSticker
@@ -82,6 +86,10 @@ void AddSynthThermalCommand(CLI::App& app, int* exit_code) {
                       "0 drops the prints left before the start");
   command->add_option("--distractor", o->distractor, "none, sticker or reflection")
       ->check(CLI::IsMember({"none", "sticker", "reflection"}));
+  command->add_option("--target-mm", o->target_mm, "where the finger lands: X Y in surface mm")
+      ->expected(2);
+  command->add_option("--t-enter", o->t_enter, "when the hand starts moving in, s")
+      ->check(CLI::Range(0.0, 1000.0));
   command->add_flag("--full-range", o->full_range,
                     "keep centikelvin resolution (default: 8 bits over 25 degrees, paper 3.1)");
 }

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "app/command_mapper.h"
 #include "gesture/gesture_classifier.h"
 #include "gesture/hand_template.h"
 #include "io/capture_params.h"
@@ -30,6 +31,7 @@ struct Config {
   ChessboardParams calibration;
   TouchDetectorParams touch;
   KurzDetectorParams kurz;
+  CommandMapperParams commands;
 };
 
 // Visits (section name, Params&) for every section of the config, in file order.
@@ -49,6 +51,7 @@ void ForEachSection(Self& config, F&& f) {
   f("calibration", config.calibration);
   f("touch", config.touch);
   f("kurz", config.kurz);
+  f("commands", config.commands);
 }
 
 Config LoadConfig(const std::string& path);  // throws InputError

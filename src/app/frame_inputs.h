@@ -1,6 +1,7 @@
 // The recorded inputs of `pose`, `replay` and `calibrate-camera --video`: an image folder
 // (files sorted by name, timestamps at a fixed rate) or a video file, both read through
-// FrameSource. The camera source comes with the capture module.
+// FrameSource (io/image_folder_source, io/video_capture_source; io/open_frame_source for
+// cameras).
 #pragma once
 
 #include <memory>

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   handar::AddEvalPoseCommand(app, &exit_code);
   handar::AddTouchCommand(app, &exit_code);
   handar::AddSynthThermalCommand(app, &exit_code);
+  handar::AddRunCommand(app, &exit_code);
+  handar::AddDemoCommand(app, &exit_code);
   // CLI11 would call a stray first word or option a missing subcommand; name it instead.
   if (argc > 1) {
     const std::string first = argv[1];

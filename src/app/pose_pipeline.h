@@ -25,6 +25,7 @@ class MarkerPosePipeline {
   const Hand* marker_hand() const { return marker_; }  // null when none was found
   const std::vector<Hand>& hands() const { return hands_; }
   const HandPoseEstimator& estimator() const { return estimator_; }
+  const HandFeatureExtractor& extractor() const { return extractor_; }
 
  private:
   Config config_;

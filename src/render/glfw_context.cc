@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "core/errors.h"
 #include "render/render_context.h"
@@ -54,6 +55,8 @@ class GlfwContext : public RenderContext {
           "render: could not open a window with OpenGL 3.3 core (GLFW: " + LastGlfwError() + ")");
     MakeCurrent();
     glfwSwapInterval(0);
+    glfwSetWindowUserPointer(window_, this);
+    glfwSetKeyCallback(window_, &GlfwContext::OnKey);
   }
   ~GlfwContext() override {
     Unbind();
@@ -78,10 +81,26 @@ class GlfwContext : public RenderContext {
     glfwPollEvents();
   }
   bool IsOpen() const override { return !glfwWindowShouldClose(window_); }
+  void TakeKeys(std::vector<int>* keys) override {
+    keys->swap(keys_);
+    keys_.clear();
+  }
 
  private:
+  static void OnKey(GLFWwindow* window, int key, int, int action, int) {
+    if (action != GLFW_PRESS) return;
+    auto* self = static_cast<GlfwContext*>(glfwGetWindowUserPointer(window));
+    if (key == GLFW_KEY_ESCAPE)
+      self->keys_.push_back(27);
+    else if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z)
+      self->keys_.push_back('a' + (key - GLFW_KEY_A));
+    else if (key >= 32 && key < 127)
+      self->keys_.push_back(key);
+  }
+
   static constexpr int kMaxSide = 8192;
   GLFWwindow* window_ = nullptr;
+  std::vector<int> keys_;
 };
 
 }  // namespace

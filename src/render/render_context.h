@@ -11,6 +11,7 @@
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 namespace handar {
 
@@ -31,6 +32,9 @@ class RenderContext {
   virtual void Present() = 0;
   // False once the user closed the window; always true off-screen.
   virtual bool IsOpen() const { return true; }
+  // Keys pressed since the last call, in order (windows only; off-screen none): ASCII
+  // lower case for letters, digits and punctuation, 27 for Escape.
+  virtual void TakeKeys(std::vector<int>* keys) { keys->clear(); }
 
   // Colour of the frame just drawn (before Present), top row first, BGR8.
   void ReadColor(cv::Mat* bgr);

@@ -1,0 +1,91 @@
+#!/bin/sh
+# Makes the bundled demo input in assets/demo with the synth tools:
+#   frames/      a two-hand sequence (left hand the marker, right hand zoom_in, nothing,
+#                rotate_y, nothing), JPEG, 30 fps
+#   gt.jsonl     its ground truth (handar synth), one line per frame
+#   intrinsics.yml  the sequence's camera
+#   thermal/     a thermal sequence at 30 fps with touches on keys of widgets.json
+#   thermal_gt.json  the pressed keys and their times
+#   widgets.json the number pad placed in the middle of the thermal camera's view
+# Usage: scripts/make-demo-input.sh [BUILD_DIR]   (needs python3 for the JSON bits)
+set -eu
+BUILD=${1:-build}
+HANDAR="$BUILD/handar"
+OUT=assets/demo
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+SEED=21
+SIZE=480x360
+FRAMES=150
+
+# Right-hand segments by frame: [first, last] and the gesture shown.
+SEGMENTS="0:44:zoom_in 45:69:none 70:114:rotate_y 115:149:none"
+
+rm -rf "$OUT/frames" "$OUT/thermal"
+mkdir -p "$OUT/frames"
+: >"$TMP/gt.jsonl"
+for segment in $SEGMENTS; do
+  first=${segment%%:*}; rest=${segment#*:}; last=${rest%%:*}; gesture=${rest#*:}
+  # Everything a frame shows is a function of (params, seed, index): frames of runs that
+  # differ only in the right hand's gesture continue each other.
+  "$HANDAR" synth --out "$TMP/$gesture" --frames $FRAMES --seed $SEED --sequence two-hands \
+    --gesture "$gesture" --size $SIZE --jpeg-quality 85 >/dev/null
+  i=$first
+  while [ "$i" -le "$last" ]; do
+    name=$(printf '%06d.jpg' "$i")
+    cp "$TMP/$gesture/frames/$name" "$OUT/frames/$name"
+    i=$((i + 1))
+  done
+  sed -n "$((first + 1)),$((last + 1))p" "$TMP/$gesture/gt.jsonl" >>"$TMP/gt.jsonl"
+done
+cp "$TMP/gt.jsonl" "$OUT/gt.jsonl"
+
+# Thermal: one touch per key, each a short synth-thermal sequence, joined in time.
+# Surface 160x120 px at 2 mm/px; the pad's origin at (122, 70) mm, 25 mm keys.
+KEYS="5 9 1"
+mkdir -p "$OUT/thermal"
+: >"$OUT/thermal/timestamps.txt"
+offset=0
+n=0
+printf '[' >"$TMP/touches.json"
+for key in $KEYS; do
+  col=$(( (key - 1) % 3 )); row=$(( (key - 1) / 3 ))
+  x=$((122 + 25 * col + 12)); y=$((70 + 25 * row + 12))
+  "$HANDAR" synth-thermal --out "$TMP/th$key" --material paper --user 1 --seed $((30 + key)) \
+    --frames 48 --fps 30 --prior-prints 0 --distractor none --target-mm $x $y --t-enter 0.1 \
+    >/dev/null
+  for f in "$TMP/th$key"/frame_*.png; do
+    cp "$f" "$OUT/thermal/$(printf 'frame_%06d.png' $n)"
+    n=$((n + 1))
+  done
+  awk -v o="$offset" '{ printf "%.6f\n", $1 + o }' "$TMP/th$key/timestamps.txt" \
+    >>"$OUT/thermal/timestamps.txt"
+  [ "$key" = "5" ] || printf ',' >>"$TMP/touches.json"
+  printf '{"widget":"%s","surface_mm":[%d,%d],"sequence_start_s":%s}' "$key" $x $y "$offset" \
+    >>"$TMP/touches.json"
+  offset=$(awk -v o="$offset" 'BEGIN { printf "%.6f", o + 48 / 30 }')
+done
+printf ']\n' >>"$TMP/touches.json"
+printf '{"fps":30,"mm_per_px":2.0}\n' >"$OUT/thermal/meta.json"
+cp "$TMP/touches.json" "$OUT/thermal_gt.json"
+
+python3 - "$OUT" <<'PY'
+import json, sys
+out = sys.argv[1]
+first = json.loads(open(out + "/gt.jsonl").readline())
+k = first["intrinsics"]
+with open(out + "/intrinsics.yml", "w") as f:
+    f.write("%YAML:1.0\n---\n")
+    f.write("image_width: %d\nimage_height: %d\n" % (k["width"], k["height"]))
+    f.write("camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n")
+    f.write("   data: [ %r, 0., %r, 0., %r, %r, 0., 0., 1. ]\n" % (k["fx"], k["cx"], k["fy"], k["cy"]))
+    f.write("distortion_coefficients: !!opencv-matrix\n   rows: 5\n   cols: 1\n   dt: d\n")
+    f.write("   data: [ 0., 0., 0., 0., 0. ]\navg_reprojection_error: 0.\n")
+keys = []
+for key in range(1, 10):
+    keys.append({"id": str(key), "kind": "button", "label": str(key),
+                 "rect_mm": [122 + 25 * ((key - 1) % 3), 70 + 25 * ((key - 1) // 3), 25, 25]})
+keys.append({"id": "0", "kind": "button", "label": "0", "rect_mm": [147, 145, 25, 25]})
+json.dump({"name": "numpad", "widgets": keys}, open(out + "/widgets.json", "w"), indent=1)
+PY
+du -sh "$OUT"
