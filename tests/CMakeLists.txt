@@ -17,6 +17,7 @@ add_executable(handar_tests
   thermal/thermal_sim_test.cc
   thermal/touch_detector_test.cc
   app/thermal_cli_test.cc
+  thermal/widget_layout_test.cc
   app/command_mapper_test.cc
   app/live_cli_test.cc)
 target_link_libraries(handar_tests PRIVATE handar_app handar_synth GTest::gtest GTest::gtest_main)
