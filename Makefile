@@ -6,7 +6,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 export CCACHE_BASEDIR ?= $(CURDIR)
 export CCACHE_NOHASHDIR ?= 1
 
-.PHONY: all deps configure build demo test bench eval eval-gestures eval-synth eval-pose eval-thermal eval-numpad clean
+.PHONY: all deps configure build demo test bench soak eval eval-gestures eval-synth eval-pose eval-thermal eval-numpad clean
 
 all: build
 
@@ -19,9 +19,9 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# Until the live app lands the demo is hand detection on a bundled photo.
+# Live with a camera, else the bundled demo input (headless without a display).
 demo: build
-	$(BUILD)/handar detect --json assets/demo/hand.jpg
+	$(BUILD)/handar demo --out $(BUILD)/demo
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
@@ -60,6 +60,11 @@ eval-thermal: build
 # Thermal touch: the numpad experiment of Kurz 5.2.2 (100 touches on 25 mm keys) in simulation.
 eval-numpad: build
 	$(BUILD)/bench/eval_numpad
+
+# The live pipeline + OSMesa render per 640x480 frame (median) and memory over 100,000
+# synthetic frames (RSS at start, peak, end).
+soak: build
+	$(BUILD)/bench/live_soak --frames 100000
 
 clean:
 	rm -rf $(BUILD)

@@ -36,3 +36,7 @@ target_link_libraries(eval_thermal PRIVATE handar_bench_cases)
 # The numpad experiment of Kurz 5.2.2 in simulation (make eval-numpad).
 add_executable(eval_numpad numpad_eval_main.cc)
 target_link_libraries(eval_numpad PRIVATE handar_bench_cases)
+# The live pipeline end to end with the off-screen render, and memory over a long run
+# (make soak; a short run in ctest).
+add_executable(live_soak live_soak.cc)
+target_link_libraries(live_soak PRIVATE handar_app)

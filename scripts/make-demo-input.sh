@@ -4,7 +4,7 @@
 #                rotate_y, nothing), JPEG, 30 fps
 #   gt.jsonl     its ground truth (handar synth), one line per frame
 #   intrinsics.yml  the sequence's camera
-#   thermal/     a thermal sequence at 30 fps with touches on keys of widgets.json
+#   thermal/     a thermal sequence at 15 fps with touches on keys of widgets.json
 #   thermal_gt.json  the pressed keys and their times
 #   widgets.json the number pad placed in the middle of the thermal camera's view
 # Usage: scripts/make-demo-input.sh [BUILD_DIR]   (needs python3 for the JSON bits)
@@ -15,12 +15,14 @@ OUT=assets/demo
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 SEED=21
-SIZE=480x360
-FRAMES=150
+SIZE=400x300
+FRAMES=165
 
 # Right-hand segments by frame: [first, last] and the gesture shown.
-SEGMENTS="0:44:zoom_in 45:69:none 70:114:rotate_y 115:149:none"
+SEGMENTS="0:49:zoom_in 50:74:none 75:124:rotate_y 125:164:none"
 
+# Little sensor noise and no JPEG round trip before the final one keep the files small.
+printf '{"synth":{"noise_max":1.5,"jpeg_probability":0}}\n' >"$TMP/synth.json"
 rm -rf "$OUT/frames" "$OUT/thermal"
 mkdir -p "$OUT/frames"
 : >"$TMP/gt.jsonl"
@@ -29,7 +31,7 @@ for segment in $SEGMENTS; do
   # Everything a frame shows is a function of (params, seed, index): frames of runs that
   # differ only in the right hand's gesture continue each other.
   "$HANDAR" synth --out "$TMP/$gesture" --frames $FRAMES --seed $SEED --sequence two-hands \
-    --gesture "$gesture" --size $SIZE --jpeg-quality 85 >/dev/null
+    --gesture "$gesture" --size $SIZE --jpeg-quality 70 --config "$TMP/synth.json" >/dev/null
   i=$first
   while [ "$i" -le "$last" ]; do
     name=$(printf '%06d.jpg' "$i")
@@ -41,7 +43,9 @@ done
 cp "$TMP/gt.jsonl" "$OUT/gt.jsonl"
 
 # Thermal: one touch per key, each a short synth-thermal sequence, joined in time.
-# Surface 160x120 px at 2 mm/px; the pad's origin at (122, 70) mm, 25 mm keys.
+# Surface 160x120 px at 2 mm/px; the pad's origin at (122, 70) mm, 25 mm keys, in the
+# touch detector's surface frame (thermal px x 2 mm); the simulator's surface frame is
+# 40 mm larger on each side, hence the +40 in --target-mm.
 KEYS="5 9 1"
 mkdir -p "$OUT/thermal"
 : >"$OUT/thermal/timestamps.txt"
@@ -52,7 +56,8 @@ for key in $KEYS; do
   col=$(( (key - 1) % 3 )); row=$(( (key - 1) / 3 ))
   x=$((122 + 25 * col + 12)); y=$((70 + 25 * row + 12))
   "$HANDAR" synth-thermal --out "$TMP/th$key" --material paper --user 1 --seed $((30 + key)) \
-    --frames 48 --fps 30 --prior-prints 0 --distractor none --target-mm $x $y --t-enter 0.1 \
+    --frames 27 --fps 15 --prior-prints 0 --distractor none --target-mm $((x + 40)) $((y + 40)) \
+    --t-enter 0.1 \
     >/dev/null
   for f in "$TMP/th$key"/frame_*.png; do
     cp "$f" "$OUT/thermal/$(printf 'frame_%06d.png' $n)"
@@ -63,10 +68,10 @@ for key in $KEYS; do
   [ "$key" = "5" ] || printf ',' >>"$TMP/touches.json"
   printf '{"widget":"%s","surface_mm":[%d,%d],"sequence_start_s":%s}' "$key" $x $y "$offset" \
     >>"$TMP/touches.json"
-  offset=$(awk -v o="$offset" 'BEGIN { printf "%.6f", o + 48 / 30 }')
+  offset=$(awk -v o="$offset" 'BEGIN { printf "%.6f", o + 27 / 15 }')
 done
 printf ']\n' >>"$TMP/touches.json"
-printf '{"fps":30,"mm_per_px":2.0}\n' >"$OUT/thermal/meta.json"
+printf '{"fps":15,"mm_per_px":2.0}\n' >"$OUT/thermal/meta.json"
 cp "$TMP/touches.json" "$OUT/thermal_gt.json"
 
 python3 - "$OUT" <<'PY'

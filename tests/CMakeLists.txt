@@ -31,3 +31,21 @@ gtest_discover_tests(handar_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(render)
 add_subdirectory(io)
 add_subdirectory(synth)
+
+# The live application in a window on a virtual display: the demo frames read as the
+# camera, overlays toggled, a screenshot, the model switched and reset by scripted keys,
+# and q after frame 40 ends the run cleanly (the summary line says how it ended).
+add_test(NAME run_window_under_xvfb
+  COMMAND xvfb-run -a -s "-screen 0 800x600x24"
+          $<TARGET_FILE:handar> run --camera ${CMAKE_SOURCE_DIR}/assets/demo/frames
+          --intrinsics ${CMAKE_SOURCE_DIR}/assets/demo/intrinsics.yml
+          --thermal ${CMAKE_SOURCE_DIR}/assets/demo/thermal
+          --widgets ${CMAKE_SOURCE_DIR}/assets/demo/widgets.json
+          --script 10:m,15:c,20:n,25:s,30:r,40:q --out ${CMAKE_BINARY_DIR}/run_window_test)
+set_tests_properties(run_window_under_xvfb PROPERTIES TIMEOUT 180
+  PASS_REGULAR_EXPRESSION "saved .*screenshot-001.png.*40 frames in [0-9.]+ s \\([0-9.]+ fps\\), quit by key\n")
+
+# The live pipeline with the off-screen render over 500 synthetic frames (no timing
+# assertion here; make soak runs 100,000 and reports time and memory).
+add_test(NAME live_soak_short COMMAND $<TARGET_FILE:live_soak> --frames 500 --cycle 20)
+set_tests_properties(live_soak_short PROPERTIES TIMEOUT 300)

@@ -36,10 +36,10 @@ ArView::ArView(RenderContext* context, const CameraModel& camera,
   for (const std::string& path : models) {
     LoadedModel m;
     m.name = std::filesystem::path(path).stem().string();
-    m.gltf = LoadGltf(path);
-    m.gpu = renderer_.Upload(m.gltf);
-    m.pose = std::make_unique<ModelPose>(m.gltf);
-    m.on_palm = ModelOnPalm(m.gltf, model_size_mm);
+    m.gltf = std::make_unique<GltfModel>(LoadGltf(path));
+    m.gpu = renderer_.Upload(*m.gltf);
+    m.pose = std::make_unique<ModelPose>(*m.gltf);
+    m.on_palm = ModelOnPalm(*m.gltf, model_size_mm);
     models_.push_back(std::move(m));
   }
   if (models_.empty()) throw InputError("no model to draw");

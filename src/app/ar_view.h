@@ -43,7 +43,7 @@ class ArView {
  private:
   struct LoadedModel {
     std::string name;
-    GltfModel gltf;
+    std::unique_ptr<GltfModel> gltf;  // GpuModel and ModelPose refer to it: a stable address
     std::shared_ptr<GpuModel> gpu;
     std::unique_ptr<ModelPose> pose;
     cv::Matx44d on_palm;

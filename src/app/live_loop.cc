@@ -242,7 +242,7 @@ ReplayOutcome RunLive(const LiveOptions& options, const Config& config) {
       if (writer.isOpened()) writer.write(drawn);
       WriteFrameEvents(*pipeline, frame, &events, &outcome.counts);
       context->TakeKeys(&keys);
-      while (next_scripted < script.size() && script[next_scripted].first < outcome.counts.frames)
+      while (next_scripted < script.size() && script[next_scripted].first <= outcome.counts.frames)
         keys.push_back(script[next_scripted++].second);
       for (int key : keys) HandleKey(key, options, drawn, pipeline.get(), &view, &state);
       hud.note = state.note;
