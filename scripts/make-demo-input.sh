@@ -31,7 +31,8 @@ for segment in $SEGMENTS; do
   # Everything a frame shows is a function of (params, seed, index): frames of runs that
   # differ only in the right hand's gesture continue each other.
   "$HANDAR" synth --out "$TMP/$gesture" --frames $FRAMES --seed $SEED --sequence two-hands \
-    --gesture "$gesture" --size $SIZE --jpeg-quality 70 --config "$TMP/synth.json" >/dev/null
+    --gesture "$gesture" --size $SIZE --jpeg-quality 70 --config "$TMP/synth.json" \
+    --background assets/backgrounds/board.jpg >/dev/null
   i=$first
   while [ "$i" -le "$last" ]; do
     name=$(printf '%06d.jpg' "$i")
