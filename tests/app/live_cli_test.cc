@@ -183,8 +183,9 @@ TEST_F(LiveCli, EventsGoToAUdpPort) {
 TEST_F(LiveCli, TruncatedVideoKeepsTheFramesBefore) {
   const fs::path video = dir_ / "input.avi";
   {
-    cv::VideoWriter writer(video.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30,
-                           cv::Size(480, 360));
+    // FFmpeg's AVI muxer: frames stay readable without the index at the end.
+    cv::VideoWriter writer(video.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
+                           30, cv::Size(400, 300));
     ASSERT_TRUE(writer.isOpened());
     for (const auto& entry : fs::directory_iterator(DemoFrames(40)))
       writer.write(cv::imread(entry.path().string()));
