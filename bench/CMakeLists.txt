@@ -39,3 +39,7 @@ target_link_libraries(eval_numpad PRIVATE handar_bench_cases)
 # Contact maps on simulated captures (make eval-contacts).
 add_executable(eval_contacts eval_contacts.cc)
 target_link_libraries(eval_contacts PRIVATE handar_app)
+# The live pipeline end to end with the off-screen render, and memory over a long run
+# (make soak; a short run in ctest).
+add_executable(live_soak live_soak.cc)
+target_link_libraries(live_soak PRIVATE handar_app)

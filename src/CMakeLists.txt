@@ -156,7 +156,15 @@ add_library(handar_app STATIC
   app/mask_preview.cc
   app/contact_pipeline.cc
   app/cmd_contacts.cc
-  app/cmd_synth_contacts.cc)
+  app/cmd_synth_contacts.cc
+  app/command_mapper.cc
+  app/ar_pipeline.cc
+  app/ar_view.cc
+  app/events.cc
+  app/ar_session.cc
+  app/live_loop.cc
+  app/cmd_run.cc
+  app/cmd_demo.cc)
 target_link_libraries(handar_app PUBLIC
   handar_vision
   handar_gesture

@@ -60,5 +60,7 @@ void AddCalibrateThermalCommand(CLI::App& app, int* exit_code);
 void AddLocateSurfaceCommand(CLI::App& app, int* exit_code);
 void AddContactsCommand(CLI::App& app, int* exit_code);
 void AddSynthContactsCommand(CLI::App& app, int* exit_code);
+void AddRunCommand(CLI::App& app, int* exit_code);
+void AddDemoCommand(CLI::App& app, int* exit_code);
 
 }  // namespace handar

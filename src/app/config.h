@@ -8,6 +8,7 @@
 
 #include "contacts/contact_mapper.h"
 #include "contacts/warm_regions.h"
+#include "app/command_mapper.h"
 #include "gesture/gesture_classifier.h"
 #include "gesture/hand_template.h"
 #include "io/capture_params.h"
@@ -34,6 +35,7 @@ struct Config {
   KurzDetectorParams kurz;
   WarmRegionParams contact_regions;
   ContactParams contacts;
+  CommandMapperParams commands;
 };
 
 // Visits (section name, Params&) for every section of the config, in file order.
@@ -55,6 +57,7 @@ void ForEachSection(Self& config, F&& f) {
   f("kurz", config.kurz);
   f("contact_regions", config.contact_regions);
   f("contacts", config.contacts);
+  f("commands", config.commands);
 }
 
 Config LoadConfig(const std::string& path);  // throws InputError
