@@ -7,6 +7,7 @@ export CCACHE_BASEDIR ?= $(CURDIR)
 export CCACHE_NOHASHDIR ?= 1
 
 .PHONY: all deps configure build demo test bench eval eval-gestures eval-synth eval-pose eval-thermal clean
+.PHONY: test-asan fuzz tidy
 
 all: build
 
@@ -59,3 +60,32 @@ eval-thermal: build
 
 clean:
 	rm -rf $(BUILD)
+
+# Hardening (README "Hardening"). The whole suite under AddressSanitizer and
+# UndefinedBehaviorSanitizer in its own build directory; suppressions in .sanitizers/.
+ASAN_BUILD ?= build-asan
+SANITIZE_FLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+test-asan: deps
+	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" >/dev/null
+	@cmake --build $(ASAN_BUILD) -j $(JOBS)
+	cd $(ASAN_BUILD) && ASAN_OPTIONS="$$(cat $(CURDIR)/.sanitizers/asan_options)" \
+	  LSAN_OPTIONS="suppressions=$(CURDIR)/.sanitizers/lsan.supp:print_suppressions=0" \
+	  UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+	  ctest --output-on-failure -j $(JOBS)
+
+# libFuzzer (clang) on every fuzz target of tests/fuzz/, FUZZ_SECONDS each, with ASan and
+# UBSan; corpora grow in $(FUZZ_BUILD)/fuzz-corpus/, crashing inputs in fuzz-artifacts/.
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_FLAGS = -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+fuzz: deps
+	@cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+	  -DHANDAR_LIBFUZZER=ON -DCMAKE_CXX_FLAGS="$(FUZZ_FLAGS)" \
+	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
+	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_targets
+	scripts/run-fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
+# clang-tidy over src/ with the checks of .clang-tidy (each with its reason); any finding fails.
+tidy: configure
+	run-clang-tidy -p $(BUILD) -j $(JOBS) -quiet '$(CURDIR)/src/.*\.cc$$'

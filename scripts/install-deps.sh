@@ -11,6 +11,7 @@ packages=(
   libosmesa6-dev libglfw3-dev libglm-dev libtinygltf-dev libstb-dev
   xvfb xauth
   libopencv-contrib-dev
+  clang libclang-rt-14-dev clang-tidy
 )
 
 missing=()

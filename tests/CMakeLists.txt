@@ -16,7 +16,8 @@ add_executable(handar_tests
   io/thermal_sequence_test.cc
   thermal/thermal_sim_test.cc
   thermal/touch_detector_test.cc
-  app/thermal_cli_test.cc)
+  app/thermal_cli_test.cc
+  vision/square_morphology_test.cc)
 target_link_libraries(handar_tests PRIVATE handar_app handar_synth GTest::gtest GTest::gtest_main)
 target_compile_definitions(handar_tests PRIVATE
   HANDAR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -27,3 +28,6 @@ gtest_discover_tests(handar_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(render)
 add_subdirectory(io)
 add_subdirectory(synth)
+add_subdirectory(alloc)
+add_subdirectory(fuzz)
+add_subdirectory(bad_input)

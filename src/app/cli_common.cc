@@ -1,5 +1,6 @@
 #include "app/cli_common.h"
 
+#include <cmath>
 #include <iostream>
 #include <opencv2/core.hpp>
 
@@ -47,14 +48,35 @@ int ForEachImage(const std::vector<std::string>& paths,
   return exit_code;
 }
 
+namespace {
+
+// CLI11's Range and PositiveNumber checks let NaN through (every comparison with it is
+// false): a floating-point option given "nan" (or "inf") is refused here.
+void CheckFiniteNumbers(const CLI::App& command) {
+  for (const CLI::Option* option : command.get_options()) {
+    if (option->get_type_name().rfind("FLOAT", 0) != 0) continue;
+    for (const std::string& value : option->results()) {
+      char* end = nullptr;
+      const double number = std::strtod(value.c_str(), &end);
+      if (end != value.c_str() && !std::isfinite(number))
+        throw InputError(option->get_name() + ": '" + value + "' is not a finite number");
+    }
+  }
+}
+
+}  // namespace
+
 CLI::App* AddCommand(CLI::App& app, const std::string& name, const std::string& description,
                      std::shared_ptr<CommonOptions> common, int* exit_code, CommandBody body) {
   CLI::App* command = app.add_subcommand(name, description);
   command
       ->add_option("--config", common->config_path, "JSON config file (see `handar config --dump`)")
       ->check(CLI::ExistingFile);
-  command->callback([common, exit_code, body] {
-    *exit_code = RunGuarded([&] { return body(common->LoadConfig()); });
+  command->callback([command, common, exit_code, body] {
+    *exit_code = RunGuarded([&] {
+      CheckFiniteNumbers(*command);
+      return body(common->LoadConfig());
+    });
   });
   return command;
 }

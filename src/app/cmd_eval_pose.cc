@@ -201,7 +201,12 @@ int RunEvalPose(const EvalOptions& options, const Config& config) {
   const HandModel model = LoadHandModel(options.hand_model);
   std::vector<FrameResult> results;
   for (size_t i = 0; i < options.scenes.size(); ++i)
-    EvaluateScenes(options.scenes[i], static_cast<int>(i), config, model, options, &results);
+    try {
+      EvaluateScenes(options.scenes[i], static_cast<int>(i), config, model, options, &results);
+    } catch (const nlohmann::json::exception& e) {  // a field missing or of the wrong type
+      throw InputError((fs::path(options.scenes[i]) / "gt.jsonl").string() +
+                       ": malformed ground truth (" + e.what() + ")");
+    }
   std::cerr << "\r";
   if (results.empty()) throw InputError("no frames of the left (marker) hand in the scenes");
 
@@ -252,7 +257,7 @@ int RunEvalPose(const EvalOptions& options, const Config& config) {
     summary["hand_median_marker_error_mm"] = RoundTo(Median(marker_hand_mm), 0.01);
   }
 
-  fs::create_directories(options.out);
+  CreateOutputDirectory(options.out);
   const fs::path out(options.out);
   WriteFileAtomically((out / "summary.json").string(), summary.dump(2) + "\n");
   std::ostringstream csv;

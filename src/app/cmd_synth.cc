@@ -81,7 +81,8 @@ int RunSynth(const SynthOptions& options, const Config& config) {
   if (fs::exists(options.out) && !fs::is_directory(options.out))
     throw InputError("synth: --out " + options.out + " exists and is not a folder");
   SceneGenerator generator(params, options.seed);
-  for (const char* sub : {"frames", "masks"}) fs::create_directories(fs::path(options.out) / sub);
+  for (const char* sub : {"frames", "masks"})
+    CreateOutputDirectory((fs::path(options.out) / sub).string());
   const bool progress = isatty(STDERR_FILENO) != 0;
   const auto start = std::chrono::steady_clock::now();
   std::string lines;

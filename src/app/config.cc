@@ -37,7 +37,7 @@ Config LoadConfig(const std::string& path) {
   nlohmann::json json;
   try {
     json = nlohmann::json::parse(in, nullptr, true, /*ignore_comments=*/true);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
     throw InputError(path + ": not valid JSON (" + std::string(e.what()) + ")");
   }
   return ConfigFromJson(json, path);

@@ -9,4 +9,8 @@ namespace handar {
 // so a reader never sees a half-written file. Throws RuntimeFailure on error.
 void WriteFileAtomically(const std::string& path, const std::string& data);
 
+// Creates the output folder `dir` (and its parents) when missing. A path that exists and
+// is not a folder is the user's mistake: InputError; any other failure is RuntimeFailure.
+void CreateOutputDirectory(const std::string& dir);
+
 }  // namespace handar

@@ -1,6 +1,7 @@
 #include "gesture/template_store.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -30,7 +31,7 @@ TemplateStore TemplateStore::Load(const std::string& dir) {
   nlohmann::json index;
   try {
     index = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
     throw InputError(index_path + ": not valid JSON (" + std::string(e.what()) + ")");
   }
   TemplateStore store;
@@ -53,6 +54,9 @@ TemplateStore TemplateStore::Load(const std::string& dir) {
         throw InputError(index_path + ": " + t.file + ": fingers must be 0.." +
                          std::to_string(kMaxFingertips));
       const std::string image_path = (fs::path(dir) / t.file).string();
+      // Checked first: OpenCV would log its own warning for a missing file.
+      std::error_code ec;
+      if (!fs::is_regular_file(image_path, ec)) throw InputError(image_path + ": missing");
       const cv::Mat png = cv::imread(image_path, cv::IMREAD_GRAYSCALE);
       if (png.empty()) throw InputError(image_path + ": missing or not an image");
       if (png.rows != store.params_.size || png.cols != store.params_.size)
@@ -76,7 +80,15 @@ int TypicalFingerCount(std::vector<int> counts) {
 
 std::string TemplateStore::Add(const std::string& name, const cv::Mat& image, int frames,
                                int fingers) {
-  fs::create_directories(dir_);
+  // The name becomes a file name inside the store: no separators, no leading dot.
+  const bool plain_name =
+      !name.empty() && name[0] != '.' && std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+      });
+  if (!plain_name)
+    throw InputError("template name '" + name +
+                     "': use letters, digits, '_', '-' and '.' only (it names the PNG file)");
+  CreateOutputDirectory(dir_);
   std::string file;
   for (int k = 1;; ++k) {
     file = name + "_" + std::to_string(k) + ".png";

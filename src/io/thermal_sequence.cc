@@ -38,7 +38,7 @@ ThermalSequenceMeta ReadMeta(const fs::path& file) {
   nlohmann::json json;
   try {
     json = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error&) {
+  } catch (const nlohmann::json::exception&) {
     throw InputError(file.string() + ": not valid JSON");
   }
   if (!json.is_object()) throw InputError(file.string() + ": must be a JSON object");
@@ -187,9 +187,7 @@ bool ThermalSequenceSource::Read(Frame& frame) {
 ThermalSequenceWriter::ThermalSequenceWriter(const std::string& directory,
                                              const ThermalSequenceMeta& meta)
     : directory_(directory), meta_(meta) {
-  std::error_code ec;
-  fs::create_directories(directory, ec);
-  if (ec) throw RuntimeFailure(directory + ": cannot create: " + ec.message());
+  CreateOutputDirectory(directory);
 }
 
 void ThermalSequenceWriter::Write(const cv::Mat& centikelvin, double t) {

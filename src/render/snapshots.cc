@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/paths.h"
 #include "render/scene_description.h"
@@ -109,7 +110,7 @@ SnapshotReport RunSnapshots(const SnapshotOptions& options) {
       ParseScenes(root.contains("scenes") ? root["scenes"] : nlohmann::json(), file);
   const std::string golden_dir =
       options.golden_dir.empty() ? fs::path(file).parent_path().string() : options.golden_dir;
-  if (!options.report_dir.empty()) fs::create_directories(options.report_dir);
+  if (!options.report_dir.empty()) CreateOutputDirectory(options.report_dir);
 
   const std::unique_ptr<RenderContext> context = CreateOsmesaContext({640, 480});
   Renderer renderer(context.get());

@@ -13,10 +13,16 @@ bool AllFinite(const cv::Mat& m) { return cv::checkRange(m, true, nullptr, -1e12
 cv::Mat ReadMatrix(const cv::FileStorage& fs, const char* key, const std::string& path) {
   const cv::FileNode node = fs[key];
   if (node.empty()) throw InputError(path + ": camera file has no '" + key + "'");
+  // The matrices here are 3x3 or at most 14 values: a larger header is not one of ours
+  // (and must not make OpenCV allocate it).
+  if (!node.isMap()) throw InputError(path + ": '" + key + "' is not an OpenCV matrix");
+  const cv::FileNode rows = node["rows"], cols = node["cols"];
+  if (rows.isInt() && cols.isInt() && (static_cast<int>(rows) > 64 || static_cast<int>(cols) > 64))
+    throw InputError(path + ": '" + key + "' is too large for a camera matrix");
   cv::Mat m;
   try {
     node >> m;
-  } catch (const cv::Exception&) {
+  } catch (const std::exception&) {  // cv::Exception, and std::length_error from a bad node
     throw InputError(path + ": '" + key + "' is not an OpenCV matrix");
   }
   if (m.empty()) throw InputError(path + ": '" + key + "' is not an OpenCV matrix");
@@ -42,10 +48,12 @@ CameraModel ReadCameraModel(const std::string& path) {
   cv::FileStorage fs;
   try {
     fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception&) {
+  } catch (const std::exception&) {
     throw InputError(path + ": not an OpenCV FileStorage (YAML/XML) camera file");
   }
   if (!fs.isOpened()) throw InputError(path + ": not an OpenCV FileStorage (YAML/XML) camera file");
+  // The top level must be a map of named values (OpenCV asserts on lookups otherwise).
+  if (!fs.root().isMap()) throw InputError(path + ": not a camera file (no named values)");
   CameraModel model;
   const cv::Mat k = ReadMatrix(fs, "camera_matrix", path);
   if (k.rows != 3 || k.cols != 3) throw InputError(path + ": 'camera_matrix' must be 3x3");

@@ -5,6 +5,8 @@
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "vision/square_morphology.h"
+
 namespace handar {
 namespace {
 
@@ -25,8 +27,8 @@ inline int ChromaCr(int b, int g, int r) {
   return (kCrR * r + kCrG * g + kCrB * b + kOffset) >> kFix;
 }
 
-// Square structuring elements: separable, so opening and closing cost O(1) per pixel
-// whatever the radius (a disc would cost O(r^2)).
+// Square structuring elements: separable, so opening and closing cost O(r) per pixel in
+// two vectorised 1-D passes (a disc would cost O(r^2)); see vision/square_morphology.h.
 cv::Mat SquareKernel(double radius) {
   // Half-width floor(radius): a radius of 1.5 is a 3x3 square, never 5x5.
   const int r = std::max(0, static_cast<int>(std::floor(radius + 1e-6)));
@@ -138,8 +140,10 @@ void SkinSegmenter::CleanUp(cv::Mat* mask) {
     close_kernel_ = SquareKernel(params_.close_radius * scale);
     kernel_rows_ = mask->rows;
   }
-  if (open_kernel_.rows > 1) cv::morphologyEx(*mask, *mask, cv::MORPH_OPEN, open_kernel_);
-  if (close_kernel_.rows > 1) cv::morphologyEx(*mask, *mask, cv::MORPH_CLOSE, close_kernel_);
+  // The kernels are (2r+1)-squares; the opening and closing run without OpenCV's filter
+  // engines, which allocate on every call (scratch_ holds the pass along rows).
+  SquareOpen(open_kernel_.rows / 2, mask, &scratch_);
+  SquareClose(close_kernel_.rows / 2, mask, &scratch_);
 }
 
 void SkinSegmenter::Process(const cv::Mat& bgr, cv::Mat* mask) {

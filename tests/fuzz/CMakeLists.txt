@@ -1,0 +1,45 @@
+# Fuzz targets (tests/fuzz/fuzz_target.h): one source per parser of outside input, its
+# corpus in tests/fuzz/<target>/. Add a target by appending it here with its libraries.
+set(HANDAR_FUZZ_TARGETS
+  gltf
+  config
+  template_index
+  camera_yaml
+  hand_model
+  thermal_meta
+  thermal_frame
+  frame_convert)
+set(HANDAR_FUZZ_LIBS handar_app)  # config.cc needs every stage; the others need less
+set(HANDAR_FUZZ_MUTATIONS 3000 CACHE STRING "random mutations per fuzz target in ctest")
+
+option(HANDAR_LIBFUZZER "build one libFuzzer executable per target (clang, make fuzz)" OFF)
+
+add_library(handar_fuzz_support STATIC fuzz_support.cc)
+target_link_libraries(handar_fuzz_support PUBLIC handar_core)
+
+if(HANDAR_LIBFUZZER)
+  foreach(target ${HANDAR_FUZZ_TARGETS})
+    add_executable(fuzz_${target} ${target}_fuzz.cc libfuzzer_main.cc)
+    target_link_libraries(fuzz_${target} PRIVATE handar_fuzz_support ${HANDAR_FUZZ_LIBS})
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+  add_custom_target(fuzz_targets)
+  foreach(target ${HANDAR_FUZZ_TARGETS})
+    add_dependencies(fuzz_targets fuzz_${target})
+  endforeach()
+else()
+  # Every target in one executable driven by replay_main.cc: the corpus and seeded
+  # mutations, one ctest entry per target.
+  set(sources replay_main.cc)
+  foreach(target ${HANDAR_FUZZ_TARGETS})
+    list(APPEND sources ${target}_fuzz.cc)
+  endforeach()
+  add_executable(handar_fuzz_replay ${sources})
+  target_link_libraries(handar_fuzz_replay PRIVATE handar_fuzz_support ${HANDAR_FUZZ_LIBS})
+  foreach(target ${HANDAR_FUZZ_TARGETS})
+    add_test(NAME fuzz_${target}
+      COMMAND handar_fuzz_replay ${target} ${CMAKE_CURRENT_SOURCE_DIR}/${target}
+              --mutations ${HANDAR_FUZZ_MUTATIONS} --seed 1)
+    set_tests_properties(fuzz_${target} PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()
