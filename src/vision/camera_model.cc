@@ -17,8 +17,11 @@ cv::Mat ReadMatrix(const cv::FileStorage& fs, const char* key, const std::string
   // (and must not make OpenCV allocate it).
   if (!node.isMap()) throw InputError(path + ": '" + key + "' is not an OpenCV matrix");
   const cv::FileNode rows = node["rows"], cols = node["cols"];
-  if (rows.isInt() && cols.isInt() && (static_cast<int>(rows) > 64 || static_cast<int>(cols) > 64))
-    throw InputError(path + ": '" + key + "' is too large for a camera matrix");
+  const auto small = [](const cv::FileNode& n) {
+    return n.isInt() && static_cast<int>(n) >= 1 && static_cast<int>(n) <= 64;
+  };
+  if (!small(rows) || !small(cols))
+    throw InputError(path + ": '" + key + "' needs integer rows and cols of at most 64");
   cv::Mat m;
   try {
     node >> m;

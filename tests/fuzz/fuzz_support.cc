@@ -28,7 +28,8 @@ void ExpectAcceptedOrInputError(const std::function<void()>& parse) {
 }
 
 const std::string& ScratchDir() {
-  static const std::string dir = [] {
+  // Never destroyed: the exit handler below still needs it after static destruction.
+  static const std::string& dir = *new std::string([] {
     const fs::path base =
         fs::is_directory("/dev/shm") ? fs::path("/dev/shm") : fs::temp_directory_path();
     const fs::path path = base / ("handar-fuzz-" + std::to_string(getpid()));
@@ -38,7 +39,7 @@ const std::string& ScratchDir() {
       fs::remove_all(ScratchDir(), ignored);
     });
     return path.string();
-  }();
+  }());
   return dir;
 }
 
