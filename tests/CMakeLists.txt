@@ -23,7 +23,8 @@ add_executable(handar_tests
   thermal/touch_bad_input_test.cc
   app/surface_cli_test.cc
   app/command_mapper_test.cc
-  app/live_cli_test.cc)
+  app/live_cli_test.cc
+  vision/square_morphology_test.cc)
 target_link_libraries(handar_tests PRIVATE handar_app handar_synth GTest::gtest GTest::gtest_main)
 target_compile_definitions(handar_tests PRIVATE
   HANDAR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -54,3 +55,7 @@ set_tests_properties(run_window_under_xvfb PROPERTIES TIMEOUT 180
 # assertion here; make soak runs 100,000 and reports time and memory).
 add_test(NAME live_soak_short COMMAND $<TARGET_FILE:live_soak> --frames 500 --cycle 20)
 set_tests_properties(live_soak_short PROPERTIES TIMEOUT 300)
+
+add_subdirectory(alloc)
+add_subdirectory(fuzz)
+add_subdirectory(bad_input)

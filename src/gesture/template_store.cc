@@ -1,6 +1,7 @@
 #include "gesture/template_store.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -30,7 +31,7 @@ TemplateStore TemplateStore::Load(const std::string& dir) {
   nlohmann::json index;
   try {
     index = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
     throw InputError(index_path + ": not valid JSON (" + std::string(e.what()) + ")");
   }
   TemplateStore store;
@@ -54,6 +55,9 @@ TemplateStore TemplateStore::Load(const std::string& dir) {
         throw InputError(index_path + ": " + t.file + ": fingers must be 0.." +
                          std::to_string(kMaxFingertips));
       const std::string image_path = (fs::path(dir) / t.file).string();
+      // Checked first: OpenCV would log its own warning for a missing file.
+      std::error_code ec;
+      if (!fs::is_regular_file(image_path, ec)) throw InputError(image_path + ": missing");
       const cv::Mat png = cv::imread(image_path, cv::IMREAD_GRAYSCALE);
       if (png.empty()) throw InputError(image_path + ": missing or not an image");
       if (png.rows != store.params_.size || png.cols != store.params_.size)
@@ -101,7 +105,16 @@ std::string TemplateStore::Add(const std::string& name, const cv::Mat& image, in
 }
 
 std::string TemplateStore::Add(GestureTemplate made) {
-  fs::create_directories(dir_);
+  // The name becomes a file name inside the store: no separators, no leading dot.
+  const std::string& name = made.name;
+  const bool plain_name =
+      !name.empty() && name[0] != '.' && std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+      });
+  if (!plain_name)
+    throw InputError("template name '" + name +
+                     "': use letters, digits, '_', '-' and '.' only (it names the PNG file)");
+  CreateOutputDirectory(dir_);
   std::string file;
   for (int k = 1;; ++k) {
     file = made.name + "_" + std::to_string(k) + ".png";
