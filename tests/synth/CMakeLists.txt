@@ -4,7 +4,8 @@ add_executable(handar_synth_tests
   hand_pose_test.cc
   scene_generator_test.cc
   synth_cli_test.cc
-  foundation_on_synth_test.cc)
+  foundation_on_synth_test.cc
+  hand_model_on_synth_test.cc)
 target_link_libraries(handar_synth_tests PRIVATE handar_app GTest::gtest GTest::gtest_main)
 target_compile_definitions(handar_synth_tests PRIVATE HANDAR_BINARY="$<TARGET_FILE:handar>")
 add_dependencies(handar_synth_tests handar)
