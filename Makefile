@@ -48,7 +48,7 @@ eval-pose: build
 	@for seq in smooth fast flip leave; do \
 	  $(BUILD)/handar synth --out $(POSE_EVAL)/$$seq --frames 250 --seed 11 --sequence $$seq --marker || exit 1; \
 	done
-	$(BUILD)/handar synth --out $(POSE_EVAL)/static --frames 150 --seed 12 --sequence static
+	$(BUILD)/handar synth --out $(POSE_EVAL)/static --frames 150 --seed 11 --sequence static
 	$(BUILD)/handar eval-pose --out $(POSE_EVAL)/result \
 	  --scenes $(POSE_EVAL)/smooth $(POSE_EVAL)/fast $(POSE_EVAL)/flip $(POSE_EVAL)/leave
 	$(BUILD)/handar eval-pose --static --out $(POSE_EVAL)/static-result --scenes $(POSE_EVAL)/static

@@ -64,6 +64,7 @@ struct FrameResult {
   bool in_view = true;  // some of the hand is in the image
   bool tracked = false;
   double rotation_deg = 0, translation_rel = 0, anchor_px = 0;
+  double raw_rotation_deg = 0, raw_anchor_px = 0;  // this frame's pose before the filter
   cv::Point2f anchor;
   // Marker centre in the camera (mm): truth, ArUco, and predicted by the hand pose.
   std::optional<cv::Vec3d> marker_truth, marker_aruco, marker_hand;
@@ -162,14 +163,19 @@ void EvaluateScenes(const std::string& scenes, int scene_index, const Config& co
     if (pose.tracked) {
       r.rotation_deg = RotationErrorDeg(hand_est.r, hand_truth.r);
       r.translation_rel = cv::norm(hand_est.t - hand_truth.t) / cv::norm(hand_truth.t);
+      r.raw_rotation_deg =
+          RotationErrorDeg(Rigid::From(pose.raw_rvec, pose.raw_tvec).r, hand_truth.r);
       // The anchor is the hand frame's origin, projected.
-      std::vector<cv::Point3d> origin = {{0, 0, 0}};
-      std::vector<cv::Point2d> anchor;
+      const std::vector<cv::Point3d> origin = {{0, 0, 0}};
+      std::vector<cv::Point2d> anchor, raw_anchor;
       cv::projectPoints(origin, pose.rvec, pose.tvec, camera.camera_matrix, camera.distortion,
                         anchor);
+      cv::projectPoints(origin, pose.raw_rvec, pose.raw_tvec, camera.camera_matrix,
+                        camera.distortion, raw_anchor);
       r.anchor = anchor[0];
       const cv::Point2d palm(truth["palm_2d"][0].get<double>(), truth["palm_2d"][1].get<double>());
       r.anchor_px = cv::norm(anchor[0] - palm);
+      r.raw_anchor_px = cv::norm(raw_anchor[0] - palm);
     }
     if (truth.contains("marker") && truth["marker"].is_object()) {
       const auto& m = truth["marker"];
@@ -195,6 +201,29 @@ void EvaluateScenes(const std::string& scenes, int scene_index, const Config& co
     if (results->size() % 50 == 0)
       std::cerr << "\reval-pose: " << results->size() << " frames" << std::flush;
   }
+}
+
+// Tracked fraction and medians over `results` of one scene (or -1: all), with the
+// medians of the unfiltered poses beside them: their difference is what the filter costs
+// (its lag on moving hands).
+nlohmann::ordered_json SceneSummary(const std::vector<FrameResult>& results, int scene) {
+  std::vector<double> rot, anchor, raw_rot, raw_anchor;
+  int in_view = 0;
+  for (const auto& r : results) {
+    if (scene >= 0 && r.scene != scene) continue;
+    in_view += r.in_view;
+    if (!(r.tracked && r.in_view)) continue;
+    rot.push_back(r.rotation_deg);
+    anchor.push_back(r.anchor_px);
+    raw_rot.push_back(r.raw_rotation_deg);
+    raw_anchor.push_back(r.raw_anchor_px);
+  }
+  return {{"frames_in_view", in_view},
+          {"tracked", rot.size()},
+          {"median_rotation_deg", RoundTo(Median(rot), 0.001)},
+          {"median_anchor_px", RoundTo(Median(anchor), 0.001)},
+          {"median_rotation_deg_unfiltered", RoundTo(Median(raw_rot), 0.001)},
+          {"median_anchor_px_unfiltered", RoundTo(Median(raw_anchor), 0.001)}};
 }
 
 int RunEvalPose(const EvalOptions& options, const Config& config) {
@@ -236,6 +265,15 @@ int RunEvalPose(const EvalOptions& options, const Config& config) {
       {"median_rotation_deg", RoundTo(Median(rot), 0.001)},
       {"median_translation_rel", RoundTo(Median(trans), 0.0001)},
       {"median_anchor_px", RoundTo(Median(anchor), 0.001)}};
+  const nlohmann::ordered_json all = SceneSummary(results, -1);
+  summary["median_rotation_deg_unfiltered"] = all["median_rotation_deg_unfiltered"];
+  summary["median_anchor_px_unfiltered"] = all["median_anchor_px_unfiltered"];
+  summary["scenes"] = nlohmann::ordered_json::array();
+  for (size_t i = 0; i < options.scenes.size(); ++i) {
+    nlohmann::ordered_json scene = {{"scenes", options.scenes[i]}};
+    scene.update(SceneSummary(results, static_cast<int>(i)));
+    summary["scenes"].push_back(scene);
+  }
   if (options.is_static && tracked > 1) {
     anchor_mean *= 1.0 / tracked;
     double sum = 0;
@@ -284,6 +322,15 @@ int RunEvalPose(const EvalOptions& options, const Config& config) {
   if (with_marker)
     table << "| median marker centre error (mm) | " << summary["hand_median_marker_error_mm"]
           << " | " << summary["aruco_median_marker_error_mm"] << " |\n";
+  table << "| the same, unfiltered poses: rotation (deg) / anchor (px) | "
+        << summary["median_rotation_deg_unfiltered"] << " / "
+        << summary["median_anchor_px_unfiltered"] << " | - |\n";
+  for (const auto& scene : summary["scenes"])
+    table << "| " << fs::path(scene["scenes"].get<std::string>()).filename().string()
+          << ": tracked, rotation (deg), anchor (px); unfiltered | " << scene["tracked"] << "/"
+          << scene["frames_in_view"] << ", " << scene["median_rotation_deg"] << ", "
+          << scene["median_anchor_px"] << "; " << scene["median_rotation_deg_unfiltered"] << ", "
+          << scene["median_anchor_px_unfiltered"] << " | - |\n";
   if (summary.contains("jitter_rms_px"))
     table << "| static-hand anchor jitter, RMS (px) | " << summary["jitter_rms_px"] << " | - |\n";
   WriteFileAtomically((out / "table.md").string(), table.str());
