@@ -12,6 +12,7 @@
 #include "app/pose_pipeline.h"
 #include "core/atomic_file.h"
 #include "io/image_io.h"
+#include "io/open_frame_source.h"
 #include "vision/hand_calibration.h"
 
 namespace handar {
@@ -83,24 +84,30 @@ void CollectSteadyViews(FrameSource* source, ChessboardDetector* detector,
     if (collector->Offer(view.corners)) {
       views->push_back(view.corners);
       names->push_back(source->Name() + " frame " + std::to_string(frame.index));
+      std::cerr << "\rcalibrate-camera: " << views->size() << "/" << wanted << " views"
+                << std::flush;
     }
   }
+  if (!views->empty()) std::cerr << "\n";
+  if (static_cast<int>(views->size()) < wanted && !source->EndReason().empty())
+    std::cerr << "handar: " << source->Name() << ": " << source->EndReason() << "\n";
 }
 
 int RunCalibrateCamera(const CalibrateCameraOptions& options, const Config& config) {
   const int sources = !options.images.empty() + !options.video.empty() + !options.camera.empty();
   if (sources != 1) throw InputError("give exactly one of --images, --video and --camera");
-  if (!options.camera.empty())
-    throw InputError("--camera " + options.camera +
-                     ": live capture is not in this build yet; record a video and use --video");
   const BoardSpec board = options.board.spec();
   ChessboardDetector detector(config.calibration, board);
   std::vector<std::vector<cv::Point2f>> views;
   std::vector<std::string> names;
   cv::Size size;
-  if (!options.video.empty()) {
+  if (!options.video.empty() || !options.camera.empty()) {
+    // A camera is read like a recording: views are taken as the board holds still.
     SteadyBoardCollector collector(config.calibration);
-    const auto source = OpenVideoFile(options.video);
+    SourceOptions source_options;
+    source_options.camera = ToCameraOptions(config.camera);
+    const auto source = options.video.empty() ? OpenFrameSource(options.camera, source_options)
+                                              : OpenVideoFile(options.video);
     CollectSteadyViews(source.get(), &detector, &collector, options.views, &views, &names, &size);
   }
   for (const std::string& path : ExpandImages(options.images)) {
@@ -196,7 +203,8 @@ void AddCalibrateCameraCommand(CLI::App& app, int* exit_code) {
   command->add_option("--images", options->images, "chessboard photos (or folders of them)");
   command->add_option("--video", options->video,
                       "a video of the board: views are taken where it holds still");
-  command->add_option("--camera", options->camera, "camera device (with the capture module)");
+  command->add_option("--camera", options->camera,
+                      "camera (/dev/videoN or N; a video file or image folder reads the same way)");
   command->add_option("--views", options->views, "views to collect from --video")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

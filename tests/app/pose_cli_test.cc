@@ -100,6 +100,37 @@ TEST_F(PoseCli, CalibrateCameraWithoutUsableViewsLeavesNoFile) {
   EXPECT_FALSE(fs::exists(P("cam.yml")));
 }
 
+// --camera reads any FrameSource (a device, a video file or an image folder) the same way:
+// a folder where each photo is held for six frames gives one view per photo, counted on
+// stderr, and the calibration of the photos themselves.
+TEST_F(PoseCli, CalibrateCameraFromASourceTakesSteadyViews) {
+  fs::create_directories(P("stream"));
+  int frame = 0;
+  for (const char* n : {"01", "02", "03", "04", "05", "06", "07", "08", "09", "11"}) {
+    const cv::Mat photo = cv::imread(kBoards + "/left" + n + ".jpg");
+    ASSERT_FALSE(photo.empty());
+    for (int k = 0; k < 6; ++k) {
+      char name[32];
+      std::snprintf(name, sizeof name, "stream/%04d.png", frame++);
+      cv::imwrite(P(name), photo);
+    }
+  }
+  const CommandRun run = Handar("calibrate-camera --board 9x6 --square-mm 25 --views 8 --out " +
+                                P("cam.yml") + " --camera " + P("stream"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("calibrate-camera: 8/8 views"), std::string::npos) << run.err;
+  const CameraModel camera = ReadCameraModel(P("cam.yml"));
+  const CameraModel reference = ReadCameraModel(kBoards + "/left_intrinsics.yml");
+  EXPECT_NEAR(camera.fx(), reference.fx(), 0.03 * reference.fx());
+  EXPECT_EQ(camera.image_size, cv::Size(640, 480));
+  // A device that does not exist is one clear error, and no file.
+  const CommandRun none = Handar("calibrate-camera --board 9x6 --square-mm 25 --out " +
+                                 P("none.yml") + " --camera /dev/video97");
+  EXPECT_EQ(none.exit_code, 2) << none.err;
+  EXPECT_NE(none.err.find("handar: error: "), std::string::npos) << none.err;
+  EXPECT_FALSE(fs::exists(P("none.yml")));
+}
+
 // Frames of a left hand (palm toward the camera) drawn at known image positions, and a
 // hand model made from the same drawing seen at 500 mm by a 600 px camera: every frame's
 // pose is known.
