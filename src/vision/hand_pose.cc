@@ -325,100 +325,15 @@ void HandPoseEstimator::Filter(double t, const Candidate& c, HandPose* pose) {
   pose->rvec = RvecFromRotation(filtered_rotation_.toRotationMatrix());
 }
 
-bool HandPoseEstimator::SolveOrderings(const PoseObservation& observation, int tips,
-                                       Candidate* best) {
-  // The tips in angular order, whatever their names (names run thumb→little along it).
-  std::array<Eigen::Vector2d, 5> seen{};
-  std::array<int, 5> named_slot{};
-  int m = 0;
-  for (int i = 0; i < 5; ++i)
-    if (present_[i]) seen[m] = normalized_[i], named_slot[m++] = i;
-  const bool palm = present_[kPalmPoint];
-  const auto assign = [&](const std::array<int, 5>& slot) {
-    present_.fill(false);
-    present_[kPalmPoint] = palm;
-    for (int j = 0; j < tips; ++j) {
-      normalized_[slot[j]] = seen[j];
-      present_[slot[j]] = true;
-    }
-  };
-  bool solved = false;
-  std::array<bool, kPosePoints> best_present{};
-  if (!observation.order_known && tips < 4) return false;  // three unnamed tips: a guess
-  if (observation.order_known) {
-    assign(named_slot);
-    solved = SolveWithOutliers(best);
-    best_present = present_;
-    int n = 0;
-    for (bool p : present_) n += p;
-    // Names that fit cleanly stand; otherwise the identity stage may have named the
-    // fingers from the wrong side or shifted them past a hidden finger.
-    if (!solved || best->clean >= n || tips < 4) {
-      present_ = best_present;
-      return solved;
-    }
-  }
-  // Either direction (a hand seen from its other side runs the other way) and, for four,
-  // with the thumb or the little finger missing. Against a named fit an ordering must win
-  // clearly; between unnamed ones the best fit wins and near ties go to the facing hint.
-  static constexpr std::array<std::array<int, 5>, 2> kFive = {{{0, 1, 2, 3, 4}, {4, 3, 2, 1, 0}}};
-  static constexpr std::array<std::array<int, 5>, 4> kFour = {
-      {{1, 2, 3, 4, -1}, {0, 1, 2, 3, -1}, {4, 3, 2, 1, -1}, {3, 2, 1, 0, -1}}};
-  const int choices = tips == 5 ? 2 : 4;
-  for (int c = 0; c < choices; ++c) {
-    const std::array<int, 5>& slot = tips == 5 ? kFive[c] : kFour[c];
-    if (observation.order_known &&
-        std::equal(slot.begin(), slot.begin() + tips, named_slot.begin()))
-      continue;
-    assign(slot);
-    Candidate candidate;
-    if (!SolveWithOutliers(&candidate)) continue;
-    bool take = false;
-    if (!solved) {
-      take = true;
-    } else if (observation.order_known) {
-      take = candidate.valid && Better(candidate, *best) &&
-             (candidate.inliers > best->inliers ||
-              params_.ambiguity_ratio * candidate.cost + 1.0 < best->cost);
-    } else {
-      const auto fits_hint = [&](const Candidate& x) {
-        return observation.facing_hint != 0 &&
-               PalmFacesCamera(x.rotation) == (observation.facing_hint > 0);
-      };
-      const bool near_tie = candidate.valid && best->valid &&
-                            candidate.cost <= params_.ambiguity_ratio * best->cost + 1.0 &&
-                            best->cost <= params_.ambiguity_ratio * candidate.cost + 1.0;
-      take = near_tie && fits_hint(candidate) != fits_hint(*best) ? fits_hint(candidate)
-                                                                  : Better(candidate, *best);
-    }
-    if (take) {
-      *best = candidate;
-      best_present = present_;
-      solved = true;
-    }
-  }
-  present_ = best_present;
-  return solved;
-}
-
 void HandPoseEstimator::Process(double t, const PoseObservation& observation, HandPose* pose) {
   *pose = HandPose{};
   pixel_buffer_.clear();
+  int tips = 0;
+  for (int i = 0; i < 5; ++i) tips += observation.present[i];
   for (int i = 0; i < kPosePoints; ++i) {
     present_[i] = observation.present[i];
     pixel_buffer_.push_back(observation.points[i]);
   }
-  // A finger cut by the image edge ends on the edge, not at its tip.
-  const cv::Size size = camera_.image_size;
-  for (int i = 0; i < 5; ++i) {
-    const cv::Point2f& p = observation.points[i];
-    if (size.width > 0 &&
-        (p.x < params_.border_px || p.y < params_.border_px ||
-         p.x > size.width - 1 - params_.border_px || p.y > size.height - 1 - params_.border_px))
-      present_[i] = false;
-  }
-  int tips = 0;
-  for (int i = 0; i < 5; ++i) tips += present_[i];
   // The distance-transform palm centre drifts from the projected palm centre as the hand
   // tilts (by 5-15 px on the synthetic scenes), so it only stands in for a missing tip.
   present_[kPalmPoint] = present_[kPalmPoint] && params_.use_palm_center && tips < 5;
@@ -430,7 +345,47 @@ void HandPoseEstimator::Process(double t, const PoseObservation& observation, Ha
   for (bool p : present_) n += p;
 
   Candidate best;
-  const bool solved = n >= 4 && SolveOrderings(observation, tips, &best);
+  bool solved = false;
+  if (observation.order_known || n < 4) {
+    solved = n >= 4 && SolveWithOutliers(&best);
+  } else {
+    // Unnamed tips in angular order (slots 0..tips-1): either direction (a hand seen
+    // from its other side runs the other way) and, for four, with the thumb or the
+    // little finger missing. The best fit wins; near ties go to the identity's facing.
+    static constexpr std::array<std::array<int, 5>, 2> kFive = {{{0, 1, 2, 3, 4}, {4, 3, 2, 1, 0}}};
+    static constexpr std::array<std::array<int, 5>, 4> kFour = {
+        {{1, 2, 3, 4, -1}, {0, 1, 2, 3, -1}, {4, 3, 2, 1, -1}, {3, 2, 1, 0, -1}}};
+    const std::array<Eigen::Vector2d, kPosePoints> seen = normalized_;
+    const bool palm = present_[kPalmPoint];
+    const int choices = tips == 5 ? 2 : 4;
+    std::array<bool, kPosePoints> best_present{};
+    for (int c = 0; c < choices; ++c) {
+      const std::array<int, 5>& slot = tips == 5 ? kFive[c] : kFour[c];
+      present_.fill(false);
+      present_[kPalmPoint] = palm;
+      for (int j = 0; j < tips; ++j) {
+        normalized_[slot[j]] = seen[j];
+        present_[slot[j]] = true;
+      }
+      Candidate candidate;
+      if (!SolveWithOutliers(&candidate)) continue;
+      const bool fits_hint = observation.facing_hint != 0 &&
+                             PalmFacesCamera(candidate.rotation) == (observation.facing_hint > 0);
+      const bool near_tie = candidate.valid && best.valid &&
+                            candidate.cost <= params_.ambiguity_ratio * best.cost + 1.0 &&
+                            best.cost <= params_.ambiguity_ratio * candidate.cost + 1.0;
+      const bool best_fits_hint = observation.facing_hint != 0 &&
+                                  PalmFacesCamera(best.rotation) == (observation.facing_hint > 0);
+      const bool take =
+          near_tie && fits_hint != best_fits_hint ? fits_hint : Better(candidate, best);
+      if (!solved || take) {
+        best = candidate;
+        best_present = present_;
+        solved = true;
+      }
+    }
+    present_ = best_present;
+  }
 
   if (n < 4)
     pose->status = PoseStatus::kTooFewPoints;

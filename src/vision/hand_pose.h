@@ -5,18 +5,14 @@
 // the true 3D model. Candidates are scored by MSAC (squared reprojection errors, each
 // capped at the inlier threshold); two that score alike are told apart by closeness to
 // the previous pose. A wrong fingertip is found by leaving points out (at most two,
-// never below four) when some point fits worse than clean_px. Fewer than four good points, a pose
-// behind the camera or out of range, or a poor fit: not tracked, never a wild pose.
+// never below four) when some point fits worse than clean_px. Fewer than four good points, a pose behind
+// the camera or out of range, or a poor fit: not tracked, never a wild pose.
 //
 // The palm/back flip: with the fingers named, the correspondences fix which side faces
 // the camera, so a hand showing its back gets the true pose with z away from the
 // camera, not a mirrored one. When four or five tips come in angular order without
 // names, both directions (and for four, thumb or little finger missing) are tried and
-// the one that fits best (near ties: the side the identity stage reports) is kept. Named
-// tips that do not all fit cleanly get the same orderings tried, and one replaces the
-// names when it fits clearly better: the identity stage names a hand seen from its other
-// side the wrong way round, and shifts the names past a hidden finger (measured on the
-// synthetic flip sequence). A tip on the image border is a finger cut by the edge: unused.
+// the one that fits best (near ties: the side the identity stage reports) is kept.
 //
 // The palm centre only stands in for a missing fingertip: the distance-transform centre
 // drifts from the projection of the model's palm centre as the hand tilts.
@@ -41,23 +37,20 @@
 namespace handar {
 
 struct HandPoseParams {
-  double inlier_px = 8;           // a point farther than this from its projection is an outlier
-  double clean_px = 3;            // all points this close: no outlier search
-  double max_rms_px = 8;          // a pose whose inliers fit worse than this is not tracked
-  int max_outliers = 2;           // points that may be left out (never below four)
-  double border_px = 2;           // a tip this close to the image edge is a cut finger
-  bool use_palm_center = true;    // the palm centre stands in for a missing fingertip
-  double ambiguity_ratio = 1.6;   // two solutions within this error ratio: the prior decides
-  double min_distance_mm = 80;    // hand closer than this to the camera: not a pose
-  double max_distance_mm = 5000;  // ... or farther than this
-  int max_lost_frames = 5;        // frames without a pose before filter and prior reset
-  bool smooth = true;             // One Euro filter on the output pose
+  double inlier_px = 8;            // a point farther than this from its projection is an outlier
+  double clean_px = 3;             // all points this close: no outlier search
+  double max_rms_px = 8;           // a pose whose inliers fit worse than this is not tracked
+  int max_outliers = 2;            // points that may be left out (never below four)
+  bool use_palm_center = true;     // the palm centre stands in for a missing fingertip
+  double ambiguity_ratio = 1.6;    // two solutions within this error ratio: the prior decides
+  double min_distance_mm = 80;     // hand closer than this to the camera: not a pose
+  double max_distance_mm = 5000;   // ... or farther than this
+  int max_lost_frames = 5;         // frames without a pose before filter and prior reset
+  bool smooth = true;              // One Euro filter on the output pose
   double translation_min_cutoff_hz = 1.0;
-  // Measured on synthetic scenes (make eval-pose): these keep a still hand's anchor within
-  // 0.4 px RMS while costing the moving ones little accuracy to lag.
-  double translation_beta = 0.2;  // per mm/s
-  double rotation_min_cutoff_hz = 2.0;
-  double rotation_beta = 200.0;  // per unit/s of quaternion components
+  double translation_beta = 0.05;  // per mm/s
+  double rotation_min_cutoff_hz = 1.0;
+  double rotation_beta = 3.0;  // per unit/s of quaternion components
   double derivative_cutoff_hz = 1.0;
   std::string marker_side = "left";  // the hand that is the marker
 
@@ -70,8 +63,6 @@ struct HandPoseParams {
     v("max_rms_px", self.max_rms_px, RealRange{0.1, 1000},
       "largest RMS reprojection error of the inliers for a tracked pose, px");
     v("max_outliers", self.max_outliers, IntRange{0, 2}, "points that may be left out as wrong");
-    v("border_px", self.border_px, RealRange{0, 1000},
-      "a fingertip this close to the image edge is where a finger leaves the image, px");
     v("use_palm_center", self.use_palm_center,
       "the palm centre is a correspondence when fewer than five fingertips are seen");
     v("ambiguity_ratio", self.ambiguity_ratio, RealRange{1, 100},
@@ -160,10 +151,10 @@ class HandPoseEstimator {
     Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
     Eigen::Vector3d translation = Eigen::Vector3d::Zero();
     std::array<double, kPosePoints> error_px{};  // per point, over every present point
-    int inliers = 0;                             // points within inlier_px
-    int clean = 0;                               // points within clean_px
-    double rms_px = 1e300;                       // over inliers
-    double cost = 1e300;  // sum of squared errors, each capped at inlier_px^2 (MSAC)
+    int inliers = 0;        // points within inlier_px
+    int clean = 0;          // points within clean_px
+    double rms_px = 1e300;  // over inliers
+    double cost = 1e300;    // sum of squared errors, each capped at inlier_px^2 (MSAC)
     bool valid = false;
   };
   // Solves with the points of `use`; fills the best of the two planar solutions.
@@ -171,9 +162,6 @@ class HandPoseEstimator {
   void Score(Candidate* c) const;
   bool Better(const Candidate& a, const Candidate& b) const;  // a preferred over b
   bool SolveWithOutliers(Candidate* result);
-  // The named order, and when it does not fit cleanly (or there are no names) the other
-  // orderings of the tips along the hand; the chosen one is left in present_/normalized_.
-  bool SolveOrderings(const PoseObservation& observation, int tips, Candidate* best);
   void Filter(double t, const Candidate& c, HandPose* pose);
 
   HandPoseParams params_;
