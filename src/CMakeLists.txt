@@ -165,7 +165,9 @@ add_library(handar_app STATIC
   app/ar_session.cc
   app/live_loop.cc
   app/cmd_run.cc
-  app/cmd_demo.cc)
+  app/cmd_demo.cc
+  app/surface_file.cc
+  app/widget_view.cc)
 target_link_libraries(handar_app PUBLIC
   handar_vision
   handar_gesture

@@ -38,7 +38,13 @@ ArPipeline::ArPipeline(const Config& config, const HandModel& hand_model,
   if (!templates.templates().empty()) classifier_.emplace(config.classifier, templates);
 }
 
+void ArPipeline::SetSurface(const SurfaceMapping& surface) {
+  surface_ = surface;
+  surface_mapper_ = surface.Mapper();
+}
+
 void ArPipeline::Process(const Frame& frame) {
+  frame_t_ = frame.t;
   pose_pipeline_.Process(frame.image, frame.t, "camera frame");
   ProcessGesture(frame);
   mapper_.Process(debouncer_.active(), frame.t);
@@ -68,7 +74,15 @@ void ArPipeline::ProcessThermal(double up_to_t) {
     frame_touches_.clear();
     touch_detector_.Process(thermal_frame_.image, thermal_frame_.t, thermal_frame_.index,
                             &frame_touches_);
-    for (const TouchEvent& touch : frame_touches_) {
+    for (TouchEvent& touch : frame_touches_) {
+      if (surface_mapper_) {
+        const auto hit = surface_mapper_->MapPixel(touch.px);
+        if (!hit) {  // off the surface: a touch, but no press
+          touches_.push_back(touch);
+          continue;
+        }
+        touch.surface_mm = {hit->point_mm[0], hit->point_mm[1]};
+      }
       touches_.push_back(touch);
       const Widget* widget = HitTest(widgets_, touch.surface_mm);
       if (!widget) continue;

@@ -18,6 +18,7 @@
 #include "gesture/hand_template.h"
 #include "gesture/template_store.h"
 #include "io/frame_source.h"
+#include "thermal/surface_mapper.h"
 #include "thermal/touch_detector.h"
 #include "thermal/widget_layout.h"
 
@@ -67,6 +68,10 @@ class ArPipeline {
   // Touches come from `feed` (not owned; null: none), hit-tested against `layout`.
   void SetThermal(ThermalFeed* feed) { thermal_ = feed; }
   void SetWidgets(const WidgetLayout& layout) { widgets_ = layout; }
+  // Touches mapped through the located surface (thermal ray into its mesh) instead of the
+  // thermal camera's scale alone; its pose in the visible camera, when known, is where
+  // the view draws the widgets.
+  void SetSurface(const SurfaceMapping& surface);
 
   void Process(const Frame& frame);
   void ResetModel() { mapper_.Reset(); }
@@ -85,8 +90,10 @@ class ArPipeline {
   const std::vector<WidgetPress>& presses() const { return presses_; }
   const ModelTransform& model_transform() const { return mapper_.transform(); }
   const WidgetLayout& widgets() const { return widgets_; }
+  const std::optional<SurfaceMapping>& surface() const { return surface_; }
   const HandTemplateParams& template_params() const { return normalizer_.params(); }
   int64_t thermal_frames() const { return thermal_frames_; }  // consumed so far
+  double frame_t() const { return frame_t_; }                 // the last camera frame's time
 
  private:
   void ProcessGesture(const Frame& frame);
@@ -99,6 +106,8 @@ class ArPipeline {
   CommandMapper mapper_;
   TouchDetector touch_detector_;
   WidgetLayout widgets_;
+  std::optional<SurfaceMapping> surface_;
+  std::optional<SurfaceMapper> surface_mapper_;
   ThermalFeed* thermal_ = nullptr;
 
   const Hand* gesture_hand_ = nullptr;
@@ -109,6 +118,7 @@ class ArPipeline {
   std::vector<TouchEvent> touches_, frame_touches_;
   std::vector<WidgetPress> presses_;
   int64_t thermal_frames_ = 0;
+  double frame_t_ = 0;
 };
 
 // The hand that gestures: of the hands that are not the marker, the right one, else the

@@ -11,6 +11,7 @@
 
 #include "app/ar_view.h"
 #include "app/cli_common.h"
+#include "app/surface_file.h"
 #include "core/paths.h"
 #include "io/image_folder_source.h"
 #include "io/video_capture_source.h"
@@ -61,6 +62,8 @@ void AddArInputOptions(CLI::App* command, ArInputs* inputs) {
   command->add_option("--templates", inputs->templates, "gesture template store (default templates/)");
   command->add_option("--widgets", inputs->widgets,
                       "widget layout file, or 'numpad' for the default number pad");
+  command->add_option("--surface", inputs->surface,
+                      "surface file (locate-surface): touches mapped into it, widgets drawn on it");
   command->add_option("--model", inputs->models, "glTF model(s) to stand on the hand (default: the teapot)");
   command->add_option("--model-size-mm", inputs->model_size_mm, "largest side of the model, mm")
       ->check(CLI::PositiveNumber)
@@ -98,6 +101,7 @@ std::unique_ptr<ArPipeline> MakeArPipeline(const ArInputs& inputs, const Config&
     pipeline->SetWidgets(DefaultNumpad());
   else if (!inputs.widgets.empty())
     pipeline->SetWidgets(LoadWidgetLayout(inputs.widgets));
+  if (!inputs.surface.empty()) pipeline->SetSurface(LoadSurface(inputs.surface));
   return pipeline;
 }
 

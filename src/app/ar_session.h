@@ -19,12 +19,13 @@ namespace handar {
 struct ArInputs {
   std::string intrinsics;  // empty: a nominal camera for the frame size
   std::string hand_model, templates, widgets;
+  std::string surface;  // surface file (locate-surface); empty: none
   std::vector<std::string> models;
   double model_size_mm = 90;
   std::string events;  // a further event sink: "-", a file or udp://HOST:PORT
 };
 
-// --intrinsics --hand-model --templates --widgets --model --model-size-mm --events.
+// --intrinsics --hand-model --templates --widgets --surface --model --model-size-mm --events.
 void AddArInputOptions(CLI::App* command, ArInputs* inputs);
 
 // The camera file's model, checked against the frame size; without a file a nominal

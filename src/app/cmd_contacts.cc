@@ -36,13 +36,6 @@ void ExpandCapture(ContactsOptions* o) {
   }
 }
 
-GltfModel LoadObjectModel(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-  if (ext == ".obj") return LoadObj(path);
-  return LoadGltf(path);
-}
-
 int RunContacts(ContactsOptions o, const Config& config) {
   if (!o.capture.empty()) ExpandCapture(&o);
   if (o.mesh.empty()) throw InputError("contacts: give --mesh (or --capture DIR)");
@@ -51,7 +44,7 @@ int RunContacts(ContactsOptions o, const Config& config) {
   if (o.cameras.size() != o.thermals.size())
     throw InputError("contacts: " + std::to_string(o.cameras.size()) + " --camera but " +
                      std::to_string(o.thermals.size()) + " --thermal; give one of each per view");
-  const GltfModel model = LoadObjectModel(o.mesh);
+  const GltfModel model = LoadMeshFile(o.mesh);
   std::vector<ContactView> views;
   for (size_t k = 0; k < o.cameras.size(); ++k) {
     views.push_back(

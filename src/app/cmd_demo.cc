@@ -3,6 +3,7 @@
 // thermal sequence with touches on a number pad) replayed; in a window when a display
 // exists, else headless. Writes DIR/demo.mp4 and DIR/events.jsonl and prints a summary.
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 #include "app/ar_session.h"
@@ -44,6 +45,9 @@ int RunDemo(const DemoOptions& options, const Config& config) {
     live.thermal = input + "/thermal";
     live.inputs.intrinsics = input + "/intrinsics.yml";
     live.inputs.widgets = input + "/widgets.json";
+    // The pad's place in the camera image (the demo's simulated rig), when the input has it.
+    if (std::filesystem::is_regular_file(input + "/surface.yml"))
+      live.inputs.surface = input + "/surface.yml";
     if (!options.headless && HasDisplay()) {
       outcome = RunLive(live, config);
     } else {

@@ -3,12 +3,14 @@
 // frame captured when the GUI is placed, the spray-on reference of section 6), carried
 // into the thermal camera with the rig's extrinsics and written as a surface file
 // (thermal/surface_mapper.h) for `handar touch --surface`.
+#include <filesystem>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <regex>
 
 #include "app/cli_common.h"
 #include "app/json_out.h"
+#include "app/surface_file.h"
 #include "core/atomic_file.h"
 #include "thermal/surface_target.h"
 #include "thermal/thermal_calibration.h"
@@ -17,7 +19,7 @@ namespace handar {
 namespace {
 
 struct LocateSurfaceOptions {
-  std::string rig, image, out;
+  std::string rig, image, out, mesh;
   SurfaceTargetSpec target;
   std::string markers = "4x1";
   std::vector<double> origin_mm = {0, 0};
@@ -55,6 +57,14 @@ int RunLocateSurface(LocateSurfaceOptions options) {
                                 options.plane_mm[3]);
   mapping.markers = observation->markers;
   mapping.reproj_px = observation->reproj_px;
+  mapping.surface_to_visible = observation->surface_to_camera;
+  if (!options.mesh.empty()) {
+    LoadSurfaceMesh(options.mesh);  // a bad mesh stops here, before the file is written
+    // Stored relative to the surface file's folder, where ReadSurfaceMapping looks for it.
+    namespace fs = std::filesystem;
+    mapping.mesh_file =
+        fs::proximate(fs::absolute(options.mesh), fs::absolute(options.out).parent_path()).string();
+  }
   WriteFileAtomically(options.out, SurfaceMappingYaml(mapping));
   const cv::Vec3d& t = mapping.surface_to_thermal.translation;
   std::cout << options.out << ": " << mapping.markers << " marker(s), RMS "
@@ -92,6 +102,8 @@ void AddLocateSurfaceCommand(CLI::App& app, int* exit_code) {
                    "X,Y: the first marker's top-left corner in surface mm")
       ->delimiter(',')
       ->expected(2);
+  command->add_option("--mesh", options->mesh,
+                      "surface triangle mesh (OBJ, glTF) in surface mm, instead of the plane");
   command
       ->add_option("--plane-mm", options->plane_mm,
                    "X,Y,W,H: the surface plane's extent in surface mm (default 2 m square)")

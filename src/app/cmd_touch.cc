@@ -2,12 +2,14 @@
 // LAYOUT.json]]`: touch events of a recorded thermal sequence, one per physical touch, as
 // the touch line of DESIGN.md; with a located surface each touch also carries its surface
 // position ("surface_mm"), and with a widget layout a touch inside a widget is followed by
-// a press event.
+// a press event. `--surface-mesh FILE` (or the surface file's `mesh`) maps touches onto a
+// triangle mesh instead of the plane.
 #include <iostream>
 #include <optional>
 
 #include "app/cli_common.h"
 #include "app/json_out.h"
+#include "app/surface_file.h"
 #include "io/thermal_sequence.h"
 #include "thermal/kurz_detector.h"
 #include "thermal/surface_mapper.h"
@@ -22,7 +24,7 @@ struct TouchOptions {
   double mm_per_px = 0;
   bool json = false;
   std::string detector = "touch";
-  std::string surface, widgets;
+  std::string surface, surface_mesh, widgets;
 };
 
 // Where a touch lands on the surface and which widget it presses, when they are known.
@@ -76,7 +78,10 @@ int RunTouch(const TouchOptions& options, const Config& config) {
     throw InputError("--widgets needs --surface: a press is a touch mapped into the surface");
   std::optional<SurfaceMapper> mapper;
   std::optional<WidgetLayout> layout;
-  if (!options.surface.empty()) mapper = ReadSurfaceMapping(options.surface).Mapper();
+  if (!options.surface_mesh.empty() && options.surface.empty())
+    throw InputError("--surface-mesh needs --surface: the mesh is placed by the surface's pose");
+  if (!options.surface.empty())
+    mapper = LoadSurface(options.surface, options.surface_mesh).Mapper();
   if (!options.widgets.empty()) layout = LoadWidgetLayout(options.widgets);
   ThermalSequenceSource source(options.thermal);
   double mm_per_px = options.mm_per_px;
@@ -143,6 +148,8 @@ void AddTouchCommand(CLI::App& app, int* exit_code) {
       ->check(CLI::IsMember({"touch", "kurz"}));
   command->add_option("--surface", options->surface,
                       "surface YAML from locate-surface: adds surface_mm to each touch");
+  command->add_option("--surface-mesh", options->surface_mesh,
+                      "surface triangle mesh (OBJ, glTF; surface mm) instead of the file's");
   command->add_option("--widgets", options->widgets,
                       "widget layout JSON (e.g. assets/widgets/numpad.json): press events");
 }

@@ -1,5 +1,7 @@
 #include "render/obj_model.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -74,6 +76,13 @@ GltfModel LoadObj(const std::string& path) {
   model.nodes.push_back(node);
   model.roots.push_back(0);
   return model;
+}
+
+GltfModel LoadMeshFile(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".obj" ? LoadObj(path) : LoadGltf(path);
 }
 
 }  // namespace handar

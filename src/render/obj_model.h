@@ -13,4 +13,8 @@ namespace handar {
 // out of range or a file without faces.
 GltfModel LoadObj(const std::string& path);
 
+// A mesh file by its extension: .obj (any case) through LoadObj, anything else (.gltf,
+// .glb) through LoadGltf; the loaders' InputErrors name the file.
+GltfModel LoadMeshFile(const std::string& path);
+
 }  // namespace handar

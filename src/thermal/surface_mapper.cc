@@ -101,10 +101,31 @@ std::optional<cv::Matx23d> SurfaceMapper::LocalImageToSurface(const cv::Point2d&
 }
 
 SurfaceMapper SurfaceMapping::Mapper() const {
-  SurfaceMapper mapper(thermal, PlaneMesh(plane_mm));
+  SurfaceMapper mapper(thermal, mesh.triangles.empty() ? PlaneMesh(plane_mm) : mesh);
   mapper.SetSurfacePose(surface_to_thermal);
   return mapper;
 }
+
+namespace {
+
+// A pose stored as two 3-vectors (rvec, tvec); nullopt when either is missing or bad.
+std::optional<RigidPose> ReadPose(const cv::FileStorage& fs, const char* rvec_key,
+                                  const char* tvec_key) {
+  cv::Mat rvec, tvec;
+  try {
+    fs[rvec_key] >> rvec;
+    fs[tvec_key] >> tvec;
+  } catch (const cv::Exception&) {
+    return std::nullopt;
+  }
+  if (rvec.total() != 3 || tvec.total() != 3 || !cv::checkRange(rvec) || !cv::checkRange(tvec))
+    return std::nullopt;
+  rvec.convertTo(rvec, CV_64F);
+  tvec.convertTo(tvec, CV_64F);
+  return RigidPose::FromRvecTvec(cv::Vec3d(rvec.reshape(1, 3)), cv::Vec3d(tvec.reshape(1, 3)));
+}
+
+}  // namespace
 
 std::string SurfaceMappingYaml(const SurfaceMapping& mapping) {
   cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
@@ -118,6 +139,11 @@ std::string SurfaceMappingYaml(const SurfaceMapping& mapping) {
   fs << "plane_mm" << std::vector<double>{p.x, p.y, p.width, p.height};
   fs << "markers" << mapping.markers;
   fs << "reproj_px" << mapping.reproj_px;
+  if (mapping.surface_to_visible) {
+    fs << "visible_rvec" << cv::Mat(mapping.surface_to_visible->Rvec());
+    fs << "visible_tvec" << cv::Mat(mapping.surface_to_visible->translation);
+  }
+  if (!mapping.mesh_file.empty()) fs << "mesh" << mapping.mesh_file;
   return fs.releaseAndGetString();
 }
 
@@ -132,26 +158,33 @@ SurfaceMapping ReadSurfaceMapping(const std::string& path) {
   if (!fs["thermal"].isMap()) throw InputError(path + ": no 'thermal' camera map");
   SurfaceMapping mapping;
   mapping.thermal = ReadCameraModel(fs["thermal"], path + " (thermal)");
-  cv::Mat rvec, tvec;
+  const std::optional<RigidPose> surface_to_thermal = ReadPose(fs, "surface_rvec", "surface_tvec");
+  if (!surface_to_thermal)
+    throw InputError(path + ": needs 'surface_rvec' and 'surface_tvec' (3 values each)");
   std::vector<double> plane;
   try {
-    fs["surface_rvec"] >> rvec;
-    fs["surface_tvec"] >> tvec;
     fs["plane_mm"] >> plane;
   } catch (const cv::Exception&) {
   }
-  if (rvec.total() != 3 || tvec.total() != 3 || !cv::checkRange(rvec) || !cv::checkRange(tvec))
-    throw InputError(path + ": needs 'surface_rvec' and 'surface_tvec' (3 values each)");
   if (plane.size() != 4 || !std::isfinite(plane[0]) || !std::isfinite(plane[1]) ||
       !(plane[2] > 0 && plane[3] > 0 && std::isfinite(plane[2]) && std::isfinite(plane[3])))
     throw InputError(path + ": 'plane_mm' must be [x, y, width, height] with a positive size");
-  rvec.convertTo(rvec, CV_64F);
-  tvec.convertTo(tvec, CV_64F);
-  mapping.surface_to_thermal =
-      RigidPose::FromRvecTvec(cv::Vec3d(rvec.reshape(1, 3)), cv::Vec3d(tvec.reshape(1, 3)));
+  mapping.surface_to_thermal = *surface_to_thermal;
   mapping.plane_mm = cv::Rect2d(plane[0], plane[1], plane[2], plane[3]);
   if (fs["markers"].isInt()) mapping.markers = static_cast<int>(fs["markers"]);
   if (fs["reproj_px"].isReal()) mapping.reproj_px = static_cast<double>(fs["reproj_px"]);
+  if (!fs["visible_rvec"].empty() || !fs["visible_tvec"].empty()) {
+    const auto pose = ReadPose(fs, "visible_rvec", "visible_tvec");
+    if (!pose) throw InputError(path + ": needs 'visible_rvec' and 'visible_tvec' (3 values each)");
+    mapping.surface_to_visible = *pose;
+  }
+  if (!fs["mesh"].empty()) {
+    if (!fs["mesh"].isString() || static_cast<std::string>(fs["mesh"]).empty())
+      throw InputError(path + ": 'mesh' must be a file name");
+    const std::filesystem::path mesh(static_cast<std::string>(fs["mesh"]));
+    mapping.mesh_file =
+        (mesh.is_absolute() ? mesh : std::filesystem::path(path).parent_path() / mesh).string();
+  }
   return mapping;
 }
 

@@ -9,6 +9,7 @@
 
 #include <opencv2/core.hpp>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "vision/camera_model.h"
@@ -74,13 +75,19 @@ class SurfaceMapper {
 // A located surface for a fixed thermal camera: the thermal camera, the surface's pose in
 // it and the plane's extent. File: OpenCV FileStorage YAML with a `thermal` camera map,
 // `surface_rvec`, `surface_tvec` (surface → thermal camera, mm), `plane_mm` [x, y, w, h],
-// and `markers`, `reproj_px` from the tracking that located it.
+// and `markers`, `reproj_px` from the tracking that located it. Optional: `visible_rvec`,
+// `visible_tvec` (surface → visible camera, mm: where the AR view draws the widgets) and
+// `mesh`, a triangle mesh file (OBJ, glTF) in surface millimetres that replaces the plane
+// (a relative path is taken from the surface file's folder; the app loads it).
 struct SurfaceMapping {
   CameraModel thermal;
   RigidPose surface_to_thermal;
   cv::Rect2d plane_mm;
   int markers = 0;
   double reproj_px = 0;
+  std::optional<RigidPose> surface_to_visible;
+  std::string mesh_file;  // empty: the plane
+  SurfaceMesh mesh;       // loaded from mesh_file; empty: PlaneMesh(plane_mm)
 
   SurfaceMapper Mapper() const;
 };
