@@ -7,6 +7,7 @@
 #   thermal/     a thermal sequence at 15 fps with touches on keys of widgets.json
 #   thermal_gt.json  the pressed keys and their times
 #   widgets.json the number pad placed in the middle of the thermal camera's view
+#   surface.yml  the simulated rig: the surface's pose in the thermal camera and the webcam
 # Usage: scripts/make-demo-input.sh [BUILD_DIR]   (needs python3 for the JSON bits)
 set -eu
 BUILD=${1:-build}
@@ -93,5 +94,29 @@ for key in range(1, 10):
                  "rect_mm": [122 + 25 * ((key - 1) % 3), 70 + 25 * ((key - 1) // 3), 25, 25]})
 keys.append({"id": "0", "kind": "button", "label": "0", "rect_mm": [147, 145, 25, 25]})
 json.dump({"name": "numpad", "widgets": keys}, open(out + "/widgets.json", "w"), indent=1)
+
+# The simulated rig as a surface file: the thermal camera (160x120, f 200 px, 400 mm over
+# the surface, looking straight at it) sees 2 mm per pixel with surface mm = thermal px x 2,
+# the touch detector's frame above; the webcam sees the same surface (the board) tilted
+# 20 degrees, the pad's centre 350 mm away between the two arms, at about (195, 215) px.
+import math
+tilt = math.radians(-20)
+centre = (122 + 37.5, 70 + 50)
+at = ((195 - k["cx"]) * 350 / k["fx"], (215 - k["cy"]) * 350 / k["fy"], 350.0)
+rotated = (centre[0], centre[1] * math.cos(tilt), centre[1] * math.sin(tilt))
+tvec = [at[i] - rotated[i] for i in range(3)]
+def matrix(rows, cols, data):
+    return ("!!opencv-matrix\n   rows: %d\n   cols: %d\n   dt: d\n   data: [ %s ]\n"
+            % (rows, cols, ", ".join("%.6f" % v for v in data)))
+with open(out + "/surface.yml", "w") as f:
+    f.write("%YAML:1.0\n---\nthermal:\n   image_width: 160\n   image_height: 120\n")
+    f.write("   camera_matrix: " + matrix(3, 3, [200, 0, 79.5, 0, 200, 59.5, 0, 0, 1]).replace("\n   ", "\n      "))
+    f.write("   distortion_coefficients: " + matrix(5, 1, [0] * 5).replace("\n   ", "\n      "))
+    f.write("   avg_reprojection_error: 0.\n")
+    f.write("surface_rvec: " + matrix(3, 1, [0, 0, 0]))
+    f.write("surface_tvec: " + matrix(3, 1, [-159, -119, 400]))
+    f.write("plane_mm: [ 0., 0., 320., 240. ]\nmarkers: 0\nreproj_px: 0.\n")
+    f.write("visible_rvec: " + matrix(3, 1, [tilt, 0, 0]))
+    f.write("visible_tvec: " + matrix(3, 1, tvec))
 PY
 du -sh "$OUT"

@@ -7,7 +7,6 @@
 namespace handar {
 namespace {
 
-constexpr double kLitSeconds = 0.6;  // a pressed widget stays lit this long
 const cv::Scalar kGreen(0, 255, 0), kRed(0, 0, 255), kYellow(0, 255, 255), kWhite(255, 255, 255);
 
 }  // namespace
@@ -31,7 +30,8 @@ ArView::ArView(RenderContext* context, const CameraModel& camera,
                const std::vector<std::string>& models, double model_size_mm)
     : renderer_(context),
       intrinsics_{camera.fx(), camera.fy(), camera.cx(), camera.cy(), camera.image_size.width,
-                  camera.image_size.height} {
+                  camera.image_size.height},
+      widget_view_(intrinsics_) {
   renderer_.SetCamera(intrinsics_, 10, 10000);  // mm
   for (const std::string& path : models) {
     LoadedModel m;
@@ -65,7 +65,8 @@ void ArView::Draw(const cv::Mat& frame, const ArPipeline& pipeline, const ViewOp
   }
   overlay_.Clear();
   AddHandOverlays(pipeline, options);
-  if (!pipeline.widgets().widgets.empty()) AddWidgetPanel(pipeline);
+  widget_view_.Add(pipeline.widgets(), pipeline.surface() ? &*pipeline.surface() : nullptr,
+                   pipeline.presses(), pipeline.touches(), pipeline.frame_t(), &overlay_);
   if (options.hud) AddHud(pipeline, hud);
   renderer_.DrawOverlay(overlay_);
   renderer_.EndFrame();
@@ -92,40 +93,6 @@ void ArView::AddHandOverlays(const ArPipeline& pipeline, const ViewOptions& opti
   if (options.axes && pose.tracked) overlay_.AddAxes(intrinsics_, pose.rvec, pose.tvec, 40, 2);
 }
 
-// The layout drawn flat in the lower right corner, 1 px per mm (the surface's place in
-// the camera image is not known without the visible-thermal calibration).
-void ArView::AddWidgetPanel(const ArPipeline& pipeline) {
-  const WidgetLayout& layout = pipeline.widgets();
-  for (const WidgetPress& press : pipeline.presses()) lit_.emplace_back(press.widget, press.t);
-  const double now = pipeline.touches().empty() ? -1 : pipeline.touches().back().t;
-  double right = 0, bottom = 0;
-  for (const Widget& w : layout.widgets)
-    right = std::max(right, w.rect_mm.br().x), bottom = std::max(bottom, w.rect_mm.br().y);
-  double left = right, top = bottom;
-  for (const Widget& w : layout.widgets)
-    left = std::min(left, w.rect_mm.x), top = std::min(top, w.rect_mm.y);
-  const double scale = std::min(1.5, 120.0 / std::max(1.0, bottom - top));
-  const cv::Point2d origin(intrinsics_.width - 10 - (right - left) * scale,
-                           intrinsics_.height - 10 - (bottom - top) * scale);
-  for (const Widget& w : layout.widgets) {
-    bool lit = false;
-    for (const auto& [id, t] : lit_) lit = lit || id == w.id;
-    const cv::Point2f a(origin.x + (w.rect_mm.x - left) * scale,
-                        origin.y + (w.rect_mm.y - top) * scale);
-    const cv::Point2f b(a.x + w.rect_mm.width * scale, a.y + w.rect_mm.height * scale);
-    outline_.assign({a, {b.x, a.y}, b, {a.x, b.y}});
-    overlay_.AddPolyline(outline_, true, lit ? 3.f : 1.f, lit ? kGreen : kWhite, 0.8f);
-    overlay_.AddText({a.x + 3, b.y - 4}, w.label.empty() ? w.id : w.label, 13,
-                     lit ? kGreen : kWhite);
-  }
-  // Presses fade after kLitSeconds of thermal time.
-  if (now >= 0)
-    lit_.erase(std::remove_if(lit_.begin(), lit_.end(),
-                              [&](const auto& p) { return now - p.second > kLitSeconds; }),
-               lit_.end());
-  if (lit_.size() > 8) lit_.erase(lit_.begin(), lit_.end() - 8);
-}
-
 void ArView::AddHud(const ArPipeline& pipeline, const HudFigures& hud) {
   const HandPose& pose = pipeline.pose();
   std::snprintf(text_, sizeof text_, "%.1f fps  %.1f ms  latency %.1f ms", hud.fps,
@@ -138,7 +105,13 @@ void ArView::AddHud(const ArPipeline& pipeline, const HudFigures& hud) {
                 active ? active->c_str() : "-", pipeline.model_transform().scale,
                 models_[current_].name.c_str());
   overlay_.AddText({8, 60}, text_, 16, active ? kYellow : kWhite);
-  if (!hud.note.empty()) overlay_.AddText({8, 80}, hud.note, 16, kYellow);
+  float y = 80;
+  if (!pipeline.widgets().widgets.empty()) {
+    overlay_.AddText({8, y}, widget_view_.placement(), 16,
+                     widget_view_.on_surface() ? kWhite : kYellow);
+    y += 20;
+  }
+  if (!hud.note.empty()) overlay_.AddText({8, y}, hud.note, 16, kYellow);
 }
 
 }  // namespace handar

@@ -1,7 +1,8 @@
 // What the AR application draws for one frame, the same in a window and off-screen: the
 // camera frame (optionally with the skin mask tinted in), the current model standing on
-// the marker hand with the hand mouse's transform, the widget panel with recent presses
-// lit, debug overlays (contours, fingertips with their finger names, axes) and the HUD.
+// the marker hand with the hand mouse's transform, the widgets (on the located surface,
+// else a corner panel; app/widget_view.h) with recent presses lit, debug overlays
+// (contours, fingertips with their finger names, axes) and the HUD.
 #pragma once
 
 #include <memory>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "app/ar_pipeline.h"
+#include "app/widget_view.h"
 #include "render/renderer.h"
 
 namespace handar {
@@ -49,7 +51,6 @@ class ArView {
     cv::Matx44d on_palm;
   };
   void AddHandOverlays(const ArPipeline& pipeline, const ViewOptions& options);
-  void AddWidgetPanel(const ArPipeline& pipeline);
   void AddHud(const ArPipeline& pipeline, const HudFigures& hud);
 
   Renderer renderer_;
@@ -59,7 +60,7 @@ class ArView {
   Overlay overlay_;
   cv::Mat tinted_, mask_full_;
   std::vector<cv::Point2f> outline_;
-  std::vector<std::pair<std::string, double>> lit_;  // widget id, time of its press
+  WidgetView widget_view_;
   char text_[160];
 };
 
