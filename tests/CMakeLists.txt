@@ -24,7 +24,9 @@ add_executable(handar_tests
   app/surface_cli_test.cc
   app/command_mapper_test.cc
   app/live_cli_test.cc
-  vision/square_morphology_test.cc)
+  vision/square_morphology_test.cc
+  app/surface_mesh_test.cc
+  app/widget_view_test.cc)
 target_link_libraries(handar_tests PRIVATE handar_app handar_synth GTest::gtest GTest::gtest_main)
 target_compile_definitions(handar_tests PRIVATE
   HANDAR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

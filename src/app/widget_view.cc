@@ -50,6 +50,22 @@ OverlayWidget WidgetView::SurfaceQuad(const Widget& widget, const RigidPose& sur
   return QuadAt(Inset(r, kGapMm), z, surface_to_camera);
 }
 
+// Ray casts into a mesh cost a pass over its triangles: the widgets' heights are cast once
+// per layout and mesh, a touch's once when it is first drawn.
+const std::vector<double>& WidgetView::Heights(const WidgetLayout& layout,
+                                               const SurfaceMesh& mesh) {
+  if (&layout != height_layout_ || &mesh != height_mesh_ ||
+      heights_.size() != layout.widgets.size()) {
+    heights_.clear();
+    for (const Widget& w : layout.widgets)
+      heights_.push_back(
+          MeshHeight(mesh, w.rect_mm.x + w.rect_mm.width / 2, w.rect_mm.y + w.rect_mm.height / 2));
+    height_layout_ = &layout;
+    height_mesh_ = &mesh;
+  }
+  return heights_;
+}
+
 void WidgetView::Add(const WidgetLayout& layout, const SurfaceMapping* surface,
                      const std::vector<WidgetPress>& presses,
                      const std::vector<TouchEvent>& touches, double now, Overlay* overlay) {
@@ -64,9 +80,10 @@ void WidgetView::Add(const WidgetLayout& layout, const SurfaceMapping* surface,
 
 void WidgetView::Remember(const std::vector<WidgetPress>& presses,
                           const std::vector<TouchEvent>& touches, double now) {
-  for (const TouchEvent& touch : touches) recent_.push_back({"", touch.t, touch.surface_mm});
+  for (const TouchEvent& touch : touches)
+    recent_.push_back({"", touch.t, touch.surface_mm, std::nullopt});
   for (const WidgetPress& press : presses) {
-    recent_.push_back({press.widget, press.t, press.surface_mm});
+    recent_.push_back({press.widget, press.t, press.surface_mm, std::nullopt});
     if (!press.value) continue;
     auto known = std::find_if(slider_values_.begin(), slider_values_.end(),
                               [&](const auto& v) { return v.first == press.widget; });
@@ -90,9 +107,12 @@ bool WidgetView::Lit(const std::string& id) const {
 void WidgetView::AddOnSurface(const WidgetLayout& layout, const SurfaceMapping& surface,
                               Overlay* overlay) {
   const RigidPose& pose = *surface.surface_to_visible;
+  const std::vector<double>& heights = Heights(layout, surface.mesh);
   char text[96];
-  for (const Widget& w : layout.widgets) {
-    OverlayWidget quad = SurfaceQuad(w, pose, surface.mesh);
+  for (size_t i = 0; i < layout.widgets.size(); ++i) {
+    const Widget& w = layout.widgets[i];
+    const double z = heights[i];
+    OverlayWidget quad = QuadAt(Inset(w.rect_mm, kGapMm), z, pose);
     const bool lit = Lit(w.id);
     quad.background = lit ? kLitKey : kKey;
     quad.alpha = kKeyAlpha;
@@ -110,8 +130,6 @@ void WidgetView::AddOnSurface(const WidgetLayout& layout, const SurfaceMapping& 
     overlay->AddWidget(quad);
     if (known == slider_values_.end() || known->second <= 0) continue;
     const cv::Rect2d track = Inset(w.rect_mm, kGapMm);
-    const double z =
-        MeshHeight(surface.mesh, track.x + track.width / 2, track.y + track.height / 2);
     OverlayWidget fill = QuadAt(FilledPart(track, known->second), z - kFillLiftMm, pose);
     fill.background = kFill;
     fill.alpha = kFillAlpha;
@@ -120,10 +138,11 @@ void WidgetView::AddOnSurface(const WidgetLayout& layout, const SurfaceMapping& 
   }
   // Where recent touches landed on the surface, as seen by this camera.
   std::vector<cv::Point3d> points;
-  for (const Recent& r : recent_)
-    if (r.widget.empty())
-      points.emplace_back(r.surface_mm.x, r.surface_mm.y,
-                          MeshHeight(surface.mesh, r.surface_mm.x, r.surface_mm.y));
+  for (Recent& r : recent_) {
+    if (!r.widget.empty()) continue;
+    if (!r.height) r.height = MeshHeight(surface.mesh, r.surface_mm.x, r.surface_mm.y);
+    points.emplace_back(r.surface_mm.x, r.surface_mm.y, *r.height);
+  }
   if (points.empty()) return;
   std::vector<cv::Point2d> pixels;
   const cv::Matx33d k(camera_.fx, 0, camera_.cx, 0, camera_.fy, camera_.cy, 0, 0, 1);

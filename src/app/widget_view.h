@@ -48,7 +48,9 @@ class WidgetView {
     std::string widget;  // empty for a touch
     double t;
     cv::Point2d surface_mm;
+    std::optional<double> height;  // the mesh's z there, once cast
   };
+  const std::vector<double>& Heights(const WidgetLayout& layout, const SurfaceMesh& mesh);
   void Remember(const std::vector<WidgetPress>& presses, const std::vector<TouchEvent>& touches,
                 double now);
   bool Lit(const std::string& id) const;
@@ -59,6 +61,9 @@ class WidgetView {
   std::vector<Recent> recent_;                                 // presses and touches
   std::vector<std::pair<std::string, double>> slider_values_;  // id, last value
   std::vector<cv::Point2f> outline_;
+  std::vector<double> heights_;  // of the widgets of height_layout_ on height_mesh_
+  const WidgetLayout* height_layout_ = nullptr;
+  const SurfaceMesh* height_mesh_ = nullptr;
   bool on_surface_ = false;
 };
 
