@@ -71,7 +71,7 @@ void AddDemoCommand(CLI::App& app, int* exit_code) {
   command->add_option("--camera", options->camera, "camera device (default: the first found)");
   command->add_option("--out", options->out, "output folder (default demo-output)");
   command->add_option("--input", options->input,
-                      "demo input folder (frames/, thermal/, intrinsics.yml, widgets.json; "
+                      "demo input folder (frames/, thermal/, intrinsics.yml, widgets.json, surface.yml; "
                       "default assets/demo)");
   command->add_flag("--headless", options->headless, "no window even with a display");
   command->add_option("--frames", options->frames, "live: stop after this many frames");
