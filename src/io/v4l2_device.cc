@@ -80,12 +80,16 @@ std::unique_ptr<V4l2Device> OpenV4l2Device(const std::string& path) {
     if (error == EACCES || error == EPERM)
       throw InputError("permission denied opening " + path +
                        " (is your user in the 'video' group?)");
-    if (error == EBUSY) throw RuntimeFailure(path + " is busy (another program is using it)");
+    if (error == EBUSY) ThrowDeviceBusy(path);
     if (error == ENODEV || error == ENXIO)
       throw InputError("no camera found at " + path + " (device not present)");
     throw RuntimeFailure("cannot open " + path + ": " + std::strerror(error));
   }
   return std::make_unique<KernelV4l2Device>(fd, path);
+}
+
+void ThrowDeviceBusy(const std::string& path) {
+  throw InputError("device " + path + " is busy (in use by another program)");
 }
 
 std::vector<std::string> ListVideoDeviceNodes(const std::string& dev_dir) {

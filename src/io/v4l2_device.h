@@ -33,9 +33,16 @@ class V4l2Device {
 };
 
 // Opens a device node for capture (non-blocking; closed by the destructor). Throws
-// InputError when the path does not exist ("no camera ..."), is not a device node or may
-// not be opened (permission), RuntimeFailure when it is busy or fails otherwise.
+// InputError when the path does not exist ("no camera ..."), is not a device node, may
+// not be opened (permission) or is busy (ThrowDeviceBusy); RuntimeFailure when it fails
+// otherwise.
 std::unique_ptr<V4l2Device> OpenV4l2Device(const std::string& path);
+
+// EBUSY from open, VIDIOC_S_FMT, VIDIOC_S_PARM or VIDIOC_REQBUFS: another program holds the
+// camera. One message wherever it is seen, "device /dev/videoN is busy (in use by another
+// program)", and exit 2 (InputError): the user must pick another device or close the
+// other program.
+[[noreturn]] void ThrowDeviceBusy(const std::string& path);
 
 // The video device nodes (videoN) of `dev_dir`, by number: /dev/video0, /dev/video1, ...
 std::vector<std::string> ListVideoDeviceNodes(const std::string& dev_dir = "/dev");

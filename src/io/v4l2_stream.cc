@@ -18,8 +18,7 @@ constexpr int kWaitSliceMs = 100;
 
 // The error of an ioctl that sets the stream up, as the exception a user can act on.
 [[noreturn]] void SetupFailed(const std::string& path, const std::string& what, int error) {
-  if (error == EBUSY)
-    throw RuntimeFailure(path + " is busy (another program is capturing from it)");
+  if (error == EBUSY) ThrowDeviceBusy(path);
   if (error == ENODEV) throw InputError("no camera found at " + path + " (it went away)");
   if (error == ENOSPC)
     throw RuntimeFailure(path + ": not enough USB bandwidth for this mode (try a smaller size, " +

@@ -25,7 +25,8 @@ struct V4l2StreamOptions {
 class V4l2Stream {
  public:
   // Sets `mode` (VIDIOC_S_FMT, S_PARM) and starts streaming. Throws InputError when the
-  // driver refuses the format, RuntimeFailure when the device is busy or out of buffers.
+  // driver refuses the format or the device is busy (ThrowDeviceBusy), RuntimeFailure
+  // when it is out of buffers.
   V4l2Stream(std::unique_ptr<V4l2Device> device, const CaptureMode& mode,
              const V4l2StreamOptions& options = {});
   ~V4l2Stream();

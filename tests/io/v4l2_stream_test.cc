@@ -194,10 +194,13 @@ TEST(V4l2Stream, BusyAndFailingSetupIsAClearErrorAndLeavesNothingMapped) {
     ExitCode code;
   };
   const Case cases[] = {
-      {VIDIOC_S_FMT, EBUSY, "/dev/video-fake is busy (another program is capturing from it)",
-       ExitCode::kRuntimeFailure},
-      {VIDIOC_REQBUFS, EBUSY, "/dev/video-fake is busy (another program is capturing from it)",
-       ExitCode::kRuntimeFailure},
+      // A busy camera is one message and exit 2 wherever the driver says so.
+      {VIDIOC_S_FMT, EBUSY, "device /dev/video-fake is busy (in use by another program)",
+       ExitCode::kBadInput},
+      {VIDIOC_S_PARM, EBUSY, "device /dev/video-fake is busy (in use by another program)",
+       ExitCode::kBadInput},
+      {VIDIOC_REQBUFS, EBUSY, "device /dev/video-fake is busy (in use by another program)",
+       ExitCode::kBadInput},
       {VIDIOC_S_FMT, EINVAL, "/dev/video-fake refused the format YUYV", ExitCode::kBadInput},
       {VIDIOC_STREAMON, ENOSPC, "not enough USB bandwidth", ExitCode::kRuntimeFailure},
       {VIDIOC_QBUF, ENODEV, "no camera found at /dev/video-fake (it went away)",
