@@ -28,6 +28,7 @@ namespace handar::gl {
   X(PFNGLFRONTFACEPROC, FrontFace)                             \
   X(PFNGLPIXELSTOREIPROC, PixelStorei)                         \
   X(PFNGLREADPIXELSPROC, ReadPixels)                           \
+  X(PFNGLGETINTEGERVPROC, GetIntegerv)                         \
   X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                 \
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                 \
   X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)           \

@@ -53,11 +53,11 @@ class RenderContext {
   void Unbind();
 
  private:
-  // glReadPixels of the whole frame in `format`/`type` into `out` (`cv_type`), flipped
-  // to top row first; `what` names the read in a GL error.
-  void ReadBuffer(unsigned format, unsigned type, int cv_type, const char* what, cv::Mat* out);
+  // glReadPixels of the whole frame in `format`/`type` into read_ (`cv_type`), bottom
+  // row first as GL has it; `what` names the read in a GL error.
+  void ReadBuffer(unsigned format, unsigned type, int cv_type, const char* what);
 
-  cv::Mat flipped_;  // read-back scratch, reused frame to frame
+  cv::Mat read_, bgr_;  // read-back scratch, reused frame to frame
 };
 
 // Off-screen core-profile 3.3 context on llvmpipe. Pins llvmpipe to one thread

@@ -70,6 +70,7 @@ struct Renderer::Impl {
   std::vector<DrawItem> items;
   std::vector<OverlayWidget> widgets;
   std::vector<OverlayVertex> overlay_vertices;
+  std::vector<float> positions, styles, uvs, colors;  // overlay upload scratch, reused
 };
 
 Renderer::Renderer(RenderContext* context, const Options& options) : context_(context) {
@@ -238,7 +239,7 @@ void Renderer::Impl::DrawWidgets() {
 
 void Renderer::Impl::DrawImageOverlays() {
   if (overlay_vertices.empty()) return;
-  std::vector<float> positions, styles, uvs, colors;
+  positions.clear(), styles.clear(), uvs.clear(), colors.clear();
   for (const OverlayVertex& v : overlay_vertices) {
     positions.insert(positions.end(), {v.position.x, v.position.y, 0.0f});
     styles.insert(styles.end(), {v.style, 0.0f, 0.0f});
