@@ -130,14 +130,16 @@ void ArView::AddHud(const ArPipeline& pipeline, const HudFigures& hud) {
   const HandPose& pose = pipeline.pose();
   std::snprintf(text_, sizeof text_, "%.1f fps  %.1f ms  latency %.1f ms", hud.fps,
                 hud.processing_ms, hud.latency_ms);
-  overlay_.AddText({8, 20}, text_, 16, kWhite);
-  overlay_.AddText({8, 40}, pose.tracked ? "tracked" : std::string(PoseStatusName(pose.status)),
-                   16, pose.tracked ? kGreen : kRed);
+  hud_line_ = text_;  // into a string that keeps its capacity: no allocation per frame
+  overlay_.AddText({8, 20}, hud_line_, 16, kWhite);
+  hud_line_ = pose.tracked ? std::string_view("tracked") : PoseStatusName(pose.status);
+  overlay_.AddText({8, 40}, hud_line_, 16, pose.tracked ? kGreen : kRed);
   const auto& active = pipeline.active_gesture();
   std::snprintf(text_, sizeof text_, "gesture: %s  scale %.2f  model %s",
                 active ? active->c_str() : "-", pipeline.model_transform().scale,
                 models_[current_].name.c_str());
-  overlay_.AddText({8, 60}, text_, 16, active ? kYellow : kWhite);
+  hud_line_ = text_;
+  overlay_.AddText({8, 60}, hud_line_, 16, active ? kYellow : kWhite);
   if (!hud.note.empty()) overlay_.AddText({8, 80}, hud.note, 16, kYellow);
 }
 

@@ -61,6 +61,7 @@ class ArView {
   std::vector<cv::Point2f> outline_;
   std::vector<std::pair<std::string, double>> lit_;  // widget id, time of its press
   char text_[160];
+  std::string hud_line_;  // a HUD line, reused frame to frame
 };
 
 }  // namespace handar

@@ -5,7 +5,11 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -87,8 +91,126 @@ std::unique_ptr<EventSink> OpenUdp(const std::string& spec) {
   return std::make_unique<UdpSink>(rest.substr(0, colon), port, spec);
 }
 
-nlohmann::ordered_json Event(const char* type, double t, int64_t frame) {
-  return {{"event", type}, {"t", RoundTo(t, 0.0001)}, {"frame", frame}};
+// One event line built in a buffer that keeps its capacity, so writing a frame's events
+// allocates nothing once the longest line has been seen (per-frame paths reuse buffers).
+// Numbers print as nlohmann::json prints them (shortest round trip, ".0" on whole
+// numbers, null when not finite), rounded as the other JSON outputs round.
+class EventLine {
+ public:
+  EventLine& Begin(const char* event, double t, int64_t frame) {
+    line_.clear();
+    line_ += "{\"event\":\"";
+    line_ += event;
+    line_ += '"';
+    return Key("t").Number(RoundTo(t, 0.0001)).Key("frame").Int(frame);
+  }
+  EventLine& Key(const char* key) {
+    line_ += ",\"";
+    line_ += key;
+    line_ += "\":";
+    return *this;
+  }
+  EventLine& Number(double value) {
+    if (!std::isfinite(value)) {
+      line_ += "null";
+      return *this;
+    }
+    char text[32];
+    const auto fixed =
+        std::abs(value) < 1e15 ? std::chars_format::fixed : std::chars_format::general;
+    const std::string_view number(text,
+                                  std::to_chars(text, text + sizeof text, value, fixed).ptr - text);
+    line_ += number;
+    if (number.find_first_of(".e") == std::string_view::npos) line_ += ".0";
+    return *this;
+  }
+  EventLine& Int(int64_t value) {
+    char text[24];
+    line_.append(text,
+                 static_cast<size_t>(std::to_chars(text, text + sizeof text, value).ptr - text));
+    return *this;
+  }
+  EventLine& Bool(bool value) {
+    line_ += value ? "true" : "false";
+    return *this;
+  }
+  EventLine& String(std::string_view value) {
+    line_ += '"';
+    for (const char c : value) {
+      if (c == '"' || c == '\\') {
+        line_ += '\\';
+        line_ += c;
+      } else if (static_cast<unsigned char>(c) < 0x20) {
+        char escaped[8];
+        std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
+        line_ += escaped;
+      } else {
+        line_ += c;
+      }
+    }
+    line_ += '"';
+    return *this;
+  }
+  // [x, y] (rounded to `step`).
+  EventLine& Pair(double x, double y, double step = 0.01) {
+    line_ += '[';
+    Number(RoundTo(x, step));
+    line_ += ',';
+    Number(RoundTo(y, step));
+    line_ += ']';
+    return *this;
+  }
+  EventLine& Vec3(const cv::Vec3d& v, double step) {
+    line_ += '[';
+    for (int i = 0; i < 3; ++i) {
+      if (i) line_ += ',';
+      Number(RoundTo(v[i], step));
+    }
+    line_ += ']';
+    return *this;
+  }
+  EventLine& Null() {
+    line_ += "null";
+    return *this;
+  }
+  EventLine& Raw(const char* text) {
+    line_ += text;
+    return *this;
+  }
+  const std::string& End() {
+    line_ += '}';
+    return line_;
+  }
+
+ private:
+  std::string line_;
+};
+
+// The pose line of `handar pose` (PoseJson, same fields in the same order) after
+// "event":"pose".
+const std::string& PoseLine(const HandPose& pose, const Hand* hand, const Frame& frame,
+                            EventLine* line) {
+  line->Begin("pose", frame.t, frame.index);
+  line->Key("tracked").Bool(pose.tracked);
+  if (pose.tracked) {
+    line->Key("rvec").Vec3(pose.rvec, 1e-5).Key("tvec").Vec3(pose.tvec, 0.01);
+    line->Key("reproj_px").Number(RoundTo(pose.reproj_px, 0.001));
+  } else {
+    line->Key("rvec").Null().Key("tvec").Null().Key("reproj_px").Null();
+  }
+  line->Key("fingertips").Raw("[");
+  if (hand)
+    for (size_t i = 0; i < hand->fingertips.size(); ++i) {
+      if (i) line->Raw(",");
+      line->Pair(hand->fingertips[i].position.x, hand->fingertips[i].position.y);
+    }
+  line->Raw("]").Key("palm_faces_camera");
+  if (pose.tracked)
+    line->Bool(pose.palm_faces_camera);
+  else
+    line->Null();
+  line->Key("inliers").Int(pose.inliers).Key("status").String(PoseStatusName(pose.status));
+  return line->End();
 }
 
 }  // namespace
@@ -109,42 +231,40 @@ void EventFanout::Close() {
 
 void WriteFrameEvents(const ArPipeline& pipeline, const Frame& frame, EventSink* sink,
                       EventCounts* counts) {
+  thread_local EventLine line;
   const HandPose& pose = pipeline.pose();
-  if (pose.found) sink->Write(Event("found", frame.t, frame.index).dump());
-  if (pose.lost) sink->Write(Event("lost", frame.t, frame.index).dump());
-  if (pose.tracked) {
-    nlohmann::ordered_json line = {{"event", "pose"}};
-    line.update(PoseJson(frame.index, frame.t, pose, pipeline.marker_hand()));
-    sink->Write(line.dump());
-  }
+  if (pose.found) sink->Write(line.Begin("found", frame.t, frame.index).End());
+  if (pose.lost) sink->Write(line.Begin("lost", frame.t, frame.index).End());
+  if (pose.tracked) sink->Write(PoseLine(pose, pipeline.marker_hand(), frame, &line));
   const GestureDebouncer::Change& change = pipeline.gesture_change();
-  if (change.ended) {
-    auto line = Event("gesture_end", frame.t, frame.index);
-    line["gesture"] = *change.ended;
-    sink->Write(line.dump());
-  }
-  if (change.started) {
-    auto line = Event("gesture_start", frame.t, frame.index);
-    line["gesture"] = *change.started;
-    line["score"] = RoundTo(pipeline.gesture_scores().score, 0.0001);
-    sink->Write(line.dump());
-  }
-  for (const TouchEvent& touch : pipeline.touches()) {
-    auto line = Event("touch", touch.t, touch.frame);
-    line["x"] = RoundTo(touch.px.x);
-    line["y"] = RoundTo(touch.px.y);
-    line["radius_px"] = RoundTo(touch.radius_px);
-    line["surface_mm"] = {RoundTo(touch.surface_mm.x), RoundTo(touch.surface_mm.y)};
-    line["video_frame"] = frame.index;
-    sink->Write(line.dump());
-  }
+  if (change.ended)
+    sink->Write(
+        line.Begin("gesture_end", frame.t, frame.index).Key("gesture").String(*change.ended).End());
+  if (change.started)
+    sink->Write(line.Begin("gesture_start", frame.t, frame.index)
+                    .Key("gesture")
+                    .String(*change.started)
+                    .Key("score")
+                    .Number(RoundTo(pipeline.gesture_scores().score, 0.0001))
+                    .End());
+  for (const TouchEvent& touch : pipeline.touches())
+    sink->Write(line.Begin("touch", touch.t, touch.frame)
+                    .Key("x")
+                    .Number(RoundTo(touch.px.x))
+                    .Key("y")
+                    .Number(RoundTo(touch.px.y))
+                    .Key("radius_px")
+                    .Number(RoundTo(touch.radius_px))
+                    .Key("surface_mm")
+                    .Pair(touch.surface_mm.x, touch.surface_mm.y)
+                    .Key("video_frame")
+                    .Int(frame.index)
+                    .End());
   for (const WidgetPress& press : pipeline.presses()) {
-    auto line = Event("press", press.t, press.frame);
-    line["widget"] = press.widget;
-    line["surface_mm"] = {RoundTo(press.surface_mm.x), RoundTo(press.surface_mm.y)};
-    if (press.value) line["value"] = RoundTo(*press.value, 0.001);
-    line["video_frame"] = frame.index;
-    sink->Write(line.dump());
+    line.Begin("press", press.t, press.frame).Key("widget").String(press.widget);
+    line.Key("surface_mm").Pair(press.surface_mm.x, press.surface_mm.y);
+    if (press.value) line.Key("value").Number(RoundTo(*press.value, 0.001));
+    sink->Write(line.Key("video_frame").Int(frame.index).End());
   }
   if (!counts) return;
   ++counts->frames;

@@ -1,9 +1,9 @@
 #include "app/live_loop.h"
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <deque>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
@@ -31,7 +31,9 @@ double MsSince(Clock::time_point t) {
 }
 
 // Thermal frames from a live camera: read on a thread of their own, queued (a few at
-// most: older ones are dropped) and handed out by time.
+// most: older ones are dropped) and handed out by time. The queue is a ring of frames
+// whose buffers are reused (a frame handed out swaps buffers with the caller's), so the
+// steady state copies each frame once and allocates nothing.
 class LiveThermalFeed : public ThermalFeed {
  public:
   explicit LiveThermalFeed(std::unique_ptr<FrameSource> source)
@@ -42,9 +44,10 @@ class LiveThermalFeed : public ThermalFeed {
   }
   bool Next(double up_to_t, Frame* frame) override {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (queue_.empty() || queue_.front().t > up_to_t) return false;
-    std::swap(*frame, queue_.front());
-    queue_.pop_front();
+    if (queued_ == 0 || ring_[first_].t > up_to_t) return false;
+    std::swap(*frame, ring_[first_]);
+    first_ = (first_ + 1) % kMaxQueued;
+    --queued_;
     return true;
   }
 
@@ -55,8 +58,13 @@ class LiveThermalFeed : public ThermalFeed {
       Frame frame;
       while (source_->Read(frame)) {
         std::lock_guard<std::mutex> lock(mutex_);
-        queue_.push_back(Frame{frame.image.clone(), frame.t, frame.index});
-        if (queue_.size() > kMaxQueued) queue_.pop_front();
+        if (queued_ == kMaxQueued) first_ = (first_ + 1) % kMaxQueued, --queued_;
+        // A copy: the source may hand out a buffer it reuses for the next frame.
+        Frame& slot = ring_[(first_ + queued_) % kMaxQueued];
+        frame.image.copyTo(slot.image);
+        slot.t = frame.t;
+        slot.index = frame.index;
+        ++queued_;
       }
     } catch (const std::exception& e) {
       std::cerr << "handar: thermal camera stopped: " << e.what() << "\n";
@@ -64,7 +72,8 @@ class LiveThermalFeed : public ThermalFeed {
   }
   std::unique_ptr<FrameSource> source_;
   std::mutex mutex_;
-  std::deque<Frame> queue_;
+  std::array<Frame, kMaxQueued> ring_;
+  size_t first_ = 0, queued_ = 0;
   std::thread thread_;
 };
 

@@ -3,6 +3,6 @@
 # only).
 add_executable(handar_alloc_tests steady_state_alloc_test.cc counting_allocator.cc)
 target_include_directories(handar_alloc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(handar_alloc_tests PRIVATE handar_vision handar_gesture handar_thermal
-  handar_synth GTest::gtest GTest::gtest_main)
+target_link_libraries(handar_alloc_tests PRIVATE handar_app handar_vision handar_gesture
+  handar_thermal handar_synth GTest::gtest GTest::gtest_main)
 gtest_discover_tests(handar_alloc_tests DISCOVERY_TIMEOUT 60)

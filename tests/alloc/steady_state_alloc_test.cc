@@ -12,11 +12,14 @@
 #include <vector>
 
 #include "alloc/counting_allocator.h"
+#include "app/ar_session.h"
+#include "app/events.h"
 #include "core/paths.h"
 #include "gesture/gesture_classifier.h"
 #include "gesture/gesture_hand.h"
 #include "gesture/hand_template.h"
 #include "gesture/template_store.h"
+#include "synth/scene_generator.h"
 #include "synth/silhouette.h"
 #include "synth/thermal_protocol.h"
 #include "synth/thermal_scene.h"
@@ -54,6 +57,10 @@ constexpr Budget kHandPose = {6650, "cv::solvePnP"};
 constexpr Budget kGesture = {1390, "HandNormalizer's OpenCV calls"};
 // connected components and per-region vectors.
 constexpr Budget kTouch = {3885, "region labelling"};
+// The live pipeline (app/ar_pipeline: skin, hands, pose, gesture, commands, thermal touches,
+// widget presses) and its events: the stages' own allocations above (solvePnP the most),
+// nothing of its own.
+constexpr Budget kLivePipeline = {0, "the stages' (see the budgets above)"};
 
 void ExpectWithin(int64_t allocations, const Budget& budget) {
   EXPECT_LE(allocations, budget.allocations)
@@ -233,6 +240,93 @@ TEST_F(SteadyStateAllocations, TouchDetector) {
                                   detector.Process(frames[i % n], i / spec.fps, i, &events);
                                 }),
                kTouch);
+}
+
+// Thermal frames of a recorded cycle handed out by time, as a live thermal camera would
+// (the frames repeat; their times go on).
+class CyclingThermalFeed : public ThermalFeed {
+ public:
+  CyclingThermalFeed(const std::vector<cv::Mat>& frames, double fps) : frames_(frames), fps_(fps) {}
+  bool Next(double up_to_t, Frame* frame) override {
+    if (next_ / fps_ > up_to_t) return false;
+    frame->image = frames_[static_cast<size_t>(next_) % frames_.size()];
+    frame->t = next_ / fps_;
+    frame->index = next_++;
+    return true;
+  }
+
+ private:
+  const std::vector<cv::Mat>& frames_;
+  double fps_;
+  int64_t next_ = 0;
+};
+
+// Counts the bytes of the lines, keeps none.
+class CountingSink : public EventSink {
+ public:
+  void Write(const std::string& line) override { bytes += line.size() + 1, ++lines; }
+  int64_t bytes = 0, lines = 0;
+};
+
+// Two-hand 640x480 frames as the live application sees them: the left hand the marker, the
+// right hand showing zoom_in, then rotate_y (8 frames each, shown 4 times in a row with
+// their own times: 64 frames, about 2 s at 30 fps).
+std::vector<cv::Mat> TwoHandFrames(CameraIntrinsics* camera) {
+  std::vector<cv::Mat> frames;
+  for (const char* gesture : {"zoom_in", "rotate_y"}) {
+    SynthParams params;
+    params.sequence = "two-hands";
+    params.gesture = gesture;
+    SceneGenerator generator(params, 5);
+    cv::Mat image, mask;
+    FrameTruth truth;
+    for (int i = 0; i < 8; ++i) {
+      generator.Render(i, &image, &mask, &truth);
+      for (int k = 0; k < 4; ++k) frames.push_back(image.clone());
+    }
+    *camera = generator.camera();
+  }
+  return frames;
+}
+
+TEST_F(SteadyStateAllocations, LivePipelineWithTouchesAndEvents) {
+  CameraIntrinsics k;
+  const std::vector<cv::Mat> video = TwoHandFrames(&k);
+  CameraModel camera;
+  camera.camera_matrix = cv::Matx33d(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+  camera.image_size = {k.width, k.height};
+  ThermalSceneSpec spec =
+      ProtocolSequence(SimulatedUsers()[0], "paper", ProtocolAction::kTouch, 21);
+  spec.frames = 120;
+  ThermalSceneSimulator sim(spec);
+  std::vector<cv::Mat> thermal;
+  cv::Mat f;
+  double t;
+  while (sim.Next(&f, &t)) thermal.push_back(f.clone());
+  CyclingThermalFeed feed(thermal, spec.fps);
+
+  ArInputs inputs;
+  inputs.widgets = "numpad";
+  const auto pipeline = MakeArPipeline(inputs, Config{}, camera, spec.mm_per_px);
+  pipeline->SetThermal(&feed);
+  CountingSink sink;
+  Frame frame;
+  int64_t tracked = 0, touches = 0;
+  const int n = static_cast<int>(video.size());
+  const int64_t allocations = CountSteadyState(n, [&](int i) {
+    frame.image = video[static_cast<size_t>(i % n)];
+    frame.t = i / 30.0;
+    frame.index = i;
+    pipeline->Process(frame);
+    WriteFrameEvents(*pipeline, frame, &sink);
+    tracked += pipeline->pose().tracked;
+    touches += static_cast<int64_t>(pipeline->touches().size());
+  });
+  // The run did the work the budget is about: poses, touches and their event lines.
+  EXPECT_GT(tracked, 2 * n);
+  EXPECT_GT(touches, 0);
+  EXPECT_GT(sink.lines, tracked);
+  ExpectWithin(allocations, kLivePipeline);
 }
 
 }  // namespace
