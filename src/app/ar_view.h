@@ -62,6 +62,7 @@ class ArView {
   std::vector<cv::Point2f> outline_;
   WidgetView widget_view_;
   char text_[160];
+  std::string hud_line_;  // a HUD line, reused frame to frame
 };
 
 }  // namespace handar
