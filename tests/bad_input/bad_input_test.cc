@@ -7,8 +7,8 @@
 // complete and no temporary file behind.
 //
 // The cases are one table (kCases); add a row for each new subcommand or input. {F} is the
-// folder of broken fixtures written once per run (Fixtures()), {O} an empty output folder
-// per case.
+// folder of broken fixtures (fixtures.h; under ctest written once for all cases), {O} an
+// empty output folder per case.
 #include <gtest/gtest.h>
 #include <sys/mount.h>
 #include <sys/stat.h>
@@ -21,11 +21,12 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "fixtures.h"
 
 #ifndef HANDAR_BINARY
 #error "HANDAR_BINARY must be defined by the build"
@@ -36,9 +37,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kData = HANDAR_TEST_DATA;
-const std::string kSource = HANDAR_SOURCE_DIR;
-const std::string kDigit = kData + "/sign-digits/5/IMG_1123.JPG";
+const std::string& kData = kBadInputData;
+const std::string& kDigit = kBadInputDigit;
 
 struct Case {
   const char* name;
@@ -233,160 +233,34 @@ std::string Read(const fs::path& path) {
   return s.str();
 }
 
-void Write(const fs::path& path, const std::string& content) {
-  fs::create_directories(path.parent_path());
-  std::ofstream(path, std::ios::binary) << content;
-}
-
-uint32_t Crc32(const std::string& bytes) {
-  uint32_t crc = 0xffffffffu;
-  for (unsigned char b : bytes) {
-    crc ^= b;
-    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
-  }
-  return ~crc;
-}
-
-std::string BigEndian(uint32_t v) {
-  return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
-          static_cast<char>(v)};
-}
-
-// A PNG whose header claims `side` x `side` pixels (depth `depth`, grey or RGB) and
-// whose data is far too short.
-std::string HugePng(uint32_t side, int depth, int colour_type) {
-  const auto chunk = [](const std::string& type, const std::string& data) {
-    return BigEndian(static_cast<uint32_t>(data.size())) + type + data +
-           BigEndian(Crc32(type + data));
+// Scratch space of this process (case outputs, the full-disk mount), removed at exit.
+const fs::path& Scratch() {
+  struct Dir {
+    fs::path path = fs::temp_directory_path() / ("handar_bad_input_" + std::to_string(getpid()));
+    Dir() {
+      fs::remove_all(path);
+      fs::create_directories(path);
+    }
+    ~Dir() {  // kept when a case failed, for a look at its outputs
+      std::error_code ec;
+      if (::testing::UnitTest::GetInstance()->Passed()) fs::remove_all(path, ec);
+    }
   };
-  std::string ihdr = BigEndian(side) + BigEndian(side);
-  ihdr += {static_cast<char>(depth), static_cast<char>(colour_type), 0, 0, 0};
-  // A stored (uncompressed) zlib block of 16 zero bytes.
-  const std::string idat = std::string("\x78\x01\x01\x10\x00\xef\xff", 7) + std::string(16, '\0') +
-                           std::string("\x00\x10\x00\x01", 4);
-  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", idat) +
-         chunk("IEND", "");
+  static const Dir dir;
+  return dir.path;
 }
 
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
-
-void WriteThermalFrames(const fs::path& dir, int count) {
-  fs::create_directories(dir);
-  for (int i = 0; i < count; ++i)
-    cv::imwrite((dir / ("frame_00000" + std::to_string(i) + ".png")).string(),
-                cv::Mat(24, 32, CV_16UC1, cv::Scalar(29815 + i)));
-}
-
-fs::path BuildFixtures(const fs::path& f) {
-  fs::remove_all(f);
-  fs::create_directories(f / "empty");
-  fs::create_directories(f / "folder.png");
-  for (const char* name : {"zero.png", "zero.jpg", "zero.yml", "zero.json", "zero.glb"})
-    Write(f / name, "");
-  const cv::Mat photo = cv::imread(kDigit, cv::IMREAD_COLOR);
-  std::vector<uchar> png;
-  cv::imencode(".png", photo, png);
-  Write(f / "truncated.png", std::string(png.begin(), png.begin() + png.size() / 2));
-  const std::string jpeg = Read(kDigit);
-  Write(f / "truncated.jpg", jpeg.substr(0, jpeg.size() / 2));
-  Write(f / "text.jpg", "this is not an image\n");
-  cv::Mat grey;
-  cv::cvtColor(photo, grey, cv::COLOR_BGR2GRAY);
-  cv::imwrite((f / "grey.png").string(), grey);
-  cv::Mat sixteen;
-  photo.convertTo(sixteen, CV_16UC3, 257);
-  cv::imwrite((f / "sixteen.png").string(), sixteen);
-  Write(f / "huge.png", HugePng(100000, 8, 2));
-  Write(f / "unreadable.png", std::string(png.begin(), png.end()));
-  chmod((f / "unreadable.png").c_str(), 0);
-
-  // Template stores.
-  const std::string index = Read(kSource + "/templates/index.json");
-  Write(f / "tpl_zero/index.json", "");
-  Write(f / "tpl_truncated/index.json", index.substr(0, index.size() / 2));
-  Write(f / "tpl_overflow/index.json",
-        R"({"templates":[{"name":"a","file":"a_1.png","frames":1e999}]})");
-  Write(f / "tpl_missing/index.json",
-        R"({"templates":[{"name":"a","file":"gone.png","frames":1}]})");
-  Write(f / "tpl_wrong_size/index.json",
-        R"({"templates":[{"name":"a","file":"small.png","frames":1}]})");
-  cv::imwrite((f / "tpl_wrong_size/small.png").string(), cv::Mat(8, 8, CV_8UC1, cv::Scalar(9)));
-
-  // Camera files and hand models.
-  const std::string yml = Read(kData + "/chessboard/left_intrinsics.yml");
-  Write(f / "good.yml", yml);
-  const std::string fx = "5.3591573396163199e+02, 0., 3.4228315473308373e+02";
-  Write(f / "nan.yml", Replace(yml, fx, ".nan, 0., 3.4228315473308373e+02"));
-  Write(f / "inf.yml", Replace(yml, fx, ".inf, 0., 3.4228315473308373e+02"));
-  Write(f / "nan_distortion.yml", Replace(yml, "-2.6637260909660682e-01", ".nan"));
-  Write(f / "zero_size.yml", Replace(yml, "image_width: 640", "image_width: 0"));
-  Write(f / "huge_size.yml", Replace(yml, "image_width: 640", "image_width: 1000000000"));
-  Write(f / "truncated.yml", yml.substr(0, yml.find("distortion_coefficients") + 30));
-  Write(f / "hand_overflow.json",
-        R"({"format":"handar-hand-model","version":1,"side":"left","units":"mm",)"
-        R"("palm_center":[0,0,0],"fingertips":[[1e999,0,0],[0,1,0],[0,2,0],[0,3,0],[0,4,0]]})");
-  const std::string glb = Read(kSource + "/assets/models/panels.glb");
-  Write(f / "truncated.glb", glb.substr(0, glb.size() / 3));
-
-  // Frame folders: one colour frame of the calibrated size, 16-bit frames.
-  cv::Mat frame(480, 640, CV_8UC3, cv::Scalar(90, 100, 110));
-  fs::create_directories(f / "frames");
-  cv::imwrite((f / "frames/000000.png").string(), frame);
-  fs::create_directories(f / "frames16");
-  cv::Mat frame16;
-  frame.convertTo(frame16, CV_16UC3, 257);
-  cv::imwrite((f / "frames16/000000.png").string(), frame16);
-
-  // Thermal folders.
-  const std::string meta = R"({"fps":9,"mm_per_px":2})";
-  WriteThermalFrames(f / "th_good", 2);
-  Write(f / "th_good/meta.json", meta);
-  Write(f / "th_zero/frame_000000.png", "");
-  Write(f / "th_zero/meta.json", meta);
-  fs::create_directories(f / "th_8bit");
-  cv::imwrite((f / "th_8bit/frame_000000.png").string(), grey);
-  Write(f / "th_8bit/meta.json", meta);
-  Write(f / "th_huge/frame_000000.png", HugePng(100000, 16, 0));
-  Write(f / "th_huge/meta.json", meta);
-  for (const auto& [dir, content] : std::vector<std::pair<std::string, std::string>>{
-           {"th_meta_overflow", R"({"fps":1e999,"mm_per_px":2})"},
-           {"th_meta_nan", R"({"fps":NaN,"mm_per_px":2})"},
-           {"th_meta_negative", R"({"fps":-9,"mm_per_px":2})"}}) {
-    WriteThermalFrames(f / dir, 2);
-    Write(f / dir / "meta.json", content);
-  }
-  WriteThermalFrames(f / "th_stamps_nan", 2);
-  Write(f / "th_stamps_nan/meta.json", R"({"mm_per_px":2})");
-  Write(f / "th_stamps_nan/timestamps.txt", "nan\n0.1\n");
-  WriteThermalFrames(f / "th_stamps_short", 2);
-  Write(f / "th_stamps_short/meta.json", R"({"mm_per_px":2})");
-  Write(f / "th_stamps_short/timestamps.txt", "0\n");
-
-  // Config files.
-  Write(f / "config_truncated.json", R"({"skin": {"cb_min": )");
-  Write(f / "config_overflow.json", R"({"skin": {"cb_min": 1e999}})");
-  Write(f / "config_nan.json", R"({"skin": {"cb_min": NaN}})");
-  Write(f / "config_wrong_type.json", R"({"skin": {"cb_min": "low"}})");
-
-  // Ground truth for eval-pose.
-  Write(f / "gt_not_json/gt.jsonl", "{\"frame\":0,\n");
-  Write(
-      f / "gt_wrong_types/gt.jsonl",
-      R"({"frame":0,"image":"x.png","intrinsics":{"fx":"a","fy":1,"cx":1,"cy":1,"width":64,"height":48}})"
-      "\n");
-  Write(f / "gt_missing/gt.jsonl", R"({"frame":0,"image":"x.png"})"
-                                   "\n");
-  return f;
-}
-
+// The fixtures ctest wrote once (HANDAR_BAD_INPUT_FIXTURES, see CMakeLists.txt), else
+// (the executable run by hand) written for this process under Scratch().
 const fs::path& Fixtures() {
-  static const fs::path dir =
-      BuildFixtures(fs::temp_directory_path() / ("handar_bad_input_" + std::to_string(getpid())));
+  static const fs::path dir = [] {
+    if (const char* shared = std::getenv("HANDAR_BAD_INPUT_FIXTURES")) {
+      if (!fs::exists(fs::path(shared) / "complete"))
+        throw std::runtime_error(std::string(shared) + " lacks the fixtures (bad_input_fixtures)");
+      return fs::path(shared);
+    }
+    return BuildBadInputFixtures(Scratch() / "fixtures");
+  }();
   return dir;
 }
 
@@ -445,8 +319,7 @@ class BadInput : public ::testing::TestWithParam<Case> {};
 
 TEST_P(BadInput, OneErrorLineDocumentedExitCodeNoPartialOutput) {
   const Case& c = GetParam();
-  const fs::path out = Fixtures().parent_path() /
-                       ("handar_bad_input_out_" + std::to_string(getpid()) + "_" + c.name);
+  const fs::path out = Scratch() / ("out_" + std::string(c.name));
   fs::remove_all(out);
   fs::create_directories(out);
   const RunResult run = Handar(Substitute(c.args, out), out);
@@ -464,7 +337,7 @@ TEST(BadInputFiles, UnreadableFile) {
   const fs::path file = Fixtures() / "unreadable.png";
   if (access(file.c_str(), R_OK) == 0)
     GTEST_SKIP() << "running as root: a mode-000 file stays readable, nothing to test";
-  const fs::path out = Fixtures() / "unreadable_out";
+  const fs::path out = Scratch() / "unreadable_out";
   fs::create_directories(out);
   ExpectOneErrorLine(Handar("detect " + file.string(), out), 2, "unreadable.png", out);
   ExpectOneErrorLine(Handar("config --config " + file.string(), out), 2, "unreadable.png", out);
@@ -476,7 +349,7 @@ TEST(BadInputFiles, UnreadableFile) {
 class FullDisk : public ::testing::Test {
  protected:
   void SetUp() override {
-    mount_ = Fixtures().parent_path() / ("handar_full_disk_" + std::to_string(getpid()));
+    mount_ = Scratch() / "full_disk";
     fs::create_directories(mount_);
     if (mount("tmpfs", mount_.c_str(), "tmpfs", 0, "size=256k") != 0) {
       fs::remove(mount_);
@@ -498,7 +371,7 @@ class FullDisk : public ::testing::Test {
   // Runs `args` ({O} is the full disk) and checks the runtime failure contract.
   void ExpectWriteFailure(const std::string& args, const std::vector<std::string>& absent) {
     SCOPED_TRACE(args);
-    const fs::path log = Fixtures() / "full_disk_log";
+    const fs::path log = Scratch() / "full_disk_log";
     fs::create_directories(log);
     std::string command = args;
     for (size_t at; (at = command.find("{O}")) != std::string::npos;)
