@@ -76,12 +76,17 @@ clean:
 
 # Hardening (README "Hardening"). The whole suite under AddressSanitizer and
 # UndefinedBehaviorSanitizer in its own build directory; suppressions in .sanitizers/.
+# -O1 (not the release -O2) halves the compile time and keeps sanitizer stacks exact;
+# only the executables ctest runs are built (no benchmarks, evaluations or tools).
 ASAN_BUILD ?= build-asan
 SANITIZE_FLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+ASAN_TARGETS = handar handar_tests handar_render_tests handar_io_tests handar_synth_tests \
+  handar_contacts_tests handar_alloc_tests handar_bad_input_tests handar_bad_input_fixtures \
+  handar_fuzz_replay live_soak
 test-asan: deps
-	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Asan -DCMAKE_CXX_FLAGS_ASAN="-O1 -g -DNDEBUG" \
 	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" >/dev/null
-	@cmake --build $(ASAN_BUILD) -j $(JOBS)
+	@cmake --build $(ASAN_BUILD) -j $(JOBS) --target $(ASAN_TARGETS)
 	cd $(ASAN_BUILD) && ASAN_OPTIONS="$$(cat $(CURDIR)/.sanitizers/asan_options)" \
 	  LSAN_OPTIONS="suppressions=$(CURDIR)/.sanitizers/lsan.supp:print_suppressions=0" \
 	  UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
@@ -92,12 +97,14 @@ test-asan: deps
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_FLAGS = -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+# A subset: make fuzz FUZZ_TARGETS="frame_convert hand_model" (names of tests/fuzz/).
+FUZZ_TARGETS ?= gltf config template_index camera_yaml hand_model thermal_meta thermal_frame frame_convert
 fuzz: deps
 	@cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
 	  -DHANDAR_LIBFUZZER=ON -DCMAKE_CXX_FLAGS="$(FUZZ_FLAGS)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
-	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_targets
-	scripts/run-fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target $(addprefix fuzz_,$(FUZZ_TARGETS))
+	scripts/run-fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
 # clang-tidy over src/ with the checks of .clang-tidy (each with its reason); any finding fails.
 tidy: configure

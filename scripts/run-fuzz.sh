@@ -2,16 +2,27 @@
 # Runs every libFuzzer target of a `make fuzz` build for a bounded time, each on a working
 # copy of its corpus (tests/fuzz/<target>/ seeds it; the source tree is not written), and
 # prints executions and crashes per target. Exit 1 when any target crashed.
-#   scripts/run-fuzz.sh BUILD_DIR SECONDS_PER_TARGET
+#   scripts/run-fuzz.sh BUILD_DIR SECONDS_PER_TARGET [TARGET...]   (default: every target built)
 set -uo pipefail
 build=$1
 seconds=$2
+shift 2
 src=$(cd "$(dirname "$0")/.." && pwd)
 status=0
 printf '%-16s %12s %8s %s\n' target executions crashes artifacts
-for exe in "$build"/tests/fuzz/fuzz_*; do
-  [ -x "$exe" ] || continue
+if [ $# -gt 0 ]; then
+  exes=()
+  for target in "$@"; do exes+=("$build/tests/fuzz/fuzz_$target"); done
+else
+  exes=("$build"/tests/fuzz/fuzz_*)
+fi
+for exe in "${exes[@]}"; do
   target=${exe##*/fuzz_}
+  if [ ! -x "$exe" ]; then
+    printf '%-16s not built\n' "$target"
+    status=1
+    continue
+  fi
   corpus=$build/fuzz-corpus/$target
   artifacts=$build/fuzz-artifacts/$target
   mkdir -p "$corpus" "$artifacts"

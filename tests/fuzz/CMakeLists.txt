@@ -10,6 +10,16 @@ set(HANDAR_FUZZ_TARGETS
   thermal_frame
   frame_convert)
 set(HANDAR_FUZZ_LIBS handar_app)  # config.cc needs every stage; the others need less
+# The libraries of each libFuzzer executable: only what its parser needs, so `make fuzz`
+# builds a target without the whole application (config excepted).
+set(HANDAR_FUZZ_LIBS_gltf handar_render)
+set(HANDAR_FUZZ_LIBS_config handar_app)
+set(HANDAR_FUZZ_LIBS_template_index handar_gesture)
+set(HANDAR_FUZZ_LIBS_camera_yaml handar_vision)
+set(HANDAR_FUZZ_LIBS_hand_model handar_vision)
+set(HANDAR_FUZZ_LIBS_thermal_meta handar_thermal)
+set(HANDAR_FUZZ_LIBS_thermal_frame handar_thermal)
+set(HANDAR_FUZZ_LIBS_frame_convert handar_io)
 set(HANDAR_FUZZ_MUTATIONS 3000 CACHE STRING "random mutations per fuzz target in ctest")
 
 option(HANDAR_LIBFUZZER "build one libFuzzer executable per target (clang, make fuzz)" OFF)
@@ -20,7 +30,7 @@ target_link_libraries(handar_fuzz_support PUBLIC handar_core)
 if(HANDAR_LIBFUZZER)
   foreach(target ${HANDAR_FUZZ_TARGETS})
     add_executable(fuzz_${target} ${target}_fuzz.cc libfuzzer_main.cc)
-    target_link_libraries(fuzz_${target} PRIVATE handar_fuzz_support ${HANDAR_FUZZ_LIBS})
+    target_link_libraries(fuzz_${target} PRIVATE handar_fuzz_support ${HANDAR_FUZZ_LIBS_${target}})
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
   add_custom_target(fuzz_targets)
