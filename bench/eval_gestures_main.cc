@@ -1,9 +1,12 @@
 // `make eval-gestures`: the five default gestures on the sign-digit photos, by the
 // paper's protocol and by leave-one-out, with confusion matrices.
 //   eval_gestures [DIR] [--config FILE] [--per-template N] [--misses] [--mosaic PNG] [--synth]
-//                 [--none-templates RUNS]
+//                 [--none-templates RUNS] [--test-seed SEED] [--none-digits]
 // --synth adds the synthetic-scene protocol (a few minutes); --none-templates sets how
-// many runs of no-command shapes give it rejection templates (default 0: none).
+// many runs of no-command shapes give it rejection templates (default 0: none);
+// --test-seed the first seed of the classified runs (5000; 3000 for validation runs);
+// --none-digits adds the photos of digits 4 and 6-9 (no command) to both photo protocols
+// as rejection templates and as photos that should get no command.
 #include <algorithm>
 #include <cstring>
 #include <iostream>
@@ -18,7 +21,7 @@
 
 int main(int argc, char** argv) {
   std::string root = handar::DataPath("tests/data/sign-digits"), config_path, mosaic;
-  bool misses = false, synth = false;
+  bool misses = false, synth = false, none_digits = false;
   int per_template = 6;
   handar::SynthGestureSetup setup;
   for (int i = 1; i < argc; ++i) {
@@ -30,6 +33,10 @@ int main(int argc, char** argv) {
       mosaic = argv[++i];
     else if (!std::strcmp(argv[i], "--none-templates") && i + 1 < argc)
       setup.none_template_runs = std::stoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--test-seed") && i + 1 < argc)
+      setup.test_seed = std::stoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--none-digits"))
+      none_digits = true;
     else if (!std::strcmp(argv[i], "--synth"))
       synth = true;
     else if (!std::strcmp(argv[i], "--misses"))
@@ -42,13 +49,16 @@ int main(int argc, char** argv) {
         config_path.empty() ? handar::Config{} : handar::LoadConfig(config_path);
     const auto samples = handar::LoadGestureSamples(root, config.features, config.hand_template);
     if (!mosaic.empty()) cv::imwrite(mosaic, handar::SampleMosaic(samples));
-    const auto paper = handar::PaperProtocol(samples, per_template, config.classifier);
+    const auto none =
+        none_digits ? handar::LoadNoCommandSamples(root, config.features, config.hand_template)
+                    : std::vector<handar::GestureSample>{};
+    const auto paper = handar::PaperProtocol(samples, per_template, config.classifier, none);
     std::cout << "paper protocol: templates from the first " << per_template
               << " photos of each command, the rest classified\n"
               << paper.Table();
     if (misses)
       for (const auto& m : paper.misses) std::cout << "  miss " << m << "\n";
-    const auto loo = handar::LeaveOneOut(samples, per_template, config.classifier);
+    const auto loo = handar::LeaveOneOut(samples, per_template, config.classifier, none);
     std::cout << "\nleave-one-out: templates of " << per_template
               << " photos each from all other photos\n"
               << loo.Table();

@@ -48,6 +48,44 @@ std::vector<GestureTemplate> MakeTemplates(const std::vector<GestureSample>& sam
   return templates;
 }
 
+// Rejection templates from the no-command photos that `take` accepts: `per_template` at a
+// time within each digit's directory (`max_per_digit` at most), a short last group kept
+// when it has at least half as many.
+std::vector<GestureTemplate> MakeNoneTemplates(const std::vector<GestureSample>& none,
+                                               int per_template, int max_per_digit,
+                                               const std::function<bool(size_t)>& take) {
+  std::vector<GestureTemplate> templates;
+  std::vector<const GestureSample*> group;
+  int used = 0;
+  auto flush = [&](bool whole_only) {
+    if (!group.empty() && (!whole_only || 2 * static_cast<int>(group.size()) >= per_template))
+      templates.push_back(MeanTemplate(group, -1));
+    group.clear();
+  };
+  for (size_t i = 0; i < none.size(); ++i) {
+    const bool new_digit = i == 0 || std::filesystem::path(none[i].path).parent_path() !=
+                                         std::filesystem::path(none[i - 1].path).parent_path();
+    if (new_digit) flush(true), used = 0;
+    if (none[i].input.normalized.empty() || !take(i) || used >= max_per_digit) continue;
+    group.push_back(&none[i]);
+    ++used;
+    if (static_cast<int>(group.size()) == per_template) flush(false);
+  }
+  flush(true);
+  return templates;
+}
+
+// A no-command photo: counted, and as labelled when it gets a command.
+void ScoreNone(const GestureSample& sample, GestureClassifier& classifier, Confusion* confusion) {
+  ++confusion->none_total;
+  if (sample.input.normalized.empty()) return;
+  GestureScores scores;
+  classifier.Classify(sample.input, &scores);
+  if (!scores.label) return;
+  ++confusion->none_labelled;
+  confusion->misses.push_back(sample.path + ": none -> " + *scores.label);
+}
+
 // Classifies `sample` into `confusion`; its best score goes to `best` when given.
 void Score(const GestureSample& sample, GestureClassifier& classifier, Confusion* confusion,
            std::vector<double>* best = nullptr) {
@@ -85,16 +123,20 @@ const std::vector<DefaultGesture>& DefaultGestures() {
   return gestures;
 }
 
-std::vector<GestureSample> LoadGestureSamples(const std::string& root,
-                                              const HandFeatureParams& features,
-                                              const HandTemplateParams& normalizer_params) {
+namespace {
+
+// The photos under root/<digit>/ for each of `digits`, sorted by name, as command
+// `commands[k]` (or -1 when `commands` is empty).
+std::vector<GestureSample> LoadDigits(const std::string& root, const std::vector<int>& digits,
+                                      const std::vector<int>& commands,
+                                      const HandFeatureParams& features,
+                                      const HandTemplateParams& normalizer_params) {
   HandFeatureExtractor extractor(features);
   HandNormalizer normalizer(normalizer_params);
   std::vector<GestureSample> samples;
   std::vector<Hand> hands;
-  for (size_t c = 0; c < DefaultGestures().size(); ++c) {
-    const std::filesystem::path dir =
-        std::filesystem::path(root) / std::to_string(DefaultGestures()[c].digit);
+  for (size_t c = 0; c < digits.size(); ++c) {
+    const std::filesystem::path dir = std::filesystem::path(root) / std::to_string(digits[c]);
     if (!std::filesystem::is_directory(dir))
       throw InputError(dir.string() + ": no such photo directory");
     std::vector<std::string> files;
@@ -102,7 +144,7 @@ std::vector<GestureSample> LoadGestureSamples(const std::string& root,
       if (entry.is_regular_file()) files.push_back(entry.path().string());
     std::sort(files.begin(), files.end());
     for (const std::string& path : files) {
-      GestureSample sample{path, static_cast<int>(c), {}};
+      GestureSample sample{path, commands.empty() ? -1 : commands[c], {}};
       const cv::Mat image = LoadBgrImage(path);
       extractor.Process(image, &hands);
       MakeGestureInput(hands, image, &normalizer, &sample.input);
@@ -110,6 +152,23 @@ std::vector<GestureSample> LoadGestureSamples(const std::string& root,
     }
   }
   return samples;
+}
+
+}  // namespace
+
+std::vector<GestureSample> LoadGestureSamples(const std::string& root,
+                                              const HandFeatureParams& features,
+                                              const HandTemplateParams& normalizer_params) {
+  std::vector<int> digits, commands;
+  for (size_t c = 0; c < DefaultGestures().size(); ++c)
+    digits.push_back(DefaultGestures()[c].digit), commands.push_back(static_cast<int>(c));
+  return LoadDigits(root, digits, commands, features, normalizer_params);
+}
+
+std::vector<GestureSample> LoadNoCommandSamples(const std::string& root,
+                                                const HandFeatureParams& features,
+                                                const HandTemplateParams& normalizer_params) {
+  return LoadDigits(root, {4, 6, 7, 8, 9}, {}, features, normalizer_params);
 }
 
 cv::Mat SampleMosaic(const std::vector<GestureSample>& samples) {
@@ -160,32 +219,61 @@ std::string Confusion::Table() const {
   }
   out << "all: " << correct() << "/" << total() << " = " << std::fixed << std::setprecision(3)
       << rate() << "\n";
+  if (none_total)
+    out << "no-command photos (digits 4, 6-9) given a command: " << none_labelled << "/"
+        << none_total << "\n";
   return out.str();
 }
 
 Confusion PaperProtocol(const std::vector<GestureSample>& samples, int per_template,
-                        const GestureClassifierParams& params) {
+                        const GestureClassifierParams& params,
+                        const std::vector<GestureSample>& none) {
   std::vector<int> seen(DefaultGestures().size(), 0);
   std::vector<bool> is_template(samples.size(), false);
   for (size_t i = 0; i < samples.size(); ++i)
     is_template[i] = seen[samples[i].command]++ < per_template;
-  GestureClassifier classifier(
-      params, MakeTemplates(samples, per_template, per_template,
-                            [&](size_t i) { return static_cast<bool>(is_template[i]); }));
+  std::vector<GestureTemplate> templates =
+      MakeTemplates(samples, per_template, per_template,
+                    [&](size_t i) { return static_cast<bool>(is_template[i]); });
+  const std::vector<GestureTemplate> rejection =
+      MakeNoneTemplates(none, per_template, per_template, [](size_t) { return true; });
+  templates.insert(templates.end(), rejection.begin(), rejection.end());
+  GestureClassifier classifier(params, templates);
   Confusion confusion = EmptyConfusion();
   for (size_t i = 0; i < samples.size(); ++i)
     if (!is_template[i]) Score(samples[i], classifier, &confusion);
+  // The photos past each digit's first per_template were not in a template.
+  for (size_t i = 0, in_digit = 0; i < none.size(); ++i) {
+    in_digit = i > 0 && std::filesystem::path(none[i].path).parent_path() ==
+                            std::filesystem::path(none[i - 1].path).parent_path()
+                   ? in_digit + 1
+                   : 0;
+    if (static_cast<int>(in_digit) >= per_template) ScoreNone(none[i], classifier, &confusion);
+  }
   return confusion;
 }
 
 Confusion LeaveOneOut(const std::vector<GestureSample>& samples, int per_template,
-                      const GestureClassifierParams& params) {
+                      const GestureClassifierParams& params,
+                      const std::vector<GestureSample>& none) {
   Confusion confusion = EmptyConfusion();
+  const int all = static_cast<int>(samples.size() + none.size());
+  // Held out: index `held` among samples then none (the other index matches nothing).
+  auto classifier_without = [&](size_t held_sample, size_t held_none) {
+    std::vector<GestureTemplate> templates =
+        MakeTemplates(samples, per_template, all, [&](size_t i) { return i != held_sample; });
+    const std::vector<GestureTemplate> rejection =
+        MakeNoneTemplates(none, per_template, all, [&](size_t i) { return i != held_none; });
+    templates.insert(templates.end(), rejection.begin(), rejection.end());
+    return GestureClassifier(params, templates);
+  };
   for (size_t held = 0; held < samples.size(); ++held) {
-    GestureClassifier classifier(
-        params, MakeTemplates(samples, per_template, static_cast<int>(samples.size()),
-                              [&](size_t i) { return i != held; }));
+    GestureClassifier classifier = classifier_without(held, none.size());
     Score(samples[held], classifier, &confusion);
+  }
+  for (size_t held = 0; held < none.size(); ++held) {
+    GestureClassifier classifier = classifier_without(samples.size(), held);
+    ScoreNone(none[held], classifier, &confusion);
   }
   return confusion;
 }
@@ -259,12 +347,12 @@ SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
   for (size_t c = 0; c < DefaultGestures().size(); ++c) {
     params.gesture = DefaultGestures()[c].command;
     for (int run = 0; run < setup.test_runs; ++run) {
-      SceneGenerator generator(params, 5000 + run);
+      SceneGenerator generator(params, setup.test_seed + run);
       for (int f = 0; f < setup.test_frames; ++f) {
         generator.Render(f, &bgr, &mask, &truth);
         sample(static_cast<int>(c), &s);
-        s.path =
-            params.gesture + " seed " + std::to_string(5000 + run) + " frame " + std::to_string(f);
+        s.path = params.gesture + " seed " + std::to_string(setup.test_seed + run) + " frame " +
+                 std::to_string(f);
         Score(s, classifier, &result.confusion, &result.gesture_scores);
       }
     }
@@ -272,7 +360,7 @@ SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
   params.gesture = "none";
   std::map<std::string, std::pair<int, int>> by_shape;
   for (int run = 0; run < setup.none_test_runs; ++run) {
-    SceneGenerator generator(params, 5000 + run);
+    SceneGenerator generator(params, setup.test_seed + run);
     GestureDebouncer debouncer(classifier_params.debounce_frames);
     for (int f = 0; f < setup.none_test_frames; ++f) {
       generator.Render(f, &bgr, &mask, &truth);
@@ -289,8 +377,9 @@ SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
       by_shape[shape].first += commanded;
       if (commanded) {
         std::ostringstream miss;
-        miss << shape << " seed " << 5000 + run << " frame " << f << ": " << *debouncer.active()
-             << " (r " << std::fixed << std::setprecision(3) << scores.score << ")";
+        miss << shape << " seed " << setup.test_seed + run << " frame " << f << ": "
+             << *debouncer.active() << " (r " << std::fixed << std::setprecision(3) << scores.score
+             << ")";
         result.none_misses.push_back(miss.str());
       }
     }

@@ -34,13 +34,19 @@ std::vector<GestureSample> LoadGestureSamples(const std::string& root,
                                               const HandFeatureParams& features,
                                               const HandTemplateParams& normalizer);
 
+// The photos of the digits that are no command (4, 6-9), command -1, by digit then name.
+std::vector<GestureSample> LoadNoCommandSamples(const std::string& root,
+                                                const HandFeatureParams& features,
+                                                const HandTemplateParams& normalizer);
+
 // Every sample's normalised image, 16 a line, each command on its own lines (black: no hand).
 cv::Mat SampleMosaic(const std::vector<GestureSample>& samples);
 
 // rows: true command; columns: predicted command, the last one "none" (rejected or no hand).
 struct Confusion {
   std::vector<std::vector<int>> counts;
-  std::vector<std::string> misses;  // "path: true -> predicted (r)"
+  std::vector<std::string> misses;        // "path: true -> predicted (r)"
+  int none_total = 0, none_labelled = 0;  // no-command photos classified; given a command
   int correct() const;
   int total() const;
   double rate() const { return total() ? double(correct()) / total() : 0; }
@@ -48,28 +54,37 @@ struct Confusion {
 };
 
 // The paper's protocol: each command's template is the mean of its first `per_template`
-// photos; the others are classified.
+// photos; the others are classified. With `none` (LoadNoCommandSamples) the first
+// `per_template` photos of each of those digits make a rejection template and the rest
+// are classified too (none_total, none_labelled).
 Confusion PaperProtocol(const std::vector<GestureSample>& samples, int per_template,
-                        const GestureClassifierParams& params);
+                        const GestureClassifierParams& params,
+                        const std::vector<GestureSample>& none = {});
 
 // Leave-one-out: each photo is classified against templates made from all other photos,
 // each command's photos split (in name order) into groups of `per_template` averaged into
 // one template each, so every command has several.
+// With `none`, their photos are held out in turn as well and make rejection templates
+// (per digit, groups of `per_template`) for every other photo.
 Confusion LeaveOneOut(const std::vector<GestureSample>& samples, int per_template,
-                      const GestureClassifierParams& params);
+                      const GestureClassifierParams& params,
+                      const std::vector<GestureSample>& none = {});
 
 // The five gestures on synthetic scenes (synth/scene_generator.h, right hand, varied as
 // the generator varies them, over `backgrounds`): each command's templates come from
 // `template_runs` runs (seeds 1000+k), `per_template` frames of a run averaged into one;
-// `test_runs` other runs (seeds 5000+k) of `test_frames` frames each are classified.
-// Rejection templates ("none"): from `none_template_runs` runs (seeds 1000+k) of the
+// `test_runs` other runs (seeds test_seed+k, 5000 by default) of `test_frames` frames each are
+// classified. Rejection templates ("none"): from `none_template_runs` runs (seeds 1000+k) of the
 // generator's no-command shapes, `per_template` frames of one held shape each. Frames
-// with no gesture: `none_test_runs` runs (seeds 5000+k) of `none_test_frames` frames of
+// with no gesture: `none_test_runs` runs (seeds test_seed+k) of `none_test_frames` frames of
 // those shapes, and as many frames of the bare background photos (no hand at all).
 struct SynthGestureSetup {
   std::vector<std::string> backgrounds;
   int template_runs = 5, per_template = 6, test_runs = 4, test_frames = 40;
   int none_template_runs = 0, none_test_runs = 8, none_test_frames = 120;
+  // First seed of the classified runs: 5000 the test runs; another (e.g. 3000) gives
+  // validation runs, disjoint from both, to choose parameters on.
+  int test_seed = 5000;
 };
 struct SynthGestureResult {
   Confusion confusion;

@@ -1,7 +1,8 @@
 #!/bin/sh
 # Rebuilds templates/, the default gesture store, with `handar record-templates` from
 # the sign-digit photos in tests/data: each command's photos (digit 5 zoom_in, 0
-# zoom_out, 1 rotate_x, 2 rotate_y, 3 rotate_z) in name order, six to a template.
+# zoom_out, 1 rotate_x, 2 rotate_y, 3 rotate_z; 4 and 6-9, which are no command, none) in
+# name order, six to a template.
 #   scripts/make-default-templates.sh [BUILD_DIR]
 set -eu
 cd "$(dirname "$0")/.."
@@ -12,7 +13,9 @@ per_template=6
 [ -x "$handar" ] || { echo "make-default-templates: $handar not built (run make build)" >&2; exit 1; }
 staging=$(mktemp -d "${TMPDIR:-/tmp}/handar-templates.XXXXXX")
 trap 'rm -rf "$staging"' EXIT
-for pair in zoom_in:5 zoom_out:0 rotate_x:1 rotate_y:2 rotate_z:3; do
+# Digits 4 and 6-9 are no command: their photos become rejection templates ("none").
+for pair in zoom_in:5 zoom_out:0 rotate_x:1 rotate_y:2 rotate_z:3 none:4 none:6 none:7 none:8 \
+  none:9; do
   name=${pair%%:*}
   digit=${pair##*:}
   set -- $(ls "$photos/$digit" | sort)

@@ -27,9 +27,8 @@ const Hand* FindGestureHand(const std::vector<Hand>& hands, const Hand* marker) 
   return best;
 }
 
-ArPipeline::ArPipeline(const Config& config, const HandModel& hand_model,
-                       const CameraModel& camera, const TemplateStore& templates,
-                       double thermal_mm_per_px)
+ArPipeline::ArPipeline(const Config& config, const HandModel& hand_model, const CameraModel& camera,
+                       const TemplateStore& templates, double thermal_mm_per_px)
     : pose_pipeline_(config, hand_model, camera, /*track=*/true),
       normalizer_(templates.params()),
       debouncer_(config.classifier.debounce_frames),
@@ -50,11 +49,10 @@ void ArPipeline::ProcessGesture(const Frame& frame) {
   scores_.label.reset();
   scores_.score = 0;
   if (gesture_hand_ && classifier_) {
-    normalizer_.Process(*gesture_hand_, frame.image, &normalized_);
-    classifier_->Classify(normalized_, static_cast<int>(gesture_hand_->fingertips.size()),
-                          &scores_);
+    GestureInputOf(*gesture_hand_, frame.image, &normalizer_, &gesture_input_);
+    classifier_->Classify(gesture_input_, &scores_);
   } else if (!gesture_hand_) {
-    normalized_.release();
+    gesture_input_.normalized.release();
   }
   change_ = debouncer_.Process(scores_.label);
 }

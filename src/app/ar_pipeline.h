@@ -15,6 +15,7 @@
 #include "app/config.h"
 #include "app/pose_pipeline.h"
 #include "gesture/gesture_classifier.h"
+#include "gesture/gesture_hand.h"
 #include "gesture/hand_template.h"
 #include "gesture/template_store.h"
 #include "io/frame_source.h"
@@ -80,7 +81,9 @@ class ArPipeline {
   const GestureScores& gesture_scores() const { return scores_; }  // this frame's label
   const GestureDebouncer::Change& gesture_change() const { return change_; }
   const std::optional<std::string>& active_gesture() const { return debouncer_.active(); }
-  const cv::Mat& normalized_hand() const { return normalized_; }  // empty without a hand
+  // The gesture hand as classified (normalized empty without a hand).
+  const cv::Mat& normalized_hand() const { return gesture_input_.normalized; }
+  const GestureInput& gesture_input() const { return gesture_input_; }  // what was classified
   const std::vector<TouchEvent>& touches() const { return touches_; }
   const std::vector<WidgetPress>& presses() const { return presses_; }
   const ModelTransform& model_transform() const { return mapper_.transform(); }
@@ -102,7 +105,7 @@ class ArPipeline {
   ThermalFeed* thermal_ = nullptr;
 
   const Hand* gesture_hand_ = nullptr;
-  cv::Mat normalized_;
+  GestureInput gesture_input_;  // the gesture hand as templates see it
   GestureScores scores_;
   GestureDebouncer::Change change_;
   Frame thermal_frame_;

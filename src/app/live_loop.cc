@@ -89,11 +89,21 @@ struct KeyState {
 void HandleKey(int key, const LiveOptions& options, const cv::Mat& drawn, ArPipeline* pipeline,
                ArView* view, KeyState* state) {
   switch (key) {
-    case 'm': state->view.mask = !state->view.mask; break;
-    case 'c': state->view.contour = !state->view.contour; break;
-    case 'f': state->view.fingertips = !state->view.fingertips; break;
-    case 'a': state->view.axes = !state->view.axes; break;
-    case 'h': state->view.hud = !state->view.hud; break;
+    case 'm':
+      state->view.mask = !state->view.mask;
+      break;
+    case 'c':
+      state->view.contour = !state->view.contour;
+      break;
+    case 'f':
+      state->view.fingertips = !state->view.fingertips;
+      break;
+    case 'a':
+      state->view.axes = !state->view.axes;
+      break;
+    case 'h':
+      state->view.hud = !state->view.hud;
+      break;
     case 'n':
       view->NextModel();
       state->note = "model: " + view->model_name();
@@ -118,16 +128,19 @@ void HandleKey(int key, const LiveOptions& options, const cv::Mat& drawn, ArPipe
       }
       TemplateStore store =
           TemplateStore::LoadOrEmpty(options.record_dir, pipeline->template_params());
-      const std::string file =
-          store.Add(options.record_name, pipeline->normalized_hand(), 1,
-                    static_cast<int>(pipeline->gesture_hand()->fingertips.size()));
+      TemplateAverager one_frame;  // count, thumb and solidity recorded as record-templates does
+      one_frame.Add(pipeline->gesture_input());
+      const std::string file = store.Add(one_frame.Make(options.record_name));
       state->note = "template " + options.record_name + " -> " + options.record_dir + "/" + file;
       std::cerr << "handar: " << state->note << "\n";
       break;
     }
     case 'q':
-    case 27: state->quit = true; break;
-    default: break;
+    case 27:
+      state->quit = true;
+      break;
+    default:
+      break;
   }
 }
 
@@ -187,8 +200,9 @@ ReplayOutcome RunLive(const LiveOptions& options, const Config& config) {
   pipeline->SetThermal(thermal.get());
 
   const bool window = !options.headless && HasDisplay();
-  const std::unique_ptr<RenderContext> context =
-      window ? CreateGlfwContext(model.image_size, "handar") : CreateOsmesaContext(model.image_size);
+  const std::unique_ptr<RenderContext> context = window
+                                                     ? CreateGlfwContext(model.image_size, "handar")
+                                                     : CreateOsmesaContext(model.image_size);
   std::vector<std::string> models = options.inputs.models;
   if (models.empty())
     for (const char* m : {"assets/models/teapot.glb", "assets/models/generic-hand-right.glb"})

@@ -23,6 +23,7 @@ GestureClassifier::GestureClassifier(const GestureClassifierParams& params,
     form_.copyTo(row);
     fingers_.push_back(templates[i].fingers);
     thumb_.push_back(templates[i].thumb);
+    solidity_.push_back(templates[i].solidity);
     if (templates[i].name == kNoGestureName) {
       command_of_.push_back(-1);
       continue;
@@ -36,11 +37,11 @@ GestureClassifier::GestureClassifier(const GestureClassifierParams& params,
 }
 
 void GestureClassifier::Classify(const GestureInput& input, GestureScores* scores) {
-  Classify(input.normalized, input.fingers, scores, input.thumb);
+  Classify(input.normalized, input.fingers, scores, input.thumb, input.solidity);
 }
 
 void GestureClassifier::Classify(const cv::Mat& normalized, int fingers, GestureScores* scores,
-                                 int thumb) {
+                                 int thumb, double solidity) {
   scores->by_command.resize(commands_.size());
   for (size_t c = 0; c < commands_.size(); ++c) {
     auto& [name, r] = scores->by_command[c];
@@ -64,6 +65,8 @@ void GestureClassifier::Classify(const cv::Mat& normalized, int fingers, Gesture
     if (fingers >= 0 && fingers_[t] >= 0)
       score -= params_.finger_penalty * std::abs(fingers - fingers_[t]);
     if (thumb >= 0 && thumb_[t] >= 0 && thumb != thumb_[t]) score -= params_.thumb_penalty;
+    if (solidity >= 0 && solidity_[t] >= 0)
+      score -= params_.solidity_penalty * std::abs(solidity - solidity_[t]);
     double& best =
         command_of_[t] < 0 ? scores->none_score : scores->by_command[command_of_[t]].second;
     best = std::max(best, std::max(-1.0, score));

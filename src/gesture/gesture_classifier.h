@@ -23,11 +23,12 @@ namespace handar {
 inline constexpr const char* kNoGestureName = "none";
 
 struct GestureClassifierParams {
-  double min_score = 0.55;      // Pearson r below this: no command
-  int debounce_frames = 3;      // frames a label must hold before its command starts
-  double finger_penalty = 0.1;  // taken off r per finger a template's count differs by
-  double thumb_penalty = 0.1;   // taken off r when the thumb is out in one of template/frame
-  double reject_margin = 0.0;   // a command must beat the best "none" template by this
+  double min_score = 0.55;        // Pearson r below this: no command
+  int debounce_frames = 3;        // frames a label must hold before its command starts
+  double finger_penalty = 0.1;    // taken off r per finger a template's count differs by
+  double thumb_penalty = 0.1;     // taken off r when the thumb is out in one of template/frame
+  double reject_margin = 0.0;     // a command must beat the best "none" template by this
+  double solidity_penalty = 0.0;  // taken off r per unit of solidity a template differs by
 
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
@@ -41,13 +42,18 @@ struct GestureClassifierParams {
       "or the other way round");
     v("reject_margin", self.reject_margin, RealRange{-1, 1},
       "a command is given only when it scores this much above the best \"none\" template");
+    v("solidity_penalty", self.solidity_penalty, RealRange{0, 10},
+      "score taken off per unit by which a template's outline solidity (area over convex hull) "
+      "differs from the frame's");
   }
 };
 
 // A template's score is its Pearson r with the frame, less finger_penalty for every
 // extended finger by which the counts of template and frame differ and thumb_penalty
-// when one shows the thumb and the other not (each when both are known): the
-// silhouette is dominated by the palm, the count and the thumb by the fingers.
+// when one shows the thumb and the other not, and solidity_penalty times the difference
+// of their outline solidities (each when both are known): the silhouette is dominated by
+// the palm, the count and the thumb by the fingers; the solidity tells a compact closed O
+// from a fist with one finger out whose tip was not found.
 struct GestureScores {
   std::optional<std::string> label;                        // none when rejected
   double score = 0;                                        // the best command's score
@@ -66,9 +72,10 @@ class GestureClassifier {
   // A frame's gesture hand (MakeGestureInput); no usable hand: no label.
   void Classify(const GestureInput& input, GestureScores* scores);
   // normalized: a HandNormalizer image of the store's size; fingers: the frame's
-  // extended-finger count, thumb whether the thumb is among them (-1 when unknown: no
-  // finger or thumb term).
-  void Classify(const cv::Mat& normalized, int fingers, GestureScores* scores, int thumb = -1);
+  // extended-finger count, thumb whether the thumb is among them, solidity the outline's
+  // (-1 when unknown: no finger, thumb or solidity term).
+  void Classify(const cv::Mat& normalized, int fingers, GestureScores* scores, int thumb = -1,
+                double solidity = -1);
 
  private:
   GestureClassifierParams params_;
@@ -76,6 +83,7 @@ class GestureClassifier {
   std::vector<int> command_of_;        // template -> command index, -1 a rejection template
   std::vector<int> fingers_;           // template -> its finger count, -1 unknown
   std::vector<int> thumb_;             // template -> thumb out (1), not (0), -1 unknown
+  std::vector<double> solidity_;       // template -> its mean solidity, -1 unknown
   cv::Mat forms_;                      // one Pearson form per row
   cv::Mat form_, products_;
 };

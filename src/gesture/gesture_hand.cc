@@ -31,13 +31,20 @@ std::optional<std::string> MakeGestureInput(const std::vector<Hand>& hands, cons
   if (why) {
     input->normalized.release();
     input->fingers = input->thumb = -1;
+    input->solidity = -1;
     return why;
   }
-  normalizer->Process(*hand, bgr, &input->normalized);
-  input->fingers = static_cast<int>(hand->fingertips.size());
-  input->thumb = std::any_of(hand->fingertips.begin(), hand->fingertips.end(),
-                             [](const Fingertip& t) { return t.finger == Finger::kThumb; });
+  GestureInputOf(*hand, bgr, normalizer, input);
   return std::nullopt;
+}
+
+void GestureInputOf(const Hand& hand, const cv::Mat& bgr, HandNormalizer* normalizer,
+                    GestureInput* input) {
+  normalizer->Process(hand, bgr, &input->normalized);
+  input->fingers = static_cast<int>(hand.fingertips.size());
+  input->thumb = std::any_of(hand.fingertips.begin(), hand.fingertips.end(),
+                             [](const Fingertip& t) { return t.finger == Finger::kThumb; });
+  input->solidity = normalizer->Solidity(hand);
 }
 
 }  // namespace handar

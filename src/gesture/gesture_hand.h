@@ -21,10 +21,15 @@ std::optional<std::string> PoorSegmentation(const Hand* hand, const cv::Size& fr
 
 // A frame's gesture hand as templates see it.
 struct GestureInput {
-  cv::Mat normalized;  // HandNormalizer image; empty when there is no usable hand
-  int fingers = -1;    // extended fingers found, -1 unknown
-  int thumb = -1;      // 1: the thumb is among them (finger identity), 0: not, -1 unknown
+  cv::Mat normalized;    // HandNormalizer image; empty when there is no usable hand
+  int fingers = -1;      // extended fingers found, -1 unknown
+  int thumb = -1;        // 1: the thumb is among them (finger identity), 0: not, -1 unknown
+  double solidity = -1;  // outline area over its convex hull's (HandNormalizer), -1 unknown
 };
+
+// `hand` (found in `bgr`) as templates see it, without the checks of MakeGestureInput.
+void GestureInputOf(const Hand& hand, const cv::Mat& bgr, HandNormalizer* normalizer,
+                    GestureInput* input);
 
 // The gesture hand among `hands` (found in `bgr`), checked and normalised into `input`.
 // Returns why there is no usable hand (input then empty), or nullopt.

@@ -1,5 +1,6 @@
 #include "gesture/hand_template.h"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -7,6 +8,63 @@ namespace handar {
 
 HandNormalizer::HandNormalizer(const HandTemplateParams& params) : params_(params) {
   ValidateParams(params_, "template");
+  if (params_.blur_sigma > 0) {
+    // The size cv::GaussianBlur picks for a float image and this sigma.
+    const int taps = cvRound(params_.blur_sigma * 4 * 2 + 1) | 1;
+    blur_kernel_ = cv::getGaussianKernel(taps, params_.blur_sigma, CV_32F);
+  }
+}
+
+namespace {
+
+// Sets to `value` the pixels of `image` (CV_32F) whose centres lie within `radius` of
+// `centre` (all in pixels): a filled disc without cv::circle's per-call polygon.
+void FillDisc(const cv::Point2d& centre, double radius, float value, cv::Mat* image) {
+  const int y0 = std::max(0, static_cast<int>(std::floor(centre.y - radius)));
+  const int y1 = std::min(image->rows - 1, static_cast<int>(std::ceil(centre.y + radius)));
+  const int x0 = std::max(0, static_cast<int>(std::floor(centre.x - radius)));
+  const int x1 = std::min(image->cols - 1, static_cast<int>(std::ceil(centre.x + radius)));
+  for (int y = y0; y <= y1; ++y) {
+    float* row = image->ptr<float>(y);
+    for (int x = x0; x <= x1; ++x) {
+      const double dx = x - centre.x, dy = y - centre.y;
+      if (dx * dx + dy * dy <= radius * radius) row[x] = value;
+    }
+  }
+}
+
+// Index `i` reflected into 0..n-1 as BORDER_REFLECT_101 does (n > 1).
+int Reflect101(int i, int n) {
+  while (i < 0 || i >= n) i = i < 0 ? -i : 2 * n - 2 - i;
+  return i;
+}
+
+}  // namespace
+
+void SeparableBlur(const cv::Mat& kernel, cv::Mat* image, cv::Mat* rows_buffer) {
+  CV_Assert(image->type() == CV_32F && kernel.type() == CV_32F && image->isContinuous());
+  const int taps = static_cast<int>(kernel.total()), half = taps / 2;
+  const float* k = kernel.ptr<float>();
+  const int rows = image->rows, cols = image->cols;
+  if (rows < 2 || cols < 2) return;
+  rows_buffer->create(rows, cols, CV_32F);
+  for (int y = 0; y < rows; ++y) {  // along x into the buffer
+    const float* in = image->ptr<float>(y);
+    float* out = rows_buffer->ptr<float>(y);
+    for (int x = 0; x < cols; ++x) {
+      float sum = 0;
+      for (int t = 0; t < taps; ++t) sum += k[t] * in[Reflect101(x + t - half, cols)];
+      out[x] = sum;
+    }
+  }
+  for (int y = 0; y < rows; ++y) {  // along y back into the image
+    float* out = image->ptr<float>(y);
+    for (int x = 0; x < cols; ++x) out[x] = 0;
+    for (int t = 0; t < taps; ++t) {
+      const float* in = rows_buffer->ptr<float>(Reflect101(y + t - half, rows));
+      for (int x = 0; x < cols; ++x) out[x] += k[t] * in[x];
+    }
+  }
 }
 
 void HandNormalizer::Process(const Hand& hand, const cv::Mat& bgr, cv::Mat* normalized) {
@@ -56,16 +114,21 @@ void HandNormalizer::Process(const Hand& hand, const cv::Mat& bgr, cv::Mat* norm
     const double radius = params_.tip_radius * r * scale;
     for (const Fingertip& tip : hand.fingertips) {
       const cv::Point2d p = tip.position;
-      const cv::Point mark(
-          cvRound(16 * (to_window(0, 0) * p.x + to_window(0, 1) * p.y + to_window(0, 2))),
-          cvRound(16 * (to_window(1, 0) * p.x + to_window(1, 1) * p.y + to_window(1, 2))));
-      cv::circle(tips_, mark, cvRound(16 * radius), 1.0, cv::FILLED, cv::LINE_8, 4);
+      const cv::Point2d mark(to_window(0, 0) * p.x + to_window(0, 1) * p.y + to_window(0, 2),
+                             to_window(1, 0) * p.x + to_window(1, 1) * p.y + to_window(1, 2));
+      FillDisc(mark, radius, 1.0f, &tips_);
     }
     cv::scaleAdd(tips_, params_.tip_weight, *normalized, *normalized);
-    *normalized *= 1.0 / (1.0 + params_.tip_weight);
+    normalized->convertTo(*normalized, CV_32F, 1.0 / (1.0 + params_.tip_weight));
   }
-  if (params_.blur_sigma > 0)
-    cv::GaussianBlur(*normalized, *normalized, cv::Size(), params_.blur_sigma);
+  if (params_.blur_sigma > 0) SeparableBlur(blur_kernel_, normalized, &blur_rows_);
+}
+
+double HandNormalizer::Solidity(const Hand& hand) {
+  if (hand.contour.size() < 3) return -1;
+  cv::convexHull(hand.contour, hull_);
+  const double hull_area = cv::contourArea(hull_);
+  return hull_area > 0 ? std::min(1.0, cv::contourArea(hand.contour) / hull_area) : -1;
 }
 
 bool PearsonForm(const cv::Mat& image, cv::Mat* form) {
@@ -75,7 +138,7 @@ bool PearsonForm(const cv::Mat& image, cv::Mat* form) {
   cv::subtract(*form, mean, *form);
   const double norm = cv::norm(*form);
   if (norm < 1e-9) return false;
-  *form *= 1.0 / norm;
+  form->convertTo(*form, CV_32F, 1.0 / norm);
   return true;
 }
 

@@ -15,14 +15,14 @@
 namespace handar {
 
 struct HandTemplateParams {
-  int size = 80;                // side of the normalised image (paper: 80)
-  double window_radii = 6.0;    // window side, in palm radii
-  double window_shift = 1.3;    // window centre above the palm centre, in palm radii
-  double blur_sigma = 1.0;      // smoothing of the normalised mask, output pixels
-  bool align_rotation = true;   // turn the hand so the wrist points down
-  bool grey_levels = false;     // the hand's luminance inside the mask, not the mask alone
-  double tip_weight = 0.5;      // weight of the fingertip marks added to the silhouette
-  double tip_radius = 1.0;      // fingertip mark radius, palm radii
+  int size = 80;               // side of the normalised image (paper: 80)
+  double window_radii = 6.0;   // window side, in palm radii
+  double window_shift = 1.3;   // window centre above the palm centre, in palm radii
+  double blur_sigma = 1.0;     // smoothing of the normalised mask, output pixels
+  bool align_rotation = true;  // turn the hand so the wrist points down
+  bool grey_levels = false;    // the hand's luminance inside the mask, not the mask alone
+  double tip_weight = 0.5;     // weight of the fingertip marks added to the silhouette
+  double tip_radius = 1.0;     // fingertip mark radius, palm radii
 
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
@@ -46,16 +46,26 @@ class HandNormalizer {
   // The normalised image (CV_32F, size x size, 0..1) of `hand` found in `bgr`.
   void Process(const Hand& hand, const cv::Mat& bgr, cv::Mat* normalized);
 
+  // The hand's area over its outline's convex hull, 0..1 (-1 for no outline): high for a
+  // compact shape such as the closed O, lower for a fist with the thumb held out.
+  double Solidity(const Hand& hand);
+
   const HandTemplateParams& params() const { return params_; }
 
  private:
   HandTemplateParams params_;
-  std::vector<cv::Point> outline_;
+  std::vector<cv::Point> outline_, hull_;
   cv::Mat mask_, grey_, warped_, tips_;
+  cv::Mat blur_kernel_, blur_rows_;  // the Gaussian's taps; the image blurred along x
 };
 
 // The zero-mean, unit-norm form of an image, as one row: Pearson's r of eq. 8 between
 // two images is then the dot product of their forms. Returns false for a flat image.
 bool PearsonForm(const cv::Mat& image, cv::Mat* form);
+
+// Gaussian smoothing of a CV_32F image in place, as cv::GaussianBlur with `kernel`
+// (cv::getGaussianKernel, CV_32F) along both axes and BORDER_REFLECT_101, into buffers
+// that are kept (cv::GaussianBlur builds its filter anew on every call).
+void SeparableBlur(const cv::Mat& kernel, cv::Mat* image, cv::Mat* rows_buffer);
 
 }  // namespace handar

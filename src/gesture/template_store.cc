@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -49,6 +50,9 @@ TemplateStore TemplateStore::Load(const std::string& dir) {
       t.frames = entry.at("frames").get<int>();
       if (entry.contains("fingers")) t.fingers = entry.at("fingers").get<int>();
       if (entry.contains("thumb")) t.thumb = entry.at("thumb").get<bool>() ? 1 : 0;
+      if (entry.contains("solidity")) t.solidity = entry.at("solidity").get<double>();
+      if (entry.contains("solidity") && !(t.solidity >= 0 && t.solidity <= 1))
+        throw InputError(index_path + ": " + t.file + ": solidity must be 0..1");
       if (t.name.empty() || t.file.empty() || t.file.find('/') != std::string::npos || t.frames < 1)
         throw InputError(index_path + ": an entry has an empty name, a bad file name or no frames");
       if (t.fingers < -1 || t.fingers > kMaxFingertips)
@@ -85,6 +89,7 @@ void TemplateAverager::Add(const GestureInput& input) {
   sum_ += input.normalized;
   counts_.push_back(input.fingers);
   if (input.thumb >= 0) thumbs_ += input.thumb, ++thumbs_known_;
+  if (input.solidity >= 0) solidity_sum_ += input.solidity, ++solidity_known_;
 }
 
 GestureTemplate TemplateAverager::Make(const std::string& name, const std::string& file) const {
@@ -96,6 +101,7 @@ GestureTemplate TemplateAverager::Make(const std::string& name, const std::strin
   t.image = sum_ / static_cast<double>(frames());
   t.fingers = TypicalFingerCount(counts_);
   t.thumb = thumbs_known_ ? (2 * thumbs_ > thumbs_known_ ? 1 : 0) : -1;
+  t.solidity = solidity_known_ ? solidity_sum_ / solidity_known_ : -1;
   return t;
 }
 
@@ -142,6 +148,8 @@ void TemplateStore::WriteIndex() const {
     nlohmann::ordered_json entry = {{"name", t.name}, {"file", t.file}, {"frames", t.frames}};
     if (t.fingers >= 0) entry["fingers"] = t.fingers;
     if (t.thumb >= 0) entry["thumb"] = t.thumb == 1;
+    // Three decimals: a difference that small moves a score by far less than 0.001.
+    if (t.solidity >= 0) entry["solidity"] = std::round(t.solidity * 1000) / 1000;
     index["templates"].push_back(entry);
   }
   WriteFileAtomically((fs::path(dir_) / "index.json").string(), index.dump(2) + "\n");

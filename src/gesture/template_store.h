@@ -20,13 +20,14 @@ struct GestureTemplate {
   cv::Mat image;     // CV_32F, 0..1
   int fingers = -1;  // extended fingers typical of the gesture (median of its frames), -1 unknown
   int thumb = -1;    // the thumb is out in most of its frames (1) or not (0), -1 unknown
+  double solidity = -1;  // mean outline solidity of its frames (GestureInput), -1 unknown
 };
 
 // The finger count typical of a gesture's frames: their median (-1 for no frames).
 int TypicalFingerCount(std::vector<int> counts);
 
 // Averages the inputs of frames showing one gesture into a template: the mean image,
-// the median finger count, whether the thumb is out in most of them.
+// the median finger count, whether the thumb is out in most of them, the mean solidity.
 class TemplateAverager {
  public:
   void Add(const GestureInput& input);
@@ -38,6 +39,8 @@ class TemplateAverager {
   cv::Mat sum_;
   std::vector<int> counts_;
   int thumbs_ = 0, thumbs_known_ = 0;
+  double solidity_sum_ = 0;
+  int solidity_known_ = 0;
 };
 
 class TemplateStore {

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgproc.hpp>
 
 #include "app/config.h"
 #include "bench/gesture_eval.h"
@@ -37,6 +38,19 @@ TEST(Pearson, HandComputedCorrelations) {
   ASSERT_TRUE(PearsonForm(Image({1, 3, 2, 4}), &b));
   EXPECT_NEAR(a.dot(b), 0.8, 1e-6);
   EXPECT_FALSE(PearsonForm(Image({5, 5, 5, 5}), &b));
+}
+
+TEST(SeparableBlur, MatchesOpenCvsGaussianBlur) {
+  cv::Mat image(80, 80, CV_32F), expected, rows;
+  cv::randu(image, 0, 1);
+  image(cv::Rect(0, 30, 25, 20)).setTo(1);  // an edge at the border
+  for (double sigma : {0.5, 1.0, 2.5}) {
+    cv::GaussianBlur(image, expected, cv::Size(), sigma);
+    cv::Mat blurred = image.clone();
+    const int taps = cvRound(sigma * 4 * 2 + 1) | 1;
+    SeparableBlur(cv::getGaussianKernel(taps, sigma, CV_32F), &blurred, &rows);
+    EXPECT_LT(cv::norm(blurred, expected, cv::NORM_INF), 1e-5) << "sigma " << sigma;
+  }
 }
 
 class Store : public ::testing::Test {
@@ -87,8 +101,10 @@ TEST_F(Store, FingerCountsRoundTripAndAreChecked) {
   image(cv::Rect(2, 2, 8, 12)).setTo(1);
   store.Add("rotate_y", image, 6, 2);
   store.Add("zoom_out", image, 6);
-  store.Add(GestureTemplate{kNoGestureName, {}, 6, image, 1, 1});
+  store.Add(GestureTemplate{kNoGestureName, {}, 6, image, 1, 1, 0.6184});
   const TemplateStore loaded = TemplateStore::Load(dir_.string());
+  EXPECT_EQ(loaded.templates()[0].solidity, -1);
+  EXPECT_DOUBLE_EQ(loaded.templates()[2].solidity, 0.618);  // kept to three decimals
   EXPECT_EQ(loaded.templates()[0].fingers, 2);
   EXPECT_EQ(loaded.templates()[0].thumb, -1);
   EXPECT_EQ(loaded.templates()[1].fingers, -1);
@@ -101,9 +117,13 @@ TEST_F(Store, FingerCountsRoundTripAndAreChecked) {
   std::ofstream(dir_ / "index.json")
       << "{\"templates\": [{\"name\": \"a\", \"file\": \"rotate_y_1.png\", \"frames\": 1, "
          "\"thumb\": 3}]}";
+  EXPECT_THROW(TemplateStore::Load(dir_.string()), Error);
+  std::ofstream(dir_ / "index.json")
+      << "{\"templates\": [{\"name\": \"a\", \"file\": \"rotate_y_1.png\", \"frames\": 1, "
+         "\"solidity\": 1.5}]}";
   try {
     TemplateStore::Load(dir_.string());
-    FAIL() << "accepted a thumb that is not true or false";
+    FAIL() << "accepted a solidity above 1";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("index.json"), std::string::npos) << e.what();
   }
@@ -165,6 +185,39 @@ TEST(FingerTerm, TheThumbTermAndRejectionTemplates) {
   EXPECT_THROW(GestureClassifier(params, {templates[2]}), Error);  // only "none"
 }
 
+TEST(SolidityTerm, ScoresLoseThePenaltyTimesTheSolidityDifference) {
+  // Frame (1, 2, 3, 4): r = 1 with "o", 0.8 with "none"; solidities 0.8 and 0.6.
+  std::vector<GestureTemplate> templates = {{"o", "o.png", 1, Image({1, 2, 3, 4})},
+                                            {kNoGestureName, "none.png", 1, Image({1, 3, 2, 4})}};
+  templates[0].solidity = 0.8;
+  templates[1].solidity = 0.6;
+  GestureClassifierParams params;
+  params.solidity_penalty = 2;
+  GestureClassifier classifier(params, templates);
+  GestureScores scores;
+  classifier.Classify(Image({1, 2, 3, 4}), -1, &scores, -1, 0.8);  // 1 - 0 against 0.8 - 0.4
+  EXPECT_EQ(*scores.label, "o");
+  EXPECT_NEAR(scores.none_score, 0.4, 1e-5);
+  classifier.Classify(Image({1, 2, 3, 4}), -1, &scores, -1, 0.65);  // 1 - 0.3 against 0.8 - 0.1
+  EXPECT_FALSE(scores.label.has_value());
+  EXPECT_NEAR(scores.score, 0.7, 1e-5);
+  EXPECT_NEAR(scores.none_score, 0.7, 1e-5);
+  classifier.Classify(Image({1, 2, 3, 4}), -1, &scores);  // solidity unknown: r alone
+  EXPECT_NEAR(scores.score, 1.0, 1e-5);
+}
+
+TEST(Solidity, AreaOverConvexHullOfTheOutline) {
+  HandNormalizer normalizer{HandTemplateParams{}};
+  Hand hand;
+  // An L of three 20 px squares: area 1200; its hull adds half of the fourth square.
+  hand.contour = {{0, 0}, {0, 40}, {40, 40}, {40, 20}, {20, 20}, {20, 0}};
+  EXPECT_NEAR(normalizer.Solidity(hand), 1200.0 / 1400.0, 1e-9);
+  hand.contour = {{0, 0}, {0, 40}, {40, 40}, {40, 0}};
+  EXPECT_NEAR(normalizer.Solidity(hand), 1.0, 1e-9);
+  hand.contour.resize(2);
+  EXPECT_EQ(normalizer.Solidity(hand), -1);
+}
+
 TEST(TemplateAverager, MeanImageMedianCountAndMostFramesThumb) {
   TemplateAverager averager;
   const int counts[] = {2, 3, 3};
@@ -174,6 +227,7 @@ TEST(TemplateAverager, MeanImageMedianCountAndMostFramesThumb) {
     input.normalized = cv::Mat(2, 2, CV_32F, cv::Scalar(k));
     input.fingers = counts[k];
     input.thumb = thumbs[k];
+    input.solidity = 0.6 + 0.1 * k;
     averager.Add(input);
   }
   averager.Add(GestureInput{});  // no usable hand: not counted
@@ -181,6 +235,7 @@ TEST(TemplateAverager, MeanImageMedianCountAndMostFramesThumb) {
   EXPECT_EQ(t.frames, 3);
   EXPECT_EQ(t.fingers, 3);
   EXPECT_EQ(t.thumb, 1);
+  EXPECT_NEAR(t.solidity, 0.7, 1e-9);              // (0.6 + 0.7 + 0.8) / 3
   EXPECT_FLOAT_EQ(t.image.at<float>(1, 1), 1.0f);  // (0 + 1 + 2) / 3
   EXPECT_THROW(TemplateAverager().Make("x"), Error);
 }
