@@ -258,7 +258,8 @@ TEST(DefaultGestures, PaperProtocolAndLeaveOneOutOnTheDevPhotos) {
 TEST(DefaultGestures, TheShippedStoreKnowsEveryCommand) {
   const TemplateStore store = TemplateStore::Load(DataPath("templates"));
   const Config config;
-  ASSERT_EQ(store.templates().size(), 25u);
+  // Five per command and 25 "none" (digits 4, 6-9: no command) by make-default-templates.sh.
+  ASSERT_EQ(store.templates().size(), 50u);
   GestureClassifier classifier(config.classifier, store);
   const auto samples = LoadGestureSamples(std::string(HANDAR_TEST_DATA) + "/sign-digits",
                                           config.features, store.params());
@@ -269,7 +270,8 @@ TEST(DefaultGestures, TheShippedStoreKnowsEveryCommand) {
     classifier.Classify(s.input, &scores);
     correct += scores.label && *scores.label == DefaultGestures()[s.command].command;
   }
-  // These photos made the store (measured 152/156), so this checks the store, not the method.
+  // These photos made the store (measured 152/156, also with the "none" templates), so
+  // this checks the store, not the method.
   EXPECT_GE(correct, 150);
 }
 
