@@ -50,8 +50,9 @@ constexpr Budget kAdaptiveChain = {800, "as above, plus the adaptive model's cor
 constexpr Budget kHandTracker = {30, "tracked hands born and ended"};
 // cv::solvePnP (IPPE and iterative) allocates its matrices on every call.
 constexpr Budget kHandPose = {6650, "cv::solvePnP"};
-// warpAffine, GaussianBlur and the outline's fillPoly in HandNormalizer.
-constexpr Budget kGesture = {1390, "HandNormalizer's OpenCV calls"};
+// The outline's fillPoly in HandNormalizer (blur and fingertip discs are its own now):
+// 80 measured, 5 a frame.
+constexpr Budget kGesture = {100, "HandNormalizer's fillPoly"};
 // connected components and per-region vectors.
 constexpr Budget kTouch = {3885, "region labelling"};
 
