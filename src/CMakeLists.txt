@@ -39,7 +39,9 @@ add_library(handar_vision STATIC
   vision/hand_model.cc
   vision/hand_pose.cc
   vision/hand_calibration.cc
-  vision/square_morphology.cc)
+  vision/square_morphology.cc
+  vision/outer_contours.cc
+  vision/chamfer_distance.cc)
 target_link_libraries(handar_vision PUBLIC handar_core Eigen3::Eigen ${OpenCV_LIBS} opencv_calib3d)
 
 add_library(handar_gesture STATIC
@@ -66,6 +68,7 @@ add_library(handar_thermal STATIC
   thermal/contrast_components.cc
   thermal/kurz_detector.cc
   thermal/touch_detector.cc
+  thermal/box_blur.cc
   thermal/widget_layout.cc
   thermal/surface_mapper.cc
   thermal/surface_target.cc

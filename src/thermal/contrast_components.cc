@@ -3,13 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/image_buffer.h"
+
 namespace handar {
 
 void ContrastComponents::Label(const cv::Mat& contrast, float threshold,
                                std::vector<ContrastComponent>* components) {
   CV_Assert(contrast.type() == CV_32F);
   labels_.create(contrast.size(), CV_32S);
-  labels_.setTo(0);
+  SetZero(&labels_);
   stack_.reserve(3 * contrast.total());
   components->clear();
   const int w = contrast.cols, h = contrast.rows;

@@ -5,6 +5,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/errors.h"
+#include "core/image_buffer.h"
+#include "vision/square_morphology.h"
 
 namespace handar {
 namespace {
@@ -25,8 +27,6 @@ TouchDetector::TouchDetector(const TouchDetectorParams& params, double mm_per_px
     : params_(params), mm_per_px_(mm_per_px), histogram_(4 * (65536 / kHistogramBin + 1)) {
   ValidateParams(params_, "touch");
   if (!(mm_per_px > 0)) throw InputError("the surface scale (mm per px) must be positive");
-  const int side = 2 * params_.hand_clearance_px + 1;
-  dilate_kernel_ = cv::getStructuringElement(cv::MORPH_RECT, {side, side});
   prints_.reserve(kMaxPrints);
   observations_.reserve(256);
   components_.reserve(1024);
@@ -47,7 +47,7 @@ void TouchDetector::Prepare(const cv::Mat& frame) {
   hand_time_.create(frame.size(), CV_32F);
   hand_time_.setTo(kNever);
   hand_contrast_.create(frame.size(), CV_32F);
-  hand_contrast_.setTo(0);
+  SetZero(&hand_contrast_);
   prints_.clear();
 }
 
@@ -93,8 +93,8 @@ void TouchDetector::MarkHand(double t) {
   const double px_area_cm2 = mm_per_px_ * mm_per_px_ / 100;
   const int largest_print = static_cast<int>(std::ceil(2 * params_.max_area_cm2 / px_area_cm2));
   const cv::Mat& labels = labeller_.labels();
-  hand_.setTo(0);
-  near_hand_.setTo(0);
+  SetZero(&hand_);
+  SetZero(&near_hand_);
   cv::Rect hand_box;
   for (const ContrastComponent& c : components_) {
     if (c.area <= largest_print) continue;
@@ -112,8 +112,12 @@ void TouchDetector::MarkHand(double t) {
       cv::Rect(0, 0, hand_.cols, hand_.rows);
   // hand_ is zero outside hand_box, so dilating near_box (which reads up to r beyond it,
   // inside the frame) is the dilation of the whole frame there, and zero elsewhere.
+  // (OpenCV's default border leaves pixels outside the frame out of the maximum, as
+  // SquareDilate's clipping does.)
   cv::Mat near_roi = near_hand_(near_box);
-  cv::dilate(hand_(near_box), near_roi, dilate_kernel_);
+  hand_(near_box).copyTo(near_roi);
+  cv::Mat row_pass = GrowView(&dilate_buffer_, near_box.height, near_box.width, CV_8UC1);
+  SquareDilate(r, &near_roi, &row_pass);
   const float now = static_cast<float>(t - time_origin_);
   for (int y = hand_box.y; y < hand_box.y + hand_box.height; ++y) {
     const uint8_t* h = hand_.ptr<uint8_t>(y);
@@ -248,7 +252,7 @@ void TouchDetector::Process(const cv::Mat& frame, double t, int64_t index,
   if (!started_) time_origin_ = t, started_ = true;
   const float surface = SurfaceTemperature(frame);
   frame.convertTo(contrast_raw_, CV_32F, 0.01, -surface * 0.01);
-  cv::blur(contrast_raw_, contrast_, {3, 3}, {-1, -1}, cv::BORDER_REPLICATE);
+  blur_.Apply(contrast_raw_, &contrast_);  // cv::blur 3x3, BORDER_REPLICATE
   labeller_.Label(contrast_, static_cast<float>(params_.min_contrast_c), &components_);
   MarkHand(t);
   observations_.clear();

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/params.h"
+#include "thermal/box_blur.h"
 #include "thermal/contrast_components.h"
 
 namespace handar {
@@ -127,7 +128,8 @@ class TouchDetector {
   cv::Mat contrast_raw_, contrast_;    // K, CV_32F
   cv::Mat hand_, near_hand_;           // CV_8U
   cv::Mat hand_time_, hand_contrast_;  // CV_32F: when each pixel last showed the hand, and how
-  cv::Mat dilate_kernel_;
+  cv::Mat dilate_buffer_;  // SquareDilate's pass along rows
+  BoxBlur3 blur_;
   std::vector<int> histogram_;
   ContrastComponents labeller_;
   std::vector<ContrastComponent> components_;

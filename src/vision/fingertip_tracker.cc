@@ -18,6 +18,11 @@ FingertipTracker::FingertipTracker(const FingertipTrackerParams& params) : param
 
 void FingertipTracker::Reset() { tracks_.clear(); }
 
+void FingertipTracker::Restart() {
+  tracks_.clear();
+  next_id_ = 0;
+}
+
 void FingertipTracker::Assign(const Hand& hand, std::array<int, kMaxTips>* match) const {
   // Exhaustive search over injective assignments (at most a few thousand for 5 tips):
   // each tip takes a free track or none; an unmatched tip or track costs the bound,
@@ -91,16 +96,19 @@ void FingertipTracker::Process(double t, Hand* hand) {
 
 HandTracker::HandTracker(const FingertipTrackerParams& params) : params_(params) {
   ValidateParams(params_, "tracker");
+  for (int k = 0; k < 2; ++k)
+    hands_.push_back({{}, 0, HandSide::kUnknown, FingertipTracker(params_), false});
 }
 
-void HandTracker::Reset() { hands_.clear(); }
+void HandTracker::Reset() { live_ = 0; }
 
 void HandTracker::Process(double t, std::vector<Hand>* hands) {
-  for (TrackedHand& h : hands_) h.seen = false;
+  for (size_t k = 0; k < live_; ++k) hands_[k].seen = false;
   for (Hand& hand : *hands) {
     TrackedHand* best = nullptr;
     float best_distance = std::numeric_limits<float>::infinity();
-    for (TrackedHand& h : hands_) {
+    for (size_t k = 0; k < live_; ++k) {
+      TrackedHand& h = hands_[k];
       if (h.seen) continue;
       if (hand.side != HandSide::kUnknown && h.side != HandSide::kUnknown && h.side != hand.side)
         continue;
@@ -109,10 +117,12 @@ void HandTracker::Process(double t, std::vector<Hand>* hands) {
           d < params_.hand_max_jump * std::max(h.palm_radius, hand.palm_radius))
         best = &h, best_distance = d;
     }
-    if (!best) {
-      hands_.push_back(
-          {hand.palm_center, hand.palm_radius, hand.side, FingertipTracker(params_), false});
-      best = &hands_.back();
+    if (!best) {  // a new hand, in the first free slot
+      if (live_ == hands_.size())
+        hands_.push_back({{}, 0, HandSide::kUnknown, FingertipTracker(params_), false});
+      best = &hands_[live_++];
+      best->side = hand.side;
+      best->fingertips.Restart();
     }
     best->seen = true;
     best->palm_center = hand.palm_center;
@@ -120,9 +130,14 @@ void HandTracker::Process(double t, std::vector<Hand>* hands) {
     if (hand.side != HandSide::kUnknown) best->side = hand.side;
     best->fingertips.Process(t, &hand);
   }
-  hands_.erase(
-      std::remove_if(hands_.begin(), hands_.end(), [](const TrackedHand& h) { return !h.seen; }),
-      hands_.end());
+  // Lost hands end: the seen ones close up in their order, the free slots go behind them.
+  size_t kept = 0;
+  for (size_t k = 0; k < live_; ++k)
+    if (hands_[k].seen) {
+      if (k != kept) std::swap(hands_[k], hands_[kept]);
+      ++kept;
+    }
+  live_ = kept;
 }
 
 }  // namespace handar

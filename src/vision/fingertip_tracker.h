@@ -54,6 +54,8 @@ class FingertipTracker {
   // t: frame timestamp, seconds.
   void Process(double t, Hand* hand);
   void Reset();
+  // As newly constructed (ids from 0 again), keeping the track storage.
+  void Restart();
 
  private:
   struct Track {
@@ -72,6 +74,8 @@ class FingertipTracker {
 
 // Tracks up to two hands: each new hand continues the nearest previous hand of the
 // same side (or any side when unknown) within a jump bound, keeping its fingertip ids.
+// A hand that is lost leaves its slot (and its tracker's storage) for the next new hand,
+// so hands coming and going allocate nothing.
 class HandTracker {
  public:
   explicit HandTracker(const FingertipTrackerParams& params);
@@ -88,7 +92,8 @@ class HandTracker {
     bool seen = false;
   };
   FingertipTrackerParams params_;
-  std::vector<TrackedHand> hands_;
+  std::vector<TrackedHand> hands_;  // the first live_ are tracked hands, oldest first
+  size_t live_ = 0;
 };
 
 }  // namespace handar

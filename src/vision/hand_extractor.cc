@@ -5,6 +5,8 @@
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
+#include "core/image_buffer.h"
+
 namespace handar {
 namespace {
 
@@ -17,23 +19,29 @@ cv::Point2f Normalized(cv::Point2f v) {
 
 HandExtractor::HandExtractor(const HandExtractorParams& params) : params_(params) {
   ValidateParams(params_, "hands");
-  regions_.resize(2);
-  distances_.resize(2);
-  distance_shrink_.assign(2, 1);
+  buffers_.resize(2);
+  spare_.resize(2);
+  for (Hand& hand : spare_) hand.fingertips.reserve(kMaxFingertips);
+  by_area_.reserve(64);
 }
 
 void HandExtractor::Process(const cv::Mat& mask, std::vector<Hand>* hands) {
   CV_Assert(mask.type() == CV_8UC1);
+  // The previous hands' buffers go back to the spares before those hands are dropped.
+  for (size_t k = 0; k < hands->size() && k < spare_.size(); ++k) {
+    (*hands)[k].contour.swap(spare_[k].contour);
+    (*hands)[k].fingertips.swap(spare_[k].fingertips);
+  }
   hands->clear();
-  contours_.clear();
-  cv::findContours(mask, contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  contours_.Trace(mask);
 
   const double min_area = params_.min_area_fraction * mask.total();
   std::vector<std::pair<double, int>>& by_area = by_area_;
   by_area.clear();
-  for (int i = 0; i < static_cast<int>(contours_.size()); ++i) {
-    if (contours_[i].size() < 8) continue;
-    const double area = cv::contourArea(contours_[i]);
+  for (int i = 0; i < contours_.count(); ++i) {
+    const std::vector<cv::Point>& contour = contours_.contour(i);
+    if (contour.size() < 8) continue;
+    const double area = cv::contourArea(contour);
     if (area >= min_area && area > 0) by_area.emplace_back(area, i);
   }
   std::sort(by_area.begin(), by_area.end(), std::greater<>());
@@ -41,7 +49,11 @@ void HandExtractor::Process(const cv::Mat& mask, std::vector<Hand>* hands) {
   hands->resize(count);
   for (int k = 0; k < count; ++k) {
     Hand& hand = (*hands)[k];
-    hand.contour = std::move(contours_[by_area[k].second]);
+    hand.contour.swap(spare_[k].contour);
+    hand.fingertips.swap(spare_[k].fingertips);
+    hand.fingertips.clear();
+    const std::vector<cv::Point>& contour = contours_.contour(by_area[k].second);
+    hand.contour.assign(contour.begin(), contour.end());
     // findContours gives outer contours clockwise on screen (y down); keep one order.
     if (cv::contourArea(hand.contour, true) < 0)
       std::reverse(hand.contour.begin(), hand.contour.end());
@@ -52,37 +64,85 @@ void HandExtractor::Process(const cv::Mat& mask, std::vector<Hand>* hands) {
   }
 }
 
+void HandExtractor::FillRegion(const std::vector<cv::Point>& contour, const cv::Rect& box,
+                               Buffers* b) {
+  // Everything the contour encloses, holes included: the pixels that the background
+  // outside cannot reach (4-connected, from the 1 px margin) without crossing the
+  // contour, which is 8-connected. The same pixels as cv::fillPoly of the contour
+  // (tests/vision/hand_extractor_test.cc), without its per-call edge tables.
+  constexpr uint8_t kOutside = 1, kInside = 255;
+  cv::Mat& region = b->region;
+  region = GrowView(&b->region_storage, box.height + 2, box.width + 2, CV_8UC1);
+  SetZero(&region);
+  for (const cv::Point& p : contour) region.at<uint8_t>(p.y + 1 - box.y, p.x + 1 - box.x) = kInside;
+  const int cols = region.cols, rows = region.rows;
+  const size_t step = region.step1();
+  uint8_t* data = region.data;
+  flood_.clear();
+  flood_.push_back(0);
+  data[0] = kOutside;
+  while (!flood_.empty()) {
+    const int at = flood_.back();
+    flood_.pop_back();
+    const int y = at / cols, x = at - y * cols;
+    uint8_t* p = data + y * step + x;
+    auto visit = [&](uint8_t* q, int next) {
+      if (*q == 0) *q = kOutside, flood_.push_back(next);
+    };
+    if (x > 0) visit(p - 1, at - 1);
+    if (x + 1 < cols) visit(p + 1, at + 1);
+    if (y > 0) visit(p - step, at - cols);
+    if (y + 1 < rows) visit(p + step, at + cols);
+  }
+  for (int y = 0; y < rows; ++y) {
+    uint8_t* row = region.ptr<uint8_t>(y);
+    for (int x = 0; x < cols; ++x) row[x] = row[x] == kOutside ? 0 : kInside;
+  }
+}
+
 void HandExtractor::FindPalm(int index, Hand* hand) {
   // The region is filled from the contour: holes (an O gesture, a ring) do not move
   // the palm centre. One pixel of margin so the distance to the background is defined.
   const cv::Rect box = hand->bbox;
-  cv::Mat& region = regions_[index];
-  region.create(box.height + 2, box.width + 2, CV_8UC1);
-  region.setTo(0);
-  const cv::Point* points = hand->contour.data();
-  const int count = static_cast<int>(hand->contour.size());
-  cv::fillPoly(region, &points, &count, 1, 255, cv::LINE_8, 0, cv::Point(1 - box.x, 1 - box.y));
+  Buffers& b = buffers_[index];
+  FillRegion(hand->contour, box, &b);
   // The palm is a wide, smooth blob: its distance transform can be taken on a region
   // shrunk to at most distance_max_side pixels with no visible loss, at a fraction of
   // the cost.
-  const int longest = std::max(region.cols, region.rows);
+  const int longest = std::max(b.region.cols, b.region.rows);
   const int shrink =
       std::max(1, (longest + params_.distance_max_side - 1) / params_.distance_max_side);
-  distance_shrink_[index] = shrink;
-  const cv::Mat* source = &region;
+  b.shrink = shrink;
+  const cv::Mat* source = &b.region;
   if (shrink > 1) {
-    // Shrink the inside (without the margin) and give it a fresh zero margin: the
+    // Each cell of shrink x shrink pixels of the inside (without the margin) is region
+    // where at least half of it is, as cv::resize(INTER_AREA) then threshold at 127 of
+    // the inside padded with background to whole cells; then a fresh zero margin: the
     // image border must stay background, or an arm leaving through a corner pulls the
     // maximum onto it.
-    const cv::Mat inside = region(cv::Rect(1, 1, box.width, box.height));
-    const cv::Size small((box.width + shrink - 1) / shrink, (box.height + shrink - 1) / shrink);
-    cv::resize(inside, shrunk_, small, 0, 0, cv::INTER_AREA);
-    cv::threshold(shrunk_, shrunk_, 127, 255, cv::THRESH_BINARY);
-    cv::copyMakeBorder(shrunk_, small_region_, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
-    source = &small_region_;
+    const int small_cols = (box.width + shrink - 1) / shrink;
+    const int small_rows = (box.height + shrink - 1) / shrink;
+    b.small_region = GrowView(&b.small_storage, small_rows + 2, small_cols + 2, CV_8UC1);
+    SetZero(&b.small_region);
+    const int half = shrink * shrink;  // compared with twice the count
+    for (int cy = 0; cy < small_rows; ++cy) {
+      uint8_t* out = b.small_region.ptr<uint8_t>(cy + 1) + 1;
+      const int y_end = std::min(box.height, (cy + 1) * shrink);
+      for (int cx = 0; cx < small_cols; ++cx) {
+        const int x_begin = cx * shrink, x_end = std::min(box.width, x_begin + shrink);
+        int inside = 0;
+        for (int y = cy * shrink; y < y_end; ++y) {
+          const uint8_t* row = b.region.ptr<uint8_t>(y + 1) + 1;
+          for (int x = x_begin; x < x_end; ++x) inside += row[x] != 0;
+        }
+        out[cx] = 2 * inside >= half ? 255 : 0;
+      }
+    }
+    source = &b.small_region;
   }
-  cv::Mat& distance = distances_[index];
-  cv::distanceTransform(*source, distance, cv::DIST_L2, cv::DIST_MASK_5, CV_32F);
+  b.distance = GrowView(&b.distance_storage, source->rows, source->cols, CV_32FC1);
+  chamfer_.Compute(*source, &b.distance);
+  const cv::Mat& distance = b.distance;
   double max_value = 0;
   cv::Point max_at;
   cv::minMaxLoc(distance, nullptr, &max_value, nullptr, &max_at);
@@ -102,7 +162,7 @@ void HandExtractor::FindPalm(int index, Hand* hand) {
       }
   }
   // Both grids have a 1 px margin; inside it, pixel centres map as (x + 0.5) * f - 0.5
-  // (only approximately at the last, partial cell).
+  // (whole cells: the inside is padded to them).
   const cv::Point2f at =
       (sw > 0 ? cv::Point2f(sx / sw, sy / sw) : cv::Point2f(max_at)) - cv::Point2f(1, 1);
   const float f = static_cast<float>(shrink);
@@ -111,18 +171,25 @@ void HandExtractor::FindPalm(int index, Hand* hand) {
   hand->palm_radius = static_cast<float>(max_value) * f;
 }
 
-void HandExtractor::CoreMask(int index, double fraction, float palm_radius, cv::Mat* core) const {
-  const int shrink = distance_shrink_[index];
+void HandExtractor::CoreMask(int index, double fraction, float palm_radius, cv::Mat* core) {
+  Buffers& b = buffers_[index];
+  const int shrink = b.shrink;
   const float limit = static_cast<float>(fraction) * palm_radius / shrink;
-  cv::compare(distances_[index], limit, *core, cv::CMP_GT);
-  if (shrink > 1) {
-    // Back to region coordinates: drop the small margin, scale up, add the margin.
-    const cv::Mat& region = regions_[index];
-    const cv::Mat inside = (*core)(cv::Rect(1, 1, core->cols - 2, core->rows - 2)).clone();
-    cv::resize(inside, *core, cv::Size(inside.cols * shrink, inside.rows * shrink), 0, 0,
-               cv::INTER_NEAREST);
-    *core = (*core)(cv::Rect(0, 0, region.cols - 2, region.rows - 2)).clone();
-    cv::copyMakeBorder(*core, *core, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  *core = GrowView(&b.core_storage, b.region.rows, b.region.cols, CV_8UC1);
+  if (shrink == 1) {
+    for (int y = 0; y < core->rows; ++y) {
+      const float* d = b.distance.ptr<float>(y);
+      uint8_t* out = core->ptr<uint8_t>(y);
+      for (int x = 0; x < core->cols; ++x) out[x] = d[x] > limit ? 255 : 0;
+    }
+    return;
+  }
+  // Each region pixel takes the value of the cell it lies in; the margin stays zero.
+  SetZero(core);
+  for (int y = 1; y + 1 < core->rows; ++y) {
+    const float* d = b.distance.ptr<float>((y - 1) / shrink + 1);
+    uint8_t* out = core->ptr<uint8_t>(y);
+    for (int x = 1; x + 1 < core->cols; ++x) out[x] = d[(x - 1) / shrink + 1] > limit ? 255 : 0;
   }
 }
 

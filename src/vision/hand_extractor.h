@@ -2,6 +2,10 @@
 // largest above a minimum area kept as hands, each with its palm centre at the maximum
 // of the distance transform (eq. 3 of 004) and the palm radius, the value there. The
 // wrist direction comes from where the arm leaves the image, or else from the shape.
+// Per frame nothing is allocated once the buffers have grown (contours by
+// vision/outer_contours, distances by vision/chamfer_distance, the regions in images of
+// the frame's size): the hands' contour and fingertip vectors stay with the extractor
+// while a hand is away, so a hand that comes and goes costs no allocation either.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -10,6 +14,8 @@
 
 #include "core/params.h"
 #include "core/types.h"
+#include "vision/chamfer_distance.h"
+#include "vision/outer_contours.h"
 
 namespace handar {
 
@@ -41,21 +47,33 @@ class HandExtractor {
 
   // The filled hand region of the last Process() call for hand `index`, in the
   // coordinates of its bbox with a 1 px margin.
-  const cv::Mat& region(int index) const { return regions_[index]; }
+  const cv::Mat& region(int index) const { return buffers_[index].region; }
+  // The distance transform of that region (shrunk by distance_shrink(index), with a
+  // 1 px margin of its own), for tests.
+  const cv::Mat& distance(int index) const { return buffers_[index].distance; }
+  int distance_shrink(int index) const { return buffers_[index].shrink; }
   // The hand's confident core in the same coordinates: points deeper inside than
-  // `fraction` palm radii (from the distance transform).
-  void CoreMask(int index, double fraction, float palm_radius, cv::Mat* core) const;
+  // `fraction` palm radii (from the distance transform). `core` is a view of a buffer
+  // of the extractor, valid until the next call.
+  void CoreMask(int index, double fraction, float palm_radius, cv::Mat* core);
 
  private:
+  struct Buffers {
+    cv::Mat region_storage, small_storage, distance_storage, core_storage;  // frame-sized
+    cv::Mat region, small_region, distance;  // views of the storage
+    int shrink = 1;
+  };
+  void FillRegion(const std::vector<cv::Point>& contour, const cv::Rect& box, Buffers* b);
   void FindPalm(int index, Hand* hand);
   void FindWrist(const cv::Size& frame, Hand* hand) const;
 
   HandExtractorParams params_;
-  std::vector<std::vector<cv::Point>> contours_;
+  OuterContours contours_;
+  ChamferDistance chamfer_;
   std::vector<std::pair<double, int>> by_area_;
-  std::vector<cv::Mat> regions_, distances_;
-  std::vector<int> distance_shrink_;
-  cv::Mat shrunk_, small_region_;
+  std::vector<Buffers> buffers_;
+  std::vector<Hand> spare_;  // the buffers of hands not in the last frame
+  std::vector<int> flood_;   // pixel stack of the region fill
 };
 
 }  // namespace handar

@@ -1,8 +1,12 @@
 #include "alloc/counting_allocator.h"
 
+#include <execinfo.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <cerrno>
 #include <cstddef>
+#include <cstdlib>
 
 #if defined(__SANITIZE_ADDRESS__)
 #define HANDAR_COUNTING_ALLOCATOR 0
@@ -38,9 +42,30 @@ void __libc_free(void* p);
 }
 
 namespace {
+// HANDAR_ALLOC_TRACE=1 in the environment: each counted allocation also writes its call
+// stack to stderr (symbolise with addr2line or `c++filt`), to find where a stage allocates.
+thread_local bool in_trace = false;
+
+void Trace() {
+  static const bool enabled = [] {
+    const char* v = std::getenv("HANDAR_ALLOC_TRACE");
+    return v && v[0] == '1';
+  }();
+  if (!enabled || in_trace) return;
+  in_trace = true;  // backtrace() may allocate on its first call
+  void* frames[24];
+  const int n = backtrace(frames, 24);
+  static const char kMark[] = "-- counted allocation\n";
+  (void)!write(2, kMark, sizeof kMark - 1);
+  backtrace_symbols_fd(frames, n, 2);
+  in_trace = false;
+}
+
 inline void Count() {
-  if (handar::alloc_test::active_scopes.load(std::memory_order_relaxed) > 0)
+  if (handar::alloc_test::active_scopes.load(std::memory_order_relaxed) > 0) {
     handar::alloc_test::allocation_count.fetch_add(1, std::memory_order_relaxed);
+    Trace();
+  }
 }
 }  // namespace
 

@@ -34,26 +34,19 @@ constexpr int kCountedCycles = 2;
 
 // Stages that still allocate per frame: the allocations of the counted cycles as measured
 // (README "Hardening"), with a quarter of headroom for OpenCV's thread pool, and where they
-// most likely come from (not yet traced call by call). A stage that allocates more fails; lower a budget when its stage is fixed
-// (the goal is 0 everywhere).
+// come from. A stage that allocates more fails; lower a budget when its stage is fixed
+// (the goal is 0 everywhere; the stages without a budget are held to exactly 0). Run the
+// test with HANDAR_ALLOC_TRACE=1 for the call stack of every counted allocation.
 struct Budget {
   int64_t allocations;
   const char* source;
 };
-// cv::findContours (contour storage and the returned vectors, every call),
-// cv::distanceTransform's internal buffers, per-hand region copies.
-constexpr Budget kHandExtractor = {570, "findContours, distanceTransform"};
-constexpr Budget kHandFeatures = {600, "the extractor's, plus fingertip candidate vectors"};
-constexpr Budget kHandFeaturesSmall = {630, "as above, plus the upsampled frame's resize"};
-constexpr Budget kAdaptiveChain = {800, "as above, plus the adaptive model's core mask"};
-// A hand that comes and goes (half of the frames) gets a new FingertipTracker each time.
-constexpr Budget kHandTracker = {30, "tracked hands born and ended"};
+// cv::resize's internal buffers when a small image is upsampled (one call per frame).
+constexpr Budget kHandFeaturesSmall = {40, "cv::resize(INTER_LINEAR) of the small frame"};
 // cv::solvePnP (IPPE and iterative) allocates its matrices on every call.
 constexpr Budget kHandPose = {6650, "cv::solvePnP"};
 // warpAffine, GaussianBlur and the outline's fillPoly in HandNormalizer.
 constexpr Budget kGesture = {1390, "HandNormalizer's OpenCV calls"};
-// connected components and per-region vectors.
-constexpr Budget kTouch = {3885, "region labelling"};
 
 void ExpectWithin(int64_t allocations, const Budget& budget) {
   EXPECT_LE(allocations, budget.allocations)
@@ -125,8 +118,7 @@ TEST_F(SteadyStateAllocations, AdaptiveSkinSegmenterInTheChain) {
   params.skin.adaptive = true;
   HandFeatureExtractor extractor(params);
   std::vector<Hand> hands;
-  ExpectWithin(CountSteadyState(8, [&](int i) { extractor.Process(Frames()[i % 8], &hands); }),
-               kAdaptiveChain);
+  EXPECT_EQ(CountSteadyState(8, [&](int i) { extractor.Process(Frames()[i % 8], &hands); }), 0);
 }
 
 TEST_F(SteadyStateAllocations, HandExtractor) {
@@ -135,15 +127,13 @@ TEST_F(SteadyStateAllocations, HandExtractor) {
   for (int i = 0; i < 8; ++i) segmenter.Process(Frames()[i], &masks[i]);
   HandExtractor extractor(HandExtractorParams{});
   std::vector<Hand> hands;
-  ExpectWithin(CountSteadyState(8, [&](int i) { extractor.Process(masks[i % 8], &hands); }),
-               kHandExtractor);
+  EXPECT_EQ(CountSteadyState(8, [&](int i) { extractor.Process(masks[i % 8], &hands); }), 0);
 }
 
 TEST_F(SteadyStateAllocations, HandFeatures) {
   HandFeatureExtractor extractor(HandFeatureParams{});
   std::vector<Hand> hands;
-  ExpectWithin(CountSteadyState(8, [&](int i) { extractor.Process(Frames()[i % 8], &hands); }),
-               kHandFeatures);
+  EXPECT_EQ(CountSteadyState(8, [&](int i) { extractor.Process(Frames()[i % 8], &hands); }), 0);
 }
 
 TEST_F(SteadyStateAllocations, HandFeaturesOnASmallImage) {
@@ -161,13 +151,17 @@ TEST_F(SteadyStateAllocations, HandTracker) {
   std::vector<std::vector<Hand>> detected(8);
   for (int i = 0; i < 8; ++i) extractor.Process(Frames()[i], &detected[i]);
   HandTracker tracker(FingertipTrackerParams{});
-  std::vector<Hand> hands;
-  ExpectWithin(CountSteadyState(8,
-                                [&](int i) {
-                                  hands = detected[i % 8];  // copy-assign into kept capacity
-                                  tracker.Process(i / 30.0, &hands);
-                                }),
-               kHandTracker);
+  // One input vector per frame, so that copying the detections in (the tracker filters
+  // them in place) reuses the same capacity every cycle and the test itself allocates
+  // nothing.
+  std::vector<std::vector<Hand>> inputs(8);
+  EXPECT_EQ(CountSteadyState(8,
+                             [&](int i) {
+                               std::vector<Hand>& hands = inputs[i % 8];
+                               hands = detected[i % 8];
+                               tracker.Process(i / 30.0, &hands);
+                             }),
+            0);
 }
 
 TEST_F(SteadyStateAllocations, HandPose) {
@@ -227,12 +221,12 @@ TEST_F(SteadyStateAllocations, TouchDetector) {
   TouchDetector detector(TouchDetectorParams{}, spec.mm_per_px);
   std::vector<TouchEvent> events;
   events.reserve(8);
-  ExpectWithin(CountSteadyState(n,
-                                [&](int i) {
-                                  events.clear();
-                                  detector.Process(frames[i % n], i / spec.fps, i, &events);
-                                }),
-               kTouch);
+  EXPECT_EQ(CountSteadyState(n,
+                             [&](int i) {
+                               events.clear();
+                               detector.Process(frames[i % n], i / spec.fps, i, &events);
+                             }),
+            0);
 }
 
 }  // namespace

@@ -6,21 +6,10 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/random_mask.h"
+
 namespace handar {
 namespace {
-
-cv::Mat RandomMask(cv::Size size, uint64_t seed) {
-  cv::RNG rng(seed);
-  cv::Mat mask(size, CV_8UC1, cv::Scalar(0));
-  for (int i = 0; i < 12; ++i)
-    cv::circle(mask, {rng.uniform(-10, size.width + 10), rng.uniform(-10, size.height + 10)},
-               rng.uniform(3, 40), cv::Scalar(255), cv::FILLED);
-  cv::Mat noise(size, CV_8UC1);
-  rng.fill(noise, cv::RNG::UNIFORM, 0, 256);
-  mask.setTo(0, noise < 12);
-  mask.setTo(255, noise > 243);
-  return mask;
-}
 
 TEST(SquareMorphology, MatchesOpenCvMorphologyEx) {
   cv::Mat buffer;
