@@ -1,4 +1,5 @@
 include(GoogleTest)
+add_subdirectory(support)
 
 add_executable(handar_tests
   app/cli_test.cc
@@ -17,6 +18,7 @@ add_executable(handar_tests
   io/thermal_sequence_test.cc
   thermal/thermal_sim_test.cc
   thermal/touch_detector_test.cc
+  thermal/box_blur_test.cc
   app/thermal_cli_test.cc
   thermal/widget_layout_test.cc
   thermal/surface_mapping_test.cc
@@ -24,8 +26,12 @@ add_executable(handar_tests
   app/surface_cli_test.cc
   app/command_mapper_test.cc
   app/live_cli_test.cc
-  vision/square_morphology_test.cc)
-target_link_libraries(handar_tests PRIVATE handar_app handar_synth GTest::gtest GTest::gtest_main)
+  vision/square_morphology_test.cc
+  vision/outer_contours_test.cc
+  vision/chamfer_distance_test.cc
+  vision/hand_extractor_test.cc)
+target_link_libraries(handar_tests PRIVATE handar_app handar_synth handar_cli_test_support
+  GTest::gtest GTest::gtest_main)
 target_compile_definitions(handar_tests PRIVATE
   HANDAR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   # The CLI tests run the built binary.

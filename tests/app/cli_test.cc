@@ -1,11 +1,10 @@
 // The `handar` binary against its documented contracts: exit codes, the one-line
 // "handar: error: ..." on stderr, the detect JSON line, and config round trips. Runs the
 // built binary (HANDAR_BINARY) with stdout and stderr captured to files.
-#include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include "support/cli_test.h"
 
-#include <cstdlib>
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -16,10 +15,6 @@
 #include <string>
 #include <vector>
 
-#ifndef HANDAR_BINARY
-#error "HANDAR_BINARY must be defined by the build (tests/CMakeLists.txt)"
-#endif
-
 namespace handar {
 namespace {
 
@@ -27,9 +22,7 @@ namespace fs = std::filesystem;
 
 const std::string kDigitFive = std::string(HANDAR_TEST_DATA) + "/sign-digits/5/IMG_1123.JPG";
 
-struct RunResult {
-  int exit_code = -1;  // -1: killed by a signal (a crash)
-  std::string out, err;
+struct RunResult : test::CliRun {
   std::vector<std::string> out_lines, err_lines;
 };
 
@@ -39,13 +32,6 @@ std::string Quote(const std::string& s) {
   return q + "'";
 }
 
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::vector<std::string> Lines(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);
@@ -53,36 +39,18 @@ std::vector<std::string> Lines(const std::string& text) {
   return lines;
 }
 
-class Cli : public ::testing::Test {
+class Cli : public test::CliTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("handar_cli_" + std::string(info->name()) + "_" + std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    if (!HasFailure()) fs::remove_all(dir_, ec);
-  }
-
   // Runs handar with the given (already quoted) arguments.
   RunResult Handar(const std::string& args) const {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string command = Quote(HANDAR_BINARY) + " " + args + " >" + Quote(out.string()) +
-                                " 2>" + Quote(err.string()) + " </dev/null";
-    const int status = std::system(command.c_str());
     RunResult run;
-    if (status != -1 && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
-    run.out = ReadFile(out);
-    run.err = ReadFile(err);
+    static_cast<test::CliRun&>(run) = CliTest::Handar(args);
     run.out_lines = Lines(run.out);
     run.err_lines = Lines(run.err);
     return run;
   }
 
-  fs::path Path(const std::string& name) const { return dir_ / name; }
+  fs::path Path(const std::string& name) const { return dir_ / name; }  // a path, not a string
   std::string Write(const std::string& name, const std::string& content) const {
     std::ofstream(Path(name), std::ios::binary) << content;
     return Path(name).string();
@@ -91,8 +59,6 @@ class Cli : public ::testing::Test {
     EXPECT_TRUE(cv::imwrite(Path(name).string(), image)) << name;
     return Path(name).string();
   }
-
-  fs::path dir_;
 };
 
 std::string Describe(const RunResult& run) {
@@ -101,7 +67,7 @@ std::string Describe(const RunResult& run) {
 
 // Bad input: exit 2, exactly one stderr line "handar: error: ..." naming `path`, and no
 // result line for it on stdout.
-void ExpectInputError(const RunResult& run, const std::string& mentions) {
+void ExpectBadInput(const RunResult& run, const std::string& mentions) {
   EXPECT_EQ(run.exit_code, 2) << Describe(run);
   ASSERT_EQ(run.err_lines.size(), 1u) << Describe(run);
   EXPECT_EQ(run.err_lines[0].rfind("handar: error: ", 0), 0u) << run.err_lines[0];
@@ -197,15 +163,15 @@ TEST_F(Cli, UnknownSubcommandIsAUsageError) {
   EXPECT_TRUE(run.out.empty()) << Describe(run);
 }
 
-TEST_F(Cli, UnknownSubcommandIsNamed) { ExpectInputError(Handar("frobnicate"), "frobnicate"); }
+TEST_F(Cli, UnknownSubcommandIsNamed) { ExpectBadInput(Handar("frobnicate"), "frobnicate"); }
 
 TEST_F(Cli, UnknownTopLevelOptionIsNamed) {
-  ExpectInputError(Handar("--frobnicate"), "--frobnicate");
+  ExpectBadInput(Handar("--frobnicate"), "--frobnicate");
 }
 
 TEST_F(Cli, UnknownOptionAndMissingArgumentsAreUsageErrors) {
-  ExpectInputError(Handar("detect --frobnicate " + Quote(kDigitFive)), "--frobnicate");
-  ExpectInputError(Handar("detect"), "images");  // the required IMAGE... is missing
+  ExpectBadInput(Handar("detect --frobnicate " + Quote(kDigitFive)), "--frobnicate");
+  ExpectBadInput(Handar("detect"), "images");  // the required IMAGE... is missing
   for (const std::string args : {"", "--frobnicate"}) {
     const RunResult run = Handar(args);
     EXPECT_EQ(run.exit_code, 2) << Describe(run);
@@ -242,19 +208,19 @@ TEST_F(Cli, DetectWithoutJsonPrintsOneSummaryLinePerImage) {
 
 TEST_F(Cli, MissingFile) {
   const std::string path = Path("no-such-image.jpg").string();
-  ExpectInputError(Handar("detect --json " + Quote(path)), path);
+  ExpectBadInput(Handar("detect --json " + Quote(path)), path);
 }
 
 TEST_F(Cli, ZeroByteFile) {
   const std::string path = Write("empty.jpg", "");
-  ExpectInputError(Handar("detect --json " + Quote(path)), path);
+  ExpectBadInput(Handar("detect --json " + Quote(path)), path);
 }
 
 TEST_F(Cli, TruncatedJpeg) {
-  const std::string jpeg = ReadFile(kDigitFive);
+  const std::string jpeg = test::Slurp(kDigitFive);
   ASSERT_GT(jpeg.size(), 200u);
   const std::string path = Write("truncated.jpg", jpeg.substr(0, 200));
-  ExpectInputError(Handar("detect --json " + Quote(path)), path);
+  ExpectBadInput(Handar("detect --json " + Quote(path)), path);
 }
 
 TEST_F(Cli, TruncatedPng) {
@@ -264,16 +230,16 @@ TEST_F(Cli, TruncatedPng) {
   ASSERT_TRUE(cv::imencode(".png", noise, png));
   const std::string path =
       Write("truncated.png", std::string(png.begin(), png.begin() + png.size() / 2));
-  ExpectInputError(Handar("detect --json " + Quote(path)), path);
+  ExpectBadInput(Handar("detect --json " + Quote(path)), path);
 }
 
 TEST_F(Cli, Directory) {
-  ExpectInputError(Handar("detect --json " + Quote(dir_.string())), dir_.string());
+  ExpectBadInput(Handar("detect --json " + Quote(dir_.string())), dir_.string());
 }
 
 TEST_F(Cli, NotAnImage) {
   const std::string path = Write("notes.jpg", "this is not an image\n");
-  ExpectInputError(Handar("detect --json " + Quote(path)), path);
+  ExpectBadInput(Handar("detect --json " + Quote(path)), path);
 }
 
 TEST_F(Cli, GrayscalePng) {
@@ -281,14 +247,14 @@ TEST_F(Cli, GrayscalePng) {
   cv::Mat grey(120, 160, CV_8UC1, cv::Scalar(90));
   const std::string path = WriteImage("grey.png", grey);
   ASSERT_EQ(cv::imread(path, cv::IMREAD_UNCHANGED).channels(), 1);
-  ExpectInputError(Handar("detect --json " + Quote(path)), path);
+  ExpectBadInput(Handar("detect --json " + Quote(path)), path);
 }
 
 TEST_F(Cli, SixteenBitPng) {
   cv::Mat deep(120, 160, CV_16UC3, cv::Scalar(20000, 30000, 40000));
   const std::string path = WriteImage("deep.png", deep);
   ASSERT_EQ(cv::imread(path, cv::IMREAD_UNCHANGED).depth(), CV_16U);
-  ExpectInputError(Handar("detect --json " + Quote(path)), path);
+  ExpectBadInput(Handar("detect --json " + Quote(path)), path);
 }
 
 TEST_F(Cli, AllSkinImage) {
@@ -364,23 +330,23 @@ TEST_F(Cli, ConfigChangesTheResult) {
 
 TEST_F(Cli, ConfigUnknownKeyIsNamed) {
   const std::string path = Write("bad.json", R"({"skin":{"cb_minimum":3}})");
-  ExpectInputError(Handar("config --config " + Quote(path)), "skin.cb_minimum");
-  ExpectInputError(Handar("detect --json --config " + Quote(path) + " " + Quote(kDigitFive)),
-                   "skin.cb_minimum");
+  ExpectBadInput(Handar("config --config " + Quote(path)), "skin.cb_minimum");
+  ExpectBadInput(Handar("detect --json --config " + Quote(path) + " " + Quote(kDigitFive)),
+                 "skin.cb_minimum");
 }
 
 TEST_F(Cli, ConfigOutOfRangeValueIsNamed) {
   const std::string path = Write("bad.json", R"({"skin":{"cb_min":300}})");
-  ExpectInputError(Handar("config --config " + Quote(path)), "skin.cb_min");
+  ExpectBadInput(Handar("config --config " + Quote(path)), "skin.cb_min");
   const std::string inverted = Write("inverted.json", R"({"skin":{"cr_min":170,"cr_max":140}})");
-  ExpectInputError(Handar("config --config " + Quote(inverted)), "skin.cr_min");
+  ExpectBadInput(Handar("config --config " + Quote(inverted)), "skin.cr_min");
 }
 
 TEST_F(Cli, ConfigThatIsNotJsonOrMissing) {
   const std::string path = Write("broken.json", "{\"skin\": {");
-  ExpectInputError(Handar("config --config " + Quote(path)), path);
+  ExpectBadInput(Handar("config --config " + Quote(path)), path);
   const std::string missing = Path("missing.json").string();
-  ExpectInputError(Handar("config --config " + Quote(missing)), missing);
+  ExpectBadInput(Handar("config --config " + Quote(missing)), missing);
 }
 
 }  // namespace

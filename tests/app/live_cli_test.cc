@@ -6,17 +6,18 @@
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
-#include <map>
 #include <set>
 #include <sstream>
+
+#include "support/cli_test.h"
 
 namespace handar {
 namespace {
@@ -24,49 +25,15 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kDemo = fs::path(HANDAR_SOURCE_ROOT) / "assets/demo";
 
-struct CommandRun {
-  int exit_code = -1;
-  std::string out, err;
-};
+using test::CliRun;
+using test::JsonLines;
+using test::Slurp;
 
-std::vector<nlohmann::json> ReadJsonLines(const fs::path& path) {
-  std::ifstream in(path);
-  std::vector<nlohmann::json> lines;
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) lines.push_back(nlohmann::json::parse(line));
-  return lines;
-}
-
-class LiveCli : public ::testing::Test {
+class LiveCli : public test::CliTest {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("handar_live_cli_" + std::string(info->name()) + "_" + std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    if (!HasFailure()) fs::remove_all(dir_, ec);
-  }
-  static std::string Slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  // Runs handar without a display (headless, as on a server).
-  CommandRun Handar(const std::string& args) const {
-    const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(HANDAR_BINARY) +
-                                " " + args + " >" + (dir_ / "out").string() + " 2>" +
-                                (dir_ / "err").string();
-    const int status = std::system(command.c_str());
-    CommandRun run;
-    if (status != -1 && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
-    run.out = Slurp(dir_ / "out");
-    run.err = Slurp(dir_ / "err");
-    return run;
+    CliTest::SetUp();
+    environment_ = "env -u DISPLAY -u WAYLAND_DISPLAY";  // headless, as on a server
   }
   static int64_t VideoFrames(const fs::path& path) {
     cv::VideoCapture video(path.string());
@@ -86,20 +53,19 @@ class LiveCli : public ::testing::Test {
       fs::copy_file(files[i], out / files[i].filename());
     return out;
   }
-  fs::path dir_;
 };
 
 TEST_F(LiveCli, DemoHeadlessMatchesTheBundledGroundTruth) {
-  const CommandRun run = Handar("demo --out " + (dir_ / "demo").string());
+  const CliRun run = Handar("demo --out " + (dir_ / "demo").string());
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("no camera found"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("demo.mp4"), std::string::npos) << run.out;
-  const std::vector<nlohmann::json> truth = ReadJsonLines(kDemo / "gt.jsonl");
+  const std::vector<nlohmann::json> truth = JsonLines(Slurp(kDemo / "gt.jsonl"));
   ASSERT_GT(truth.size(), 50u);
   EXPECT_EQ(VideoFrames(dir_ / "demo/demo.mp4"), static_cast<int64_t>(truth.size()));
   EXPECT_FALSE(fs::exists(dir_ / "demo/demo.mp4.partial.mp4"));
 
-  const std::vector<nlohmann::json> events = ReadJsonLines(dir_ / "demo/events.jsonl");
+  const std::vector<nlohmann::json> events = JsonLines(Slurp(dir_ / "demo/events.jsonl"));
   std::set<int64_t> tracked;
   std::vector<std::string> presses;
   // The active command of every frame, from the gesture_start / gesture_end events.
@@ -161,12 +127,12 @@ TEST_F(LiveCli, EventsGoToAUdpPort) {
   setsockopt(receiver, SOL_SOCKET, SO_RCVBUF, &buffer, sizeof buffer);
 
   const fs::path frames = DemoFrames(20);
-  const CommandRun run = Handar("replay --images " + frames.string() + " --intrinsics " +
-                                (kDemo / "intrinsics.yml").string() + " --out " +
-                                (dir_ / "replay").string() + " --events udp://127.0.0.1:" +
-                                std::to_string(port));
+  const CliRun run =
+      Handar("replay --images " + frames.string() + " --intrinsics " +
+             (kDemo / "intrinsics.yml").string() + " --out " + (dir_ / "replay").string() +
+             " --events udp://127.0.0.1:" + std::to_string(port));
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  const std::vector<nlohmann::json> file_events = ReadJsonLines(dir_ / "replay/events.jsonl");
+  const std::vector<nlohmann::json> file_events = JsonLines(Slurp(dir_ / "replay/events.jsonl"));
   ASSERT_FALSE(file_events.empty());
   std::vector<nlohmann::json> received;
   char datagram[65536];
@@ -191,16 +157,16 @@ TEST_F(LiveCli, TruncatedVideoKeepsTheFramesBefore) {
       writer.write(cv::imread(entry.path().string()));
   }
   fs::resize_file(video, fs::file_size(video) / 2);
-  const CommandRun run = Handar("replay --video " + video.string() + " --intrinsics " +
-                                (kDemo / "intrinsics.yml").string() + " --out " +
-                                (dir_ / "replay").string());
+  const CliRun run =
+      Handar("replay --video " + video.string() + " --intrinsics " +
+             (kDemo / "intrinsics.yml").string() + " --out " + (dir_ / "replay").string());
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_NE(run.err.find("handar: error: "), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("truncated"), std::string::npos) << run.err;
   const int64_t written = VideoFrames(dir_ / "replay/replay.mp4");
   EXPECT_GT(written, 5);
   EXPECT_LT(written, 40);
-  EXPECT_GT(ReadJsonLines(dir_ / "replay/events.jsonl").size(), 0u);
+  EXPECT_GT(JsonLines(Slurp(dir_ / "replay/events.jsonl")).size(), 0u);
 }
 
 TEST_F(LiveCli, ThermalTimesOutsideTheVideoAreOneError) {
@@ -210,18 +176,18 @@ TEST_F(LiveCli, ThermalTimesOutsideTheVideoAreOneError) {
   std::ofstream shifted(thermal / "timestamps.txt");
   for (double t; in >> t;) shifted << t + 100 << "\n";
   shifted.close();
-  const CommandRun run = Handar("replay --images " + DemoFrames(20).string() + " --thermal " +
-                                thermal.string() + " --out " + (dir_ / "replay").string());
+  const CliRun run = Handar("replay --images " + DemoFrames(20).string() + " --thermal " +
+                            thermal.string() + " --out " + (dir_ / "replay").string());
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_NE(run.err.find("do not overlap"), std::string::npos) << run.err;
   EXPECT_FALSE(fs::exists(dir_ / "replay/replay.mp4"));
 }
 
 TEST_F(LiveCli, RunSaysWhenThereIsNoCamera) {
-  const CommandRun missing = Handar("run --camera /dev/video57");
+  const CliRun missing = Handar("run --camera /dev/video57");
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("no camera found"), std::string::npos) << missing.err;
-  const CommandRun not_camera = Handar("run --camera /dev/null");
+  const CliRun not_camera = Handar("run --camera /dev/null");
   EXPECT_EQ(not_camera.exit_code, 2);
   EXPECT_NE(not_camera.err.find("handar: error: "), std::string::npos) << not_camera.err;
   EXPECT_EQ(std::count(not_camera.err.begin(), not_camera.err.end(), '\n'), 1) << not_camera.err;
@@ -229,7 +195,7 @@ TEST_F(LiveCli, RunSaysWhenThereIsNoCamera) {
 
 TEST_F(LiveCli, AFileThatIsNoVideoIsOneError) {
   std::ofstream(dir_ / "notes.mp4") << "not a video\n";
-  const CommandRun run =
+  const CliRun run =
       Handar("replay --video " + (dir_ / "notes.mp4").string() + " --out " + (dir_ / "r").string());
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("handar: error: "), std::string::npos) << run.err;

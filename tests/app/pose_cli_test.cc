@@ -3,8 +3,6 @@
 // left-hand silhouettes whose hand model is known exactly, and the bad-input contract
 // (missing or wrong-size intrinsics, corrupt hand model).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -13,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "support/cli_test.h"
 #include "synth/silhouette.h"
 #include "vision/camera_model.h"
 #include "vision/hand_model.h"
@@ -23,46 +22,19 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kBoards = std::string(HANDAR_TEST_DATA) + "/chessboard";
 
-struct CommandRun {
-  int exit_code = -1;
-  std::string out, err;
+// A run and the JSON lines of its stdout.
+struct CommandRun : test::CliRun {
   std::vector<nlohmann::json> json_lines;
 };
 
-class PoseCli : public ::testing::Test {
+class PoseCli : public test::CliTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("handar_pose_cli_" + std::string(info->name()) + "_" + std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    if (!HasFailure()) fs::remove_all(dir_, ec);
-  }
-  static std::string Slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
   CommandRun Handar(const std::string& args) const {
-    const std::string command = std::string(HANDAR_BINARY) + " " + args + " >" +
-                                (dir_ / "out").string() + " 2>" + (dir_ / "err").string();
-    const int status = std::system(command.c_str());
     CommandRun run;
-    if (status != -1 && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
-    run.out = Slurp(dir_ / "out");
-    run.err = Slurp(dir_ / "err");
-    std::istringstream lines(run.out);
-    for (std::string line; std::getline(lines, line);)
-      if (!line.empty() && line[0] == '{') run.json_lines.push_back(nlohmann::json::parse(line));
+    static_cast<test::CliRun&>(run) = CliTest::Handar(args);
+    run.json_lines = test::JsonLines(run.out);
     return run;
   }
-  std::string P(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
 };
 
 TEST_F(PoseCli, CalibrateCameraWritesOpenCvYamlAndNamesRejectedViews) {
@@ -70,14 +42,15 @@ TEST_F(PoseCli, CalibrateCameraWritesOpenCvYamlAndNamesRejectedViews) {
   for (const char* n :
        {"01", "02", "03", "04", "05", "06", "07", "08", "09", "11", "12", "13", "14"})
     images += " " + kBoards + "/left" + n + ".jpg";
-  cv::imwrite(P("blank.png"), cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 90, 90)));
+  cv::imwrite(Path("blank.png"), cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 90, 90)));
   const CommandRun run = Handar("calibrate-camera --board 9x6 --square-mm 25 --out " +
-                                P("cam.yml") + " --images" + images + " " + P("blank.png"));
+                                Path("cam.yml") + " --images" + images + " " + Path("blank.png"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_NE(run.err.find("skipping " + P("blank.png") + ": no 9x6 board found"), std::string::npos)
+  EXPECT_NE(run.err.find("skipping " + Path("blank.png") + ": no 9x6 board found"),
+            std::string::npos)
       << run.err;
   EXPECT_NE(run.out.find("left02.jpg: "), std::string::npos) << run.out;  // per-view error
-  cv::FileStorage fs(P("cam.yml"), cv::FileStorage::READ);
+  cv::FileStorage fs(Path("cam.yml"), cv::FileStorage::READ);
   ASSERT_TRUE(fs.isOpened());
   cv::Mat k, d;
   fs["camera_matrix"] >> k;
@@ -88,23 +61,23 @@ TEST_F(PoseCli, CalibrateCameraWritesOpenCvYamlAndNamesRejectedViews) {
   const CameraModel reference = ReadCameraModel(kBoards + "/left_intrinsics.yml");
   EXPECT_NEAR(k.at<double>(0, 0), reference.fx(), 0.02 * reference.fx());
   EXPECT_EQ(d.total(), 5u);
-  EXPECT_FALSE(fs::exists(P("cam.yml.tmp")));
+  EXPECT_FALSE(fs::exists(Path("cam.yml.tmp")));
 }
 
 TEST_F(PoseCli, CalibrateCameraWithoutUsableViewsLeavesNoFile) {
-  cv::imwrite(P("blank.png"), cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 90, 90)));
+  cv::imwrite(Path("blank.png"), cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 90, 90)));
   const CommandRun run = Handar("calibrate-camera --board 9x6 --square-mm 25 --out " +
-                                P("cam.yml") + " --images " + P("blank.png"));
+                                Path("cam.yml") + " --images " + Path("blank.png"));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("handar: error: only 0 usable view(s)"), std::string::npos) << run.err;
-  EXPECT_FALSE(fs::exists(P("cam.yml")));
+  EXPECT_FALSE(fs::exists(Path("cam.yml")));
 }
 
 // --camera reads any FrameSource (a device, a video file or an image folder) the same way:
 // a folder where each photo is held for six frames gives one view per photo, counted on
 // stderr, and the calibration of the photos themselves.
 TEST_F(PoseCli, CalibrateCameraFromASourceTakesSteadyViews) {
-  fs::create_directories(P("stream"));
+  fs::create_directories(Path("stream"));
   int frame = 0;
   for (const char* n : {"01", "02", "03", "04", "05", "06", "07", "08", "09", "11"}) {
     const cv::Mat photo = cv::imread(kBoards + "/left" + n + ".jpg");
@@ -112,23 +85,23 @@ TEST_F(PoseCli, CalibrateCameraFromASourceTakesSteadyViews) {
     for (int k = 0; k < 6; ++k) {
       char name[32];
       std::snprintf(name, sizeof name, "stream/%04d.png", frame++);
-      cv::imwrite(P(name), photo);
+      cv::imwrite(Path(name), photo);
     }
   }
   const CommandRun run = Handar("calibrate-camera --board 9x6 --square-mm 25 --views 8 --out " +
-                                P("cam.yml") + " --camera " + P("stream"));
+                                Path("cam.yml") + " --camera " + Path("stream"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.err.find("calibrate-camera: 8/8 views"), std::string::npos) << run.err;
-  const CameraModel camera = ReadCameraModel(P("cam.yml"));
+  const CameraModel camera = ReadCameraModel(Path("cam.yml"));
   const CameraModel reference = ReadCameraModel(kBoards + "/left_intrinsics.yml");
   EXPECT_NEAR(camera.fx(), reference.fx(), 0.03 * reference.fx());
   EXPECT_EQ(camera.image_size, cv::Size(640, 480));
   // A device that does not exist is one clear error, and no file.
   const CommandRun none = Handar("calibrate-camera --board 9x6 --square-mm 25 --out " +
-                                 P("none.yml") + " --camera /dev/video97");
+                                 Path("none.yml") + " --camera /dev/video97");
   EXPECT_EQ(none.exit_code, 2) << none.err;
   EXPECT_NE(none.err.find("handar: error: "), std::string::npos) << none.err;
-  EXPECT_FALSE(fs::exists(P("none.yml")));
+  EXPECT_FALSE(fs::exists(Path("none.yml")));
 }
 
 // Frames of a left hand (palm toward the camera) drawn at known image positions, and a
@@ -139,11 +112,11 @@ class SilhouetteRecording : public PoseCli {
   static constexpr double kF = 600, kZ = 500;
   void SetUp() override {
     PoseCli::SetUp();
-    fs::create_directories(P("frames"));
+    fs::create_directories(Path("frames"));
     CameraModel camera;
     camera.camera_matrix = cv::Matx33d(kF, 0, 319.5, 0, kF, 239.5, 0, 0, 1);
     camera.image_size = {640, 480};
-    std::ofstream(P("cam.yml")) << CameraModelYaml(camera);
+    std::ofstream(Path("cam.yml")) << CameraModelYaml(camera);
     const cv::Mat background(480, 640, CV_8UC3, cv::Scalar(60, 70, 65));
     for (int f = 0; f < 12; ++f) {
       SilhouetteSpec spec;
@@ -158,7 +131,7 @@ class SilhouetteRecording : public PoseCli {
       palms_.push_back(truth.palm_center);
       char name[32];
       std::snprintf(name, sizeof name, "frames/%03d.png", f);
-      cv::imwrite(P(name), PaintSkin(mask, background, cv::Scalar(105, 140, 196), 2.0, f));
+      cv::imwrite(Path(name), PaintSkin(mask, background, cv::Scalar(105, 140, 196), 2.0, f));
     }
   }
   void WriteModel(const SilhouetteTruth& truth) {
@@ -170,14 +143,14 @@ class SilhouetteRecording : public PoseCli {
     // Palm toward the camera: the palm normal points at the camera, -z.
     const HandModel model =
         HandModelFromPoints(tips, to_3d(truth.palm_center), {0, 0, -1}, "silhouette");
-    std::ofstream(P("hand.json")) << HandModelToJson(model).dump();
+    std::ofstream(Path("hand.json")) << HandModelToJson(model).dump();
   }
   std::vector<cv::Point2d> palms_;
 };
 
 TEST_F(SilhouetteRecording, PoseFollowsTheDrawnHand) {
-  const CommandRun run = Handar("pose --json --images " + P("frames") + " --intrinsics " +
-                                P("cam.yml") + " --hand-model " + P("hand.json"));
+  const CommandRun run = Handar("pose --json --images " + Path("frames") + " --intrinsics " +
+                                Path("cam.yml") + " --hand-model " + Path("hand.json"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   ASSERT_EQ(run.json_lines.size(), 12u) << run.out;
   for (size_t f = 0; f < run.json_lines.size(); ++f) {
@@ -199,8 +172,8 @@ TEST_F(SilhouetteRecording, PoseFollowsTheDrawnHand) {
 }
 
 TEST_F(SilhouetteRecording, DetectAddsThePose) {
-  const CommandRun run = Handar("detect --json --intrinsics " + P("cam.yml") + " --hand-model " +
-                                P("hand.json") + " " + P("frames/000.png"));
+  const CommandRun run = Handar("detect --json --intrinsics " + Path("cam.yml") + " --hand-model " +
+                                Path("hand.json") + " " + Path("frames/000.png"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   ASSERT_EQ(run.json_lines.size(), 1u);
   const auto& pose = run.json_lines[0]["pose"];
@@ -209,29 +182,29 @@ TEST_F(SilhouetteRecording, DetectAddsThePose) {
 }
 
 TEST_F(SilhouetteRecording, BadInputIsOneClearError) {
-  const std::string frames = " --images " + P("frames");
-  CommandRun run = Handar("pose" + frames + " --intrinsics " + P("missing.yml"));
+  const std::string frames = " --images " + Path("frames");
+  CommandRun run = Handar("pose" + frames + " --intrinsics " + Path("missing.yml"));
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("handar: error: " + P("missing.yml") + ": no such camera file"),
+  EXPECT_NE(run.err.find("handar: error: " + Path("missing.yml") + ": no such camera file"),
             std::string::npos)
       << run.err;
   CameraModel small;
   small.camera_matrix = cv::Matx33d(300, 0, 160, 0, 300, 120, 0, 0, 1);
   small.image_size = {320, 240};
-  std::ofstream(P("small.yml")) << CameraModelYaml(small);
-  run = Handar("pose" + frames + " --intrinsics " + P("small.yml"));
+  std::ofstream(Path("small.yml")) << CameraModelYaml(small);
+  run = Handar("pose" + frames + " --intrinsics " + Path("small.yml"));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("frame is 640x480 but the camera was calibrated at 320x240"),
             std::string::npos)
       << run.err;
   EXPECT_TRUE(run.json_lines.empty());
-  std::ofstream(P("broken.json")) << "{\"format\":\"handar-hand-model\",\"version\":1,";
-  run = Handar("pose" + frames + " --intrinsics " + P("cam.yml") + " --hand-model " +
-               P("broken.json"));
+  std::ofstream(Path("broken.json")) << "{\"format\":\"handar-hand-model\",\"version\":1,";
+  run = Handar("pose" + frames + " --intrinsics " + Path("cam.yml") + " --hand-model " +
+               Path("broken.json"));
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find(P("broken.json") + ": hand model is not valid JSON"), std::string::npos)
+  EXPECT_NE(run.err.find(Path("broken.json") + ": hand model is not valid JSON"), std::string::npos)
       << run.err;
-  run = Handar("pose --intrinsics " + P("cam.yml"));
+  run = Handar("pose --intrinsics " + Path("cam.yml"));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("exactly one of --images"), std::string::npos) << run.err;
 }
@@ -242,17 +215,18 @@ TEST_F(PoseCli, FewerThanFourPointsAreNotTracked) {
   CameraModel camera;
   camera.camera_matrix = cv::Matx33d(600, 0, 319.5, 0, 600, 239.5, 0, 0, 1);
   camera.image_size = {640, 480};
-  std::ofstream(P("cam.yml")) << CameraModelYaml(camera);
-  fs::create_directories(P("frames"));
+  std::ofstream(Path("cam.yml")) << CameraModelYaml(camera);
+  fs::create_directories(Path("frames"));
   SilhouetteSpec spec;
   spec.side = HandSide::kLeft;
   spec.extended = {false, true, true, false, false};
   cv::Mat mask;
   DrawHandSilhouette(spec, &mask);
-  cv::imwrite(P("frames/0.png"), PaintSkin(mask, cv::Mat(480, 640, CV_8UC3, cv::Scalar(60, 70, 65)),
-                                           cv::Scalar(105, 140, 196), 2.0, 1));
+  cv::imwrite(Path("frames/0.png"),
+              PaintSkin(mask, cv::Mat(480, 640, CV_8UC3, cv::Scalar(60, 70, 65)),
+                        cv::Scalar(105, 140, 196), 2.0, 1));
   const CommandRun run =
-      Handar("pose --json --images " + P("frames") + " --intrinsics " + P("cam.yml"));
+      Handar("pose --json --images " + Path("frames") + " --intrinsics " + Path("cam.yml"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   ASSERT_EQ(run.json_lines.size(), 1u);
   EXPECT_FALSE(run.json_lines[0]["tracked"].get<bool>());

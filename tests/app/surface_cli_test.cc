@@ -3,10 +3,7 @@
 // simulated truth, a surface located from a rendered frame of its target, and a simulated
 // touch reported at its true surface position with a press of the widget under it.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -14,58 +11,19 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "support/cli_test.h"
 #include "synth/thermal_rig.h"
 #include "thermal/surface_mapper.h"
 #include "thermal/surface_target.h"
 #include "thermal/widget_layout.h"
 
-#ifndef HANDAR_BINARY
-#error "HANDAR_BINARY must be defined by the build (tests/CMakeLists.txt)"
-#endif
-
 namespace handar {
 namespace {
 namespace fs = std::filesystem;
+using test::JsonLines;
+using test::Slurp;
 
-std::string ReadAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<nlohmann::json> JsonLines(const std::string& text) {
-  std::vector<nlohmann::json> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
-  return lines;
-}
-
-class SurfaceCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("handar_scli_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-            std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-  int Run(const std::string& args) {
-    const std::string command = std::string(HANDAR_BINARY) + " " + args + " >" +
-                                (dir_ / "out.txt").string() + " 2>" + (dir_ / "err.txt").string();
-    const int status = std::system(command.c_str());
-    out_ = ReadAll(dir_ / "out.txt");
-    err_ = ReadAll(dir_ / "err.txt");
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
-  std::string out_, err_;
-};
+class SurfaceCli : public test::CliTest {};
 
 TEST_F(SurfaceCli, CalibrateThermalRecoversTheSimulatedRig) {
   const ThermalRig truth = SimulatedThermalRig();
@@ -154,8 +112,8 @@ TEST_F(SurfaceCli, TouchWithSurfaceAndWidgetsReportsSurfacePositionAndPress) {
                 "--prior-prints 0"),
             0)
       << err_;
-  const nlohmann::json gt = nlohmann::json::parse(ReadAll(fs::path(seq) / "gt.json"));
-  const nlohmann::json meta = nlohmann::json::parse(ReadAll(fs::path(seq) / "meta.json"));
+  const nlohmann::json gt = nlohmann::json::parse(Slurp(fs::path(seq) / "gt.json"));
+  const nlohmann::json meta = nlohmann::json::parse(Slurp(fs::path(seq) / "meta.json"));
   ASSERT_EQ(gt["touches"].size(), 1u);
   const cv::Point2d touch_mm(gt["touches"][0]["surface_mm"][0], gt["touches"][0]["surface_mm"][1]);
   const cv::Point2d touch_px(gt["touches"][0]["px"][0], gt["touches"][0]["px"][1]);

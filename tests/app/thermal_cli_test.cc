@@ -2,61 +2,21 @@
 // of DESIGN.md, byte-reproducible sequences, and one error line with exit 2 for bad
 // thermal input, never a crash.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
-#ifndef HANDAR_BINARY
-#error "HANDAR_BINARY must be defined by the build (tests/CMakeLists.txt)"
-#endif
+#include "support/cli_test.h"
 
 namespace handar {
 namespace {
 namespace fs = std::filesystem;
+using test::Slurp;
 
-std::string ReadAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class ThermalCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("handar_tcli_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-            std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-  int Run(const std::string& args) {
-    const std::string command = std::string(HANDAR_BINARY) + " " + args + " >" +
-                                (dir_ / "out.txt").string() + " 2>" + (dir_ / "err.txt").string();
-    const int status = std::system(command.c_str());
-    out_ = ReadAll(dir_ / "out.txt");
-    err_ = ReadAll(dir_ / "err.txt");
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-  void ExpectInputError(const std::string& args, const std::string& mentions) {
-    EXPECT_EQ(Run(args), 2) << args << "\n" << err_;
-    EXPECT_EQ(err_.rfind("handar: error: ", 0), 0u) << err_;
-    EXPECT_EQ(std::count(err_.begin(), err_.end(), '\n'), 1) << err_;
-    EXPECT_NE(err_.find(mentions), std::string::npos) << err_;
-  }
-  fs::path dir_;
-  std::string out_, err_;
-};
+class ThermalCli : public test::CliTest {};
 
 TEST_F(ThermalCli, SynthesisedTouchGivesOneDesignTouchLineAtTheTruth) {
   const std::string seq = (dir_ / "seq").string();
@@ -65,7 +25,7 @@ TEST_F(ThermalCli, SynthesisedTouchGivesOneDesignTouchLineAtTheTruth) {
                 "--prior-prints 0"),
             0)
       << err_;
-  const nlohmann::json gt = nlohmann::json::parse(ReadAll(fs::path(seq) / "gt.json"));
+  const nlohmann::json gt = nlohmann::json::parse(Slurp(fs::path(seq) / "gt.json"));
   ASSERT_EQ(gt["touches"].size(), 1u);
   ASSERT_EQ(Run("touch --thermal " + seq + " --json"), 0) << err_;
   std::istringstream lines(out_);
@@ -90,7 +50,7 @@ TEST_F(ThermalCli, SameSeedWritesTheSameBytes) {
   int files = 0;
   for (const auto& entry : fs::directory_iterator(a)) {
     ++files;
-    EXPECT_EQ(ReadAll(entry.path()), ReadAll(fs::path(b) / entry.path().filename()))
+    EXPECT_EQ(Slurp(entry.path()), Slurp(fs::path(b) / entry.path().filename()))
         << entry.path().filename();
   }
   EXPECT_EQ(files, 12 + 3);  // frames, meta.json, timestamps.txt, gt.json

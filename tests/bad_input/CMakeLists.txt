@@ -1,6 +1,7 @@
 # The bad-input suite: `handar` subcommands on broken inputs, one table of cases.
 add_executable(handar_bad_input_tests bad_input_test.cc)
-target_link_libraries(handar_bad_input_tests PRIVATE ${OpenCV_LIBS} GTest::gtest GTest::gtest_main)
+target_link_libraries(handar_bad_input_tests PRIVATE handar_cli_test_support ${OpenCV_LIBS} GTest::gtest
+  GTest::gtest_main)
 target_compile_definitions(handar_bad_input_tests PRIVATE
   HANDAR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data"
   HANDAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

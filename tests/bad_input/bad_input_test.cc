@@ -12,7 +12,6 @@
 #include <gtest/gtest.h>
 #include <sys/mount.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
@@ -26,6 +25,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "support/cli_test.h"
 
 #ifndef HANDAR_BINARY
 #error "HANDAR_BINARY must be defined by the build"
@@ -226,12 +227,7 @@ const std::vector<Case> kCases = {
 };
 
 // --- Fixtures ------------------------------------------------------------------------
-std::string Read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::Slurp;
 
 void Write(const fs::path& path, const std::string& content) {
   fs::create_directories(path.parent_path());
@@ -292,7 +288,7 @@ fs::path BuildFixtures(const fs::path& f) {
   std::vector<uchar> png;
   cv::imencode(".png", photo, png);
   Write(f / "truncated.png", std::string(png.begin(), png.begin() + png.size() / 2));
-  const std::string jpeg = Read(kDigit);
+  const std::string jpeg = Slurp(kDigit);
   Write(f / "truncated.jpg", jpeg.substr(0, jpeg.size() / 2));
   Write(f / "text.jpg", "this is not an image\n");
   cv::Mat grey;
@@ -306,7 +302,7 @@ fs::path BuildFixtures(const fs::path& f) {
   chmod((f / "unreadable.png").c_str(), 0);
 
   // Template stores.
-  const std::string index = Read(kSource + "/templates/index.json");
+  const std::string index = Slurp(kSource + "/templates/index.json");
   Write(f / "tpl_zero/index.json", "");
   Write(f / "tpl_truncated/index.json", index.substr(0, index.size() / 2));
   Write(f / "tpl_overflow/index.json",
@@ -318,7 +314,7 @@ fs::path BuildFixtures(const fs::path& f) {
   cv::imwrite((f / "tpl_wrong_size/small.png").string(), cv::Mat(8, 8, CV_8UC1, cv::Scalar(9)));
 
   // Camera files and hand models.
-  const std::string yml = Read(kData + "/chessboard/left_intrinsics.yml");
+  const std::string yml = Slurp(kData + "/chessboard/left_intrinsics.yml");
   Write(f / "good.yml", yml);
   const std::string fx = "5.3591573396163199e+02, 0., 3.4228315473308373e+02";
   Write(f / "nan.yml", Replace(yml, fx, ".nan, 0., 3.4228315473308373e+02"));
@@ -330,7 +326,7 @@ fs::path BuildFixtures(const fs::path& f) {
   Write(f / "hand_overflow.json",
         R"({"format":"handar-hand-model","version":1,"side":"left","units":"mm",)"
         R"("palm_center":[0,0,0],"fingertips":[[1e999,0,0],[0,1,0],[0,2,0],[0,3,0],[0,4,0]]})");
-  const std::string glb = Read(kSource + "/assets/models/panels.glb");
+  const std::string glb = Slurp(kSource + "/assets/models/panels.glb");
   Write(f / "truncated.glb", glb.substr(0, glb.size() / 3));
 
   // Frame folders: one colour frame of the calibrated size, 16-bit frames.
@@ -399,23 +395,10 @@ std::string Substitute(std::string args, const fs::path& out) {
   return args;
 }
 
-struct RunResult {
-  int exit_code = -1;  // -1: killed by a signal
-  std::string out, err;
-};
+using RunResult = test::CliRun;
 
 RunResult Handar(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command = std::string(HANDAR_BINARY) + " " + args + " >" + out.string() +
-                              " 2>" + err.string() + " </dev/null";
-  const int status = std::system(command.c_str());
-  RunResult run;
-  if (status != -1 && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
-  run.out = Read(out);
-  run.err = Read(err);
-  fs::remove(out);
-  fs::remove(err);
-  return run;
+  return test::RunHandar(args, dir);
 }
 
 // The contract of one failed run: exit code, one error line naming `mention`, every

@@ -2,10 +2,8 @@
 // for each kind of bad input: a camera that sees nothing of the object, a broken mesh, an
 // image whose size is not the calibrated one.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,25 +12,13 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
-#ifndef HANDAR_BINARY
-#error "HANDAR_BINARY must be defined by the build (tests/contacts/CMakeLists.txt)"
-#endif
+#include "support/cli_test.h"
 
 namespace handar {
 namespace {
 namespace fs = std::filesystem;
-
-std::string ReadAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void WriteAll(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
+using test::Slurp;
+using test::WriteFile;
 
 class ContactsCli : public ::testing::Test {
  protected:
@@ -50,18 +36,14 @@ class ContactsCli : public ::testing::Test {
     fs::create_directories(dir_);
   }
   int Run(const std::string& args) {
-    const std::string command = std::string(HANDAR_BINARY) + " " + args + " >" +
-                                (dir_ / "out.txt").string() + " 2>" + (dir_ / "err.txt").string();
-    const int status = std::system(command.c_str());
-    out_ = ReadAll(dir_ / "out.txt");
-    err_ = ReadAll(dir_ / "err.txt");
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    test::CliRun run = test::RunHandar(args, dir_);
+    out_ = std::move(run.out);
+    err_ = std::move(run.err);
+    return run.exit_code;
   }
   void ExpectInputError(const std::string& args, const std::string& mentions) {
-    EXPECT_EQ(Run(args), 2) << args << "\n" << err_;
-    EXPECT_EQ(err_.rfind("handar: error: ", 0), 0u) << err_;
-    EXPECT_EQ(std::count(err_.begin(), err_.end(), '\n'), 1) << err_;
-    EXPECT_NE(err_.find(mentions), std::string::npos) << err_;
+    SCOPED_TRACE(args);
+    test::ExpectInputError(test::RunHandar(args, dir_), mentions);
     EXPECT_FALSE(fs::exists(dir_ / "out" / "contacts.json"));
   }
   // The capture's views as explicit --camera/--thermal pairs, camera 1's file replaced.
@@ -81,11 +63,11 @@ class ContactsCli : public ::testing::Test {
 fs::path ContactsCli::capture_;
 
 TEST_F(ContactsCli, MapsTheSimulatedPrintsIntoJsonAndOverlay) {
-  const nlohmann::json gt = nlohmann::json::parse(ReadAll(capture_ / "gt.json"));
+  const nlohmann::json gt = nlohmann::json::parse(Slurp(capture_ / "gt.json"));
   ASSERT_EQ(gt["prints"].size(), 4u);
   ASSERT_EQ(Run("contacts --capture " + capture_.string() + " --out " + (dir_ / "out").string()), 0)
       << err_;
-  const nlohmann::json result = nlohmann::json::parse(ReadAll(dir_ / "out" / "contacts.json"));
+  const nlohmann::json result = nlohmann::json::parse(Slurp(dir_ / "out" / "contacts.json"));
   ASSERT_EQ(result["contacts"].size(), 4u) << result.dump(1);
   ASSERT_EQ(result["views"].size(), 4u);
   for (const auto& print : gt["prints"]) {
@@ -106,34 +88,34 @@ TEST_F(ContactsCli, MapsTheSimulatedPrintsIntoJsonAndOverlay) {
 }
 
 TEST_F(ContactsCli, CameraThatSeesNothingOfTheObject) {
-  std::string yml = ReadAll(capture_ / "cam1.yml");
+  std::string yml = Slurp(capture_ / "cam1.yml");
   const size_t at = yml.find("tvec");
   ASSERT_NE(at, std::string::npos);
   yml = yml.substr(0, at) +
         "tvec: !!opencv-matrix\n   rows: 3\n   cols: 1\n   dt: d\n   data: [ 0., 0., -800. ]\n";
-  WriteAll(dir_ / "away.yml", yml);
+  WriteFile(dir_ / "away.yml", yml);
   ExpectInputError("contacts --mesh " + (capture_ / "mesh.glb").string() +
                        Views(dir_ / "away.yml") + " --out " + (dir_ / "out").string(),
                    "sees nothing of the object");
 }
 
 TEST_F(ContactsCli, BrokenMeshFile) {
-  WriteAll(dir_ / "broken.glb", "glTF\x02\0\0\0 not really a binary glTF");
+  WriteFile(dir_ / "broken.glb", "glTF\x02\0\0\0 not really a binary glTF");
   ExpectInputError("contacts --mesh " + (dir_ / "broken.glb").string() +
                        Views(capture_ / "cam1.yml") + " --out " + (dir_ / "out").string(),
                    "broken.glb");
-  WriteAll(dir_ / "broken.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
+  WriteFile(dir_ / "broken.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
   ExpectInputError("contacts --mesh " + (dir_ / "broken.obj").string() +
                        Views(capture_ / "cam1.yml") + " --out " + (dir_ / "out").string(),
                    "broken.obj:3: face index 7 out of range");
 }
 
 TEST_F(ContactsCli, ImageSizeThatIsNotTheCalibratedOne) {
-  std::string yml = ReadAll(capture_ / "cam1.yml");
+  std::string yml = Slurp(capture_ / "cam1.yml");
   const size_t at = yml.find("image_width: 320");
   ASSERT_NE(at, std::string::npos);
   yml.replace(at, 16, "image_width: 640");
-  WriteAll(dir_ / "wide.yml", yml);
+  WriteFile(dir_ / "wide.yml", yml);
   ExpectInputError("contacts --mesh " + (capture_ / "mesh.glb").string() +
                        Views(dir_ / "wide.yml") + " --out " + (dir_ / "out").string(),
                    "320x256");

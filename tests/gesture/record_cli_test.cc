@@ -1,14 +1,14 @@
 // record-templates from a frame source: an image folder stands in for the camera (the
 // same OpenFrameSource path a webcam or video file takes), then classify with the store.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+
+#include "support/cli_test.h"
 
 namespace {
 
@@ -23,25 +23,8 @@ std::vector<std::string> Photos(int digit) {
   return files;
 }
 
-std::string Slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-class RecordFromSource : public ::testing::Test {
+class RecordFromSource : public handar::test::CliTest {
  protected:
-  void SetUp() override {
-    // One folder per test: ctest runs tests in parallel.
-    dir_ = fs::temp_directory_path() /
-           ("handar_record_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // A folder of frames: photos 0..7 of `digit` with a frame without a hand as the fourth.
   fs::path Folder(int digit) {
     const fs::path folder = dir_ / ("digit" + std::to_string(digit));
@@ -58,28 +41,23 @@ class RecordFromSource : public ::testing::Test {
     return folder;
   }
 
+  // Exit code; stdout and stderr in out_ and err_.
   int Record(const std::string& name, const fs::path& folder, const std::string& extra = "") {
-    const std::string command = std::string(HANDAR_BINARY) +
-                                " record-templates --no-window --name " + name + " --out " +
-                                (dir_ / "store").string() + " --camera " + folder.string() +
-                                " --frames 6 --countdown 0.05" + extra + " > " +
-                                (dir_ / "out.txt").string() + " 2> " + (dir_ / "err.txt").string();
-    return std::system(command.c_str());
+    return Run("record-templates --no-window --name " + name + " --out " +
+               (dir_ / "store").string() + " --camera " + folder.string() +
+               " --frames 6 --countdown 0.05" + extra);
   }
-
-  fs::path dir_;
 };
 
 TEST_F(RecordFromSource, CountsDownSkipsPoorFramesAndTheStoreClassifies) {
   const fs::path open = Folder(5), fist = Folder(0);
-  ASSERT_EQ(Record("zoom_in", open), 0) << Slurp(dir_ / "err.txt");
-  std::string err = Slurp(dir_ / "err.txt");
+  ASSERT_EQ(Record("zoom_in", open), 0) << err_;
+  const std::string err = err_;
   // 30 frames a second: the first two fall in the 0.05 s countdown, the blank is skipped.
   EXPECT_NE(err.find("show 'zoom_in' in 1"), std::string::npos) << err;
   EXPECT_NE(err.find("skipping frame 3: no hand found"), std::string::npos) << err;
-  EXPECT_NE(Slurp(dir_ / "out.txt").find("zoom_in_1.png: template 'zoom_in' from 6 frame(s)"),
-            std::string::npos);
-  ASSERT_EQ(Record("zoom_out", fist), 0) << Slurp(dir_ / "err.txt");
+  EXPECT_NE(out_.find("zoom_in_1.png: template 'zoom_in' from 6 frame(s)"), std::string::npos);
+  ASSERT_EQ(Record("zoom_out", fist), 0) << err_;
   // Again for a name: another template, nothing replaced.
   ASSERT_EQ(Record("zoom_in", open), 0);
   EXPECT_TRUE(fs::exists(dir_ / "store" / "zoom_in_1.png"));
@@ -91,11 +69,8 @@ TEST_F(RecordFromSource, CountsDownSkipsPoorFramesAndTheStoreClassifies) {
   std::string images;
   for (int digit : {5, 0})
     for (int i = 8; i < 13; ++i) images += " " + Photos(digit)[i];
-  const fs::path labels = dir_ / "labels.jsonl";
-  const std::string classify = std::string(HANDAR_BINARY) + " classify --json --templates " +
-                               (dir_ / "store").string() + images + " > " + labels.string();
-  ASSERT_EQ(std::system(classify.c_str()), 0);
-  std::ifstream in(labels);
+  ASSERT_EQ(Run("classify --json --templates " + (dir_ / "store").string() + images), 0) << err_;
+  std::istringstream in(out_);
   std::string line;
   int lines = 0, right = 0;
   while (std::getline(in, line)) {
@@ -112,16 +87,14 @@ TEST_F(RecordFromSource, ASourceWithoutAHandIsAnErrorAndWritesNothing) {
   fs::create_directories(blank);
   for (const char* name : {"a.png", "b.png"})
     cv::imwrite((blank / name).string(), cv::Mat(100, 100, CV_8UC3, 90));
-  EXPECT_EQ(WEXITSTATUS(Record("zoom_in", blank)), 2);
-  EXPECT_NE(Slurp(dir_ / "err.txt").find("handar: error: no usable hand"), std::string::npos)
-      << Slurp(dir_ / "err.txt");
+  EXPECT_EQ(Record("zoom_in", blank), 2);
+  EXPECT_NE(err_.find("handar: error: no usable hand"), std::string::npos) << err_;
   EXPECT_FALSE(fs::exists(dir_ / "store" / "index.json"));
-  EXPECT_EQ(WEXITSTATUS(Record("zoom_in", dir_ / "missing")), 2);
+  EXPECT_EQ(Record("zoom_in", dir_ / "missing"), 2);
   // --camera without --frames, and both sources at once, are usage errors.
-  const std::string both = std::string(HANDAR_BINARY) + " record-templates --name a --out " +
-                           (dir_ / "store").string() + " --camera " + blank.string() +
-                           " 2> /dev/null";
-  EXPECT_EQ(WEXITSTATUS(std::system(both.c_str())), 2);
+  EXPECT_EQ(Run("record-templates --name a --out " + (dir_ / "store").string() + " --camera " +
+                blank.string()),
+            2);
 }
 
 }  // namespace

@@ -9,43 +9,22 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
-#ifndef HANDAR_BINARY
-#error "HANDAR_BINARY must be defined by the build (tests/synth/CMakeLists.txt)"
-#endif
+#include "support/cli_test.h"
 
 namespace handar {
 namespace {
 
 namespace fs = std::filesystem;
+using test::Slurp;
 
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class SynthCli : public ::testing::Test {
+class SynthCli : public test::CliTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / (std::string("handar_synth_cli_") + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // Runs handar with `args`; returns the exit code, stderr in *err.
   int Handar(const std::string& args, std::string* err = nullptr) const {
-    const fs::path err_file = dir_ / "stderr.txt";
-    const std::string command = std::string(HANDAR_BINARY) + " " + args + " > " +
-                                (dir_ / "stdout.txt").string() + " 2> " + err_file.string();
-    const int status = std::system(command.c_str());
-    if (err) *err = ReadFile(err_file);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    const test::CliRun run = test::RunHandar(args, dir_);
+    if (err) *err = run.err;
+    return run.exit_code;
   }
-
-  fs::path dir_;
 };
 
 TEST_F(SynthCli, WritesFramesMasksAndOneGtLinePerFrame) {
@@ -89,13 +68,13 @@ TEST_F(SynthCli, AFixedSeedGivesByteIdenticalOutput) {
   for (const auto& entry : fs::recursive_directory_iterator(dir_ / "a")) {
     if (!entry.is_regular_file()) continue;
     const fs::path relative = fs::relative(entry.path(), dir_ / "a");
-    EXPECT_EQ(ReadFile(entry.path()), ReadFile(dir_ / "b" / relative)) << relative;
+    EXPECT_EQ(Slurp(entry.path()), Slurp(dir_ / "b" / relative)) << relative;
     ++compared;
   }
   EXPECT_EQ(compared, 7);  // 3 frames, 3 masks, gt.jsonl
-  EXPECT_NE(ReadFile(dir_ / "a" / "gt.jsonl"), ReadFile(dir_ / "c" / "gt.jsonl"));
-  EXPECT_NE(ReadFile(dir_ / "a" / "frames" / "000001.png"),
-            ReadFile(dir_ / "c" / "frames" / "000001.png"));
+  EXPECT_NE(Slurp(dir_ / "a" / "gt.jsonl"), Slurp(dir_ / "c" / "gt.jsonl"));
+  EXPECT_NE(Slurp(dir_ / "a" / "frames" / "000001.png"),
+            Slurp(dir_ / "c" / "frames" / "000001.png"));
 }
 
 TEST_F(SynthCli, GestureScenesShowTheRightHand) {
@@ -113,12 +92,13 @@ TEST_F(SynthCli, GestureScenesShowTheRightHand) {
 
 TEST_F(SynthCli, BadOptionsAreOneErrorLine) {
   const std::string out = " --out " + (dir_ / "bad").string();
+  test::WriteFile(dir_ / "a_file.txt", "not a folder\n");  // a file where the folder belongs
   for (const std::string& args :
        {"synth" + out + " --gesture wave", "synth" + out + " --sequence spiral",
         "synth" + out + " --frames 0", "synth" + out + " --size 640by480",
         "synth" + out + " --skin-tone 9", "synth" + out + " --background /no/such.jpg",
         "synth" + out + " --gesture zoom_in --marker", std::string("synth --frames 3"),
-        "synth --out " + (dir_ / "stderr.txt").string() + " --frames 1"}) {
+        "synth --out " + (dir_ / "a_file.txt").string() + " --frames 1"}) {
     std::string err;
     EXPECT_EQ(Handar(args, &err), 2) << args;
     EXPECT_EQ(err.rfind("handar: error: ", 0), 0u) << args << ": " << err;
