@@ -5,11 +5,12 @@ set(HANDAR_BAD_INPUT_DEFINITIONS
   HANDAR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data"
   HANDAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_executable(handar_bad_input_fixtures make_fixtures.cc fixtures.cc)
-target_link_libraries(handar_bad_input_fixtures PRIVATE ${OpenCV_LIBS})
+target_link_libraries(handar_bad_input_fixtures PRIVATE handar_cli_test_support ${OpenCV_LIBS})
 target_compile_definitions(handar_bad_input_fixtures PRIVATE ${HANDAR_BAD_INPUT_DEFINITIONS})
 
 add_executable(handar_bad_input_tests bad_input_test.cc fixtures.cc)
-target_link_libraries(handar_bad_input_tests PRIVATE ${OpenCV_LIBS} GTest::gtest GTest::gtest_main)
+target_link_libraries(handar_bad_input_tests PRIVATE handar_cli_test_support ${OpenCV_LIBS} GTest::gtest
+  GTest::gtest_main)
 target_compile_definitions(handar_bad_input_tests PRIVATE ${HANDAR_BAD_INPUT_DEFINITIONS}
   HANDAR_BINARY="$<TARGET_FILE:handar>")
 add_dependencies(handar_bad_input_tests handar handar_bad_input_fixtures)

@@ -12,7 +12,6 @@
 #include <gtest/gtest.h>
 #include <sys/mount.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
@@ -27,6 +26,7 @@
 #include <vector>
 
 #include "fixtures.h"
+#include "support/cli_test.h"
 
 #ifndef HANDAR_BINARY
 #error "HANDAR_BINARY must be defined by the build"
@@ -226,12 +226,7 @@ const std::vector<Case> kCases = {
 };
 
 // --- Fixtures ------------------------------------------------------------------------
-std::string Read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::Slurp;
 
 // Scratch space of this process (case outputs, the full-disk mount), removed at exit.
 const fs::path& Scratch() {
@@ -273,23 +268,10 @@ std::string Substitute(std::string args, const fs::path& out) {
   return args;
 }
 
-struct RunResult {
-  int exit_code = -1;  // -1: killed by a signal
-  std::string out, err;
-};
+using RunResult = test::CliRun;
 
 RunResult Handar(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command = std::string(HANDAR_BINARY) + " " + args + " >" + out.string() +
-                              " 2>" + err.string() + " </dev/null";
-  const int status = std::system(command.c_str());
-  RunResult run;
-  if (status != -1 && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
-  run.out = Read(out);
-  run.err = Read(err);
-  fs::remove(out);
-  fs::remove(err);
-  return run;
+  return test::RunHandar(args, dir);
 }
 
 // The contract of one failed run: exit code, one error line naming `mention`, every
