@@ -38,6 +38,8 @@ add_library(handar_vision STATIC
   vision/camera_calibration.cc
   vision/hand_model.cc
   vision/hand_pose.cc
+  vision/pose_filter.cc
+  vision/planar_pose.cc
   vision/hand_calibration.cc
   vision/square_morphology.cc)
 target_link_libraries(handar_vision PUBLIC handar_core Eigen3::Eigen ${OpenCV_LIBS} opencv_calib3d)
@@ -120,6 +122,9 @@ add_library(handar_scenes STATIC
   synth/scene_truth.cc
   synth/detection_score.cc)
 target_link_libraries(handar_scenes PUBLIC handar_render ${OpenCV_LIBS} opencv_aruco)
+# The bundled hand model fitted to the detector's tips on rendered scenes.
+add_library(handar_hand_model_fit STATIC synth/hand_model_fit.cc)
+target_link_libraries(handar_hand_model_fit PUBLIC handar_scenes handar_vision)
 
 # Contact maps (src/contacts/): warm regions per view, ray casts into the mesh, fusion
 # over the cameras (paper 002); the simulated capture beside them.

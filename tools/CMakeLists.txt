@@ -2,6 +2,6 @@
 add_executable(handar_make_models make_models.cc)
 target_link_libraries(handar_make_models PRIVATE handar_models)
 
-# The bundled hand model from the synthetic generator's outstretched left hand.
+# The bundled hand model: the detector's tips on the synthetic outstretched left hand.
 add_executable(handar_make_hand_model make_hand_model.cc)
-target_link_libraries(handar_make_hand_model PRIVATE handar_scenes handar_vision)
+target_link_libraries(handar_make_hand_model PRIVATE handar_hand_model_fit)

@@ -1,42 +1,32 @@
-// Writes the bundled hand model (assets/hand_model/default.json): the finger ends of the
-// synthetic generator's outstretched left hand (synth/hand_pose.h, named pose
-// "outstretched"), in the hand frame, with the palm centre at the origin. A finger's end
-// is where the silhouette's tip and so the detector's fingertip lies: the generator's
-// fingertip carried kFingertipInsetMm further along the distal bone (a model measured
-// with `handar calibrate-hand` also holds the detected tips).
+// Writes the bundled hand model (assets/hand_model/default.json): the synthetic
+// generator's outstretched left hand as the detector sees it. Each fingertip is
+// triangulated in the hand frame from the detector's tips over rendered frames of known
+// pose (synth/hand_model_fit.h, the default HandModelFitSpec and detector parameters), the
+// way `handar calibrate-hand` measures a user's hand; the palm centre is the origin.
 //   build/tools/handar_make_hand_model [OUT.json]
+#include <cstdio>
 #include <iostream>
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/paths.h"
-#include "render/gltf_model.h"
-#include "synth/hand_pose.h"
+#include "synth/hand_model_fit.h"
 #include "vision/hand_model.h"
 
 int main(int argc, char** argv) {
   using namespace handar;
   const std::string out = argc > 1 ? argv[1] : DataPath(kDefaultHandModel);
   try {
-    const GltfModel hand = LoadGltf(DataPath("assets/models/generic-hand-left.glb"));
-    const HandRig rig(hand, HandSide::kLeft);
-    const HandShape& shape = FindNamedPose("outstretched").shape;
-    const auto tips = rig.Fingertips(shape);
-    const std::vector<cv::Point3d> joints = rig.Joints(shape);
-    std::vector<cv::Point3d> distal;  // thumb→little, in rig order
-    for (size_t j = 0; j < joints.size(); ++j)
-      if (rig.JointNames()[j].ends_with("phalanx-distal")) distal.push_back(joints[j]);
-    if (distal.size() != 5) throw InputError("hand rig: expected five distal phalanges");
-    HandModel model;
-    for (size_t i = 0; i < 5; ++i) {
-      const cv::Point3d axis = (tips[i] - distal[i]) * (1.0 / cv::norm(tips[i] - distal[i]));
-      const cv::Point3d end = tips[i] + axis * HandRig::kFingertipInsetMm;
-      model.fingertips[i] = {end.x, end.y, end.z};
-    }
-    model.source =
+    const HandModelFitSpec spec;
+    HandModelFit fit = FitHandModelToDetector(SynthParams{}, HandFeatureParams{}, spec);
+    fit.model.source =
         "synthetic generator: assets/models/generic-hand-left.glb in the named pose "
-        "'outstretched', finger ends (build/tools/handar_make_hand_model)";
-    WriteFileAtomically(out, HandModelToJson(model).dump(2) + "\n");
+        "'outstretched', fingertips triangulated from the detector's tips on " +
+        std::to_string(spec.views) + " rendered views of seed " + std::to_string(spec.seed) +
+        " (build/tools/handar_make_hand_model)";
+    WriteFileAtomically(out, HandModelToJson(fit.model).dump(2) + "\n");
+    for (int f = 0; f < 5; ++f)
+      std::printf("finger %d: %d views, RMS reprojection %.2f px\n", f, fit.rays[f], fit.rms_px[f]);
     std::cout << out << "\n";
   } catch (const Error& e) {
     std::cerr << "handar_make_hand_model: " << e.what() << "\n";

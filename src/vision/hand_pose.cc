@@ -4,27 +4,18 @@
 #include <bit>
 #include <cmath>
 #include <opencv2/calib3d.hpp>
-#include <opencv2/core/eigen.hpp>
 
 #include "core/errors.h"
+#include "vision/planar_pose.h"
 
 namespace handar {
 namespace {
 
-Eigen::Matrix3d RotationFromRvec(const cv::Vec3d& rvec) {
-  cv::Matx33d r;
-  cv::Rodrigues(rvec, r);
-  Eigen::Matrix3d out;
-  cv::cv2eigen(r, out);
-  return out;
-}
-
+// Rotation vector (OpenCV's rvec) of a rotation, without OpenCV's allocating Rodrigues.
 cv::Vec3d RvecFromRotation(const Eigen::Matrix3d& rotation) {
-  cv::Matx33d r;
-  cv::eigen2cv(rotation, r);
-  cv::Vec3d rvec;
-  cv::Rodrigues(r, rvec);
-  return rvec;
+  const Eigen::AngleAxisd a(rotation);
+  const Eigen::Vector3d w = a.angle() * a.axis();
+  return {w.x(), w.y(), w.z()};
 }
 
 cv::Vec3d ToCv(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
@@ -162,25 +153,20 @@ HandPoseEstimator::HandPoseEstimator(const HandPoseParams& params, const HandMod
   ValidateParams(params_, "pose");
   for (int i = 0; i < 5; ++i) model_points_[i] = model.fingertips[i];
   model_points_[kPalmPoint] = model.palm_center;
-  const OneEuroParams t{params_.translation_min_cutoff_hz, params_.translation_beta,
-                        params_.derivative_cutoff_hz};
-  const OneEuroParams r{params_.rotation_min_cutoff_hz, params_.rotation_beta,
-                        params_.derivative_cutoff_hz};
-  for (auto& f : translation_filter_) f = OneEuroFilter(t);
-  for (auto& f : rotation_filter_) f = OneEuroFilter(r);
+  filter_ = PoseFilter(
+      {params_.filter_min_cutoff_hz, params_.filter_beta_per_px2, params_.filter_predict},
+      model_points_, camera_.fx());
   pixel_buffer_.reserve(kPosePoints);
   undistorted_buffer_.reserve(kPosePoints);
-  object_buffer_.reserve(kPosePoints);
-  image_buffer_.reserve(kPosePoints);
+  has_distortion_ = !camera_.distortion.empty() && cv::countNonZero(camera_.distortion) > 0;
+  inverse_camera_matrix_ = camera_.camera_matrix.inv();
 }
 
 void HandPoseEstimator::Reset() {
   has_prior_ = false;
   lost_frames_ = 0;
   was_tracked_ = false;
-  filter_started_ = false;
-  for (auto& f : translation_filter_) f.Reset();
-  for (auto& f : rotation_filter_) f.Reset();
+  filter_.Reset();
 }
 
 void HandPoseEstimator::Score(Candidate* c) const {
@@ -232,7 +218,7 @@ bool HandPoseEstimator::SolveSubset(const std::array<bool, kPosePoints>& use, Ca
     if (use[i]) centroid += model_points_[i], ++n;
   if (n < 4) return false;
   centroid /= n;
-  // The model's best-fit plane: IPPE needs exactly planar points; LM then uses the true ones.
+  // The model's best-fit plane gives the planar starts; LM then uses the true points.
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
   for (int i = 0; i < kPosePoints; ++i)
     if (use[i])
@@ -241,32 +227,23 @@ bool HandPoseEstimator::SolveSubset(const std::array<bool, kPosePoints>& use, Ca
   Eigen::Matrix3d to_plane;
   const Eigen::Vector3d e1 = eigen.eigenvectors().col(2), e2 = eigen.eigenvectors().col(1);
   to_plane << e1.transpose(), e2.transpose(), e1.cross(e2).transpose();
-  object_buffer_.clear();
-  image_buffer_.clear();
+  std::array<Eigen::Vector3d, kPosePoints> object;
+  std::array<Eigen::Vector2d, kPosePoints> image, plane;
+  int m = 0;
   for (int i = 0; i < kPosePoints; ++i) {
     if (!use[i]) continue;
-    const Eigen::Vector3d q = to_plane * (model_points_[i] - centroid);
-    object_buffer_.emplace_back(q.x(), q.y(), 0.0);
-    image_buffer_.emplace_back(normalized_[i].x(), normalized_[i].y());
+    plane[m] = (to_plane * (model_points_[i] - centroid)).head<2>();
+    object[m] = model_points_[i];
+    image[m++] = normalized_[i];
   }
-  std::vector<cv::Mat> rvecs, tvecs;
-  const cv::Matx33d identity = cv::Matx33d::eye();
-  const int solutions = cv::solvePnPGeneric(object_buffer_, image_buffer_, identity, cv::noArray(),
-                                            rvecs, tvecs, false, cv::SOLVEPNP_IPPE);
-  // LM on the true (not flattened) model points.
-  std::array<Eigen::Vector3d, kPosePoints> object;
-  std::array<Eigen::Vector2d, kPosePoints> image;
-  int m = 0;
-  for (int i = 0; i < kPosePoints; ++i)
-    if (use[i]) object[m] = model_points_[i], image[m++] = normalized_[i];
+  std::array<Eigen::Matrix3d, 2> rotations;
+  std::array<Eigen::Vector3d, 2> translations;
+  const int starts = PlanarPoseStarts(plane.data(), image.data(), m, &rotations, &translations);
   bool any = false;
-  for (int s = 0; s < solutions; ++s) {
-    const Eigen::Matrix3d r_plane = RotationFromRvec(cv::Vec3d(rvecs[s]));
-    Eigen::Vector3d t_plane;
-    cv::cv2eigen(cv::Vec3d(tvecs[s]), t_plane);
+  for (int s = 0; s < starts; ++s) {
     Candidate c;
-    c.rotation = r_plane * to_plane;
-    c.translation = t_plane - c.rotation * centroid;
+    c.rotation = rotations[s] * to_plane;
+    c.translation = translations[s] - c.rotation * centroid;
     RefinePoseLM(object.data(), image.data(), m, 20, &c.rotation, &c.translation);
     Score(&c);
     if (!any || Better(c, *best)) *best = c;
@@ -315,77 +292,130 @@ void HandPoseEstimator::Filter(double t, const Candidate& c, HandPose* pose) {
     pose->tvec = pose->raw_tvec;
     return;
   }
-  Eigen::Quaterniond q(c.rotation);
-  if (filter_started_ && q.dot(filtered_rotation_) < 0) q.coeffs() = -q.coeffs();
-  for (int i = 0; i < 3; ++i) pose->tvec[i] = translation_filter_[i].Filter(c.translation[i], t);
-  Eigen::Vector4d coeffs;
-  for (int i = 0; i < 4; ++i) coeffs[i] = rotation_filter_[i].Filter(q.coeffs()[i], t);
-  filtered_rotation_.coeffs() = coeffs.normalized();
-  filter_started_ = true;
-  pose->rvec = RvecFromRotation(filtered_rotation_.toRotationMatrix());
+  Eigen::Matrix3d rotation;
+  Eigen::Vector3d translation;
+  filter_.Filter(t, c.rotation, c.translation, &rotation, &translation);
+  pose->rvec = RvecFromRotation(rotation);
+  pose->tvec = ToCv(translation);
+}
+
+bool HandPoseEstimator::SolveOrderings(const PoseObservation& observation, int tips,
+                                       Candidate* best) {
+  // The tips in angular order, whatever their names (names run thumb→little along it).
+  std::array<Eigen::Vector2d, 5> seen{};
+  std::array<int, 5> named_slot{};
+  int m = 0;
+  for (int i = 0; i < 5; ++i)
+    if (present_[i]) seen[m] = normalized_[i], named_slot[m++] = i;
+  const bool palm = present_[kPalmPoint];
+  const auto assign = [&](const std::array<int, 5>& slot) {
+    present_.fill(false);
+    present_[kPalmPoint] = palm;
+    for (int j = 0; j < tips; ++j) {
+      normalized_[slot[j]] = seen[j];
+      present_[slot[j]] = true;
+    }
+  };
+  bool solved = false;
+  std::array<bool, kPosePoints> best_present{};
+  if (!observation.order_known && tips < 4) return false;  // three unnamed tips: a guess
+  if (observation.order_known) {
+    assign(named_slot);
+    solved = SolveWithOutliers(best);
+    best_present = present_;
+    int n = 0;
+    for (bool p : present_) n += p;
+    // Names that fit cleanly stand, also with one point left out as wrong (a single bad
+    // tip or palm centre, which another ordering could absorb into a fit of all of them);
+    // otherwise the identity stage may have named the fingers from the wrong side or
+    // shifted them past a hidden finger.
+    const bool one_wrong = best->inliers == n - 1 && best->clean == best->inliers;
+    if (!solved || best->clean >= n || one_wrong || tips < 4) {
+      present_ = best_present;
+      return solved;
+    }
+  }
+  // Either direction (a hand seen from its other side runs the other way) and, for four,
+  // with the thumb or the little finger missing. Against a named fit an ordering must win
+  // clearly; between unnamed ones the best fit wins and near ties go to the facing hint.
+  static constexpr std::array<std::array<int, 5>, 2> kFive = {{{0, 1, 2, 3, 4}, {4, 3, 2, 1, 0}}};
+  static constexpr std::array<std::array<int, 5>, 4> kFour = {
+      {{1, 2, 3, 4, -1}, {0, 1, 2, 3, -1}, {4, 3, 2, 1, -1}, {3, 2, 1, 0, -1}}};
+  const int choices = tips == 5 ? 2 : 4;
+  for (int c = 0; c < choices; ++c) {
+    const std::array<int, 5>& slot = tips == 5 ? kFive[c] : kFour[c];
+    if (observation.order_known &&
+        std::equal(slot.begin(), slot.begin() + tips, named_slot.begin()))
+      continue;
+    assign(slot);
+    Candidate candidate;
+    if (!SolveWithOutliers(&candidate)) continue;
+    bool take = false;
+    if (!solved) {
+      take = true;
+    } else if (observation.order_known) {
+      take = candidate.valid && Better(candidate, *best) &&
+             (candidate.inliers > best->inliers ||
+              params_.ambiguity_ratio * candidate.cost + 1.0 < best->cost);
+    } else {
+      const auto fits_hint = [&](const Candidate& x) {
+        return observation.facing_hint != 0 &&
+               PalmFacesCamera(x.rotation) == (observation.facing_hint > 0);
+      };
+      const bool near_tie = candidate.valid && best->valid &&
+                            candidate.cost <= params_.ambiguity_ratio * best->cost + 1.0 &&
+                            best->cost <= params_.ambiguity_ratio * candidate.cost + 1.0;
+      take = near_tie && fits_hint(candidate) != fits_hint(*best) ? fits_hint(candidate)
+                                                                  : Better(candidate, *best);
+    }
+    if (take) {
+      *best = candidate;
+      best_present = present_;
+      solved = true;
+    }
+  }
+  present_ = best_present;
+  return solved;
 }
 
 void HandPoseEstimator::Process(double t, const PoseObservation& observation, HandPose* pose) {
   *pose = HandPose{};
   pixel_buffer_.clear();
-  int tips = 0;
-  for (int i = 0; i < 5; ++i) tips += observation.present[i];
   for (int i = 0; i < kPosePoints; ++i) {
     present_[i] = observation.present[i];
     pixel_buffer_.push_back(observation.points[i]);
   }
+  // A finger cut by the image edge ends on the edge, not at its tip.
+  const cv::Size size = camera_.image_size;
+  for (int i = 0; i < 5; ++i) {
+    const cv::Point2f& p = observation.points[i];
+    if (size.width > 0 &&
+        (p.x < params_.border_px || p.y < params_.border_px ||
+         p.x > size.width - 1 - params_.border_px || p.y > size.height - 1 - params_.border_px))
+      present_[i] = false;
+  }
+  int tips = 0;
+  for (int i = 0; i < 5; ++i) tips += present_[i];
   // The distance-transform palm centre drifts from the projected palm centre as the hand
   // tilts (by 5-15 px on the synthetic scenes), so it only stands in for a missing tip.
   present_[kPalmPoint] = present_[kPalmPoint] && params_.use_palm_center && tips < 5;
-  cv::undistortPoints(pixel_buffer_, undistorted_buffer_, camera_.camera_matrix,
-                      camera_.distortion);
-  for (int i = 0; i < kPosePoints; ++i)
-    normalized_[i] = {undistorted_buffer_[i].x, undistorted_buffer_[i].y};
+  if (has_distortion_) {
+    cv::undistortPoints(pixel_buffer_, undistorted_buffer_, camera_.camera_matrix,
+                        camera_.distortion);
+    for (int i = 0; i < kPosePoints; ++i)
+      normalized_[i] = {undistorted_buffer_[i].x, undistorted_buffer_[i].y};
+  } else {  // the inverse of K alone (undistortPoints allocates on every call)
+    for (int i = 0; i < kPosePoints; ++i) {
+      const cv::Vec3d x =
+          inverse_camera_matrix_ * cv::Vec3d(pixel_buffer_[i].x, pixel_buffer_[i].y, 1.0);
+      normalized_[i] = {x[0] / x[2], x[1] / x[2]};
+    }
+  }
   int n = 0;
   for (bool p : present_) n += p;
 
   Candidate best;
-  bool solved = false;
-  if (observation.order_known || n < 4) {
-    solved = n >= 4 && SolveWithOutliers(&best);
-  } else {
-    // Unnamed tips in angular order (slots 0..tips-1): either direction (a hand seen
-    // from its other side runs the other way) and, for four, with the thumb or the
-    // little finger missing. The best fit wins; near ties go to the identity's facing.
-    static constexpr std::array<std::array<int, 5>, 2> kFive = {{{0, 1, 2, 3, 4}, {4, 3, 2, 1, 0}}};
-    static constexpr std::array<std::array<int, 5>, 4> kFour = {
-        {{1, 2, 3, 4, -1}, {0, 1, 2, 3, -1}, {4, 3, 2, 1, -1}, {3, 2, 1, 0, -1}}};
-    const std::array<Eigen::Vector2d, kPosePoints> seen = normalized_;
-    const bool palm = present_[kPalmPoint];
-    const int choices = tips == 5 ? 2 : 4;
-    std::array<bool, kPosePoints> best_present{};
-    for (int c = 0; c < choices; ++c) {
-      const std::array<int, 5>& slot = tips == 5 ? kFive[c] : kFour[c];
-      present_.fill(false);
-      present_[kPalmPoint] = palm;
-      for (int j = 0; j < tips; ++j) {
-        normalized_[slot[j]] = seen[j];
-        present_[slot[j]] = true;
-      }
-      Candidate candidate;
-      if (!SolveWithOutliers(&candidate)) continue;
-      const bool fits_hint = observation.facing_hint != 0 &&
-                             PalmFacesCamera(candidate.rotation) == (observation.facing_hint > 0);
-      const bool near_tie = candidate.valid && best.valid &&
-                            candidate.cost <= params_.ambiguity_ratio * best.cost + 1.0 &&
-                            best.cost <= params_.ambiguity_ratio * candidate.cost + 1.0;
-      const bool best_fits_hint = observation.facing_hint != 0 &&
-                                  PalmFacesCamera(best.rotation) == (observation.facing_hint > 0);
-      const bool take =
-          near_tie && fits_hint != best_fits_hint ? fits_hint : Better(candidate, best);
-      if (!solved || take) {
-        best = candidate;
-        best_present = present_;
-        solved = true;
-      }
-    }
-    present_ = best_present;
-  }
+  const bool solved = n >= 4 && SolveOrderings(observation, tips, &best);
 
   if (n < 4)
     pose->status = PoseStatus::kTooFewPoints;

@@ -1,24 +1,29 @@
 // Pose of the hand frame from the fingertips (004 section 3.3, eq. 6-7: P = K[R|t] from
 // the tracked fingertips and the hand model). The five tips and the palm centre lie
-// nearly in one plane, so each candidate pose starts from IPPE on the model's best-fit
-// plane, which gives both planar solutions; each is refined by Levenberg-Marquardt on
-// the true 3D model. Candidates are scored by MSAC (squared reprojection errors, each
-// capped at the inlier threshold); two that score alike are told apart by closeness to
-// the previous pose. A wrong fingertip is found by leaving points out (at most two,
-// never below four) when some point fits worse than clean_px. Fewer than four good points, a pose behind
-// the camera or out of range, or a poor fit: not tracked, never a wild pose.
+// nearly in one plane, so each candidate pose starts from both planar solutions on the
+// model's best-fit plane (vision/planar_pose.h: homography and its mirror); each is
+// refined by Levenberg-Marquardt on the true 3D model. Candidates are scored by MSAC (squared
+// reprojection errors, each capped at the inlier threshold); two that score alike are told apart by
+// closeness to the previous pose. A wrong fingertip is found by leaving points out (at most two,
+// never below four) when some point fits worse than clean_px. Fewer than four good points, a pose
+// behind the camera or out of range, or a poor fit: not tracked, never a wild pose.
 //
 // The palm/back flip: with the fingers named, the correspondences fix which side faces
 // the camera, so a hand showing its back gets the true pose with z away from the
 // camera, not a mirrored one. When four or five tips come in angular order without
 // names, both directions (and for four, thumb or little finger missing) are tried and
-// the one that fits best (near ties: the side the identity stage reports) is kept.
+// the one that fits best (near ties: the side the identity stage reports) is kept. Named
+// tips that do not all fit cleanly get the same orderings tried, and one replaces the
+// names when it fits clearly better: the identity stage names a hand seen from its other
+// side the wrong way round, and shifts the names past a hidden finger (measured on the
+// synthetic flip sequence). A tip on the image border is a finger cut by the edge: unused.
 //
 // The palm centre only stands in for a missing fingertip: the distance-transform centre
 // drifts from the projection of the model's palm centre as the hand tilts.
 //
-// The output pose passes a One Euro filter (translation per axis, rotation as a unit
-// quaternion), reset after a loss of more than max_lost_frames.
+// The output pose passes PoseFilter (constant-velocity prediction, gain driven by the
+// pixel discrepancy of prediction and measurement), reset after a loss of more than
+// max_lost_frames.
 #pragma once
 
 #include <Eigen/Core>
@@ -32,27 +37,28 @@
 #include "core/types.h"
 #include "vision/camera_model.h"
 #include "vision/hand_model.h"
-#include "vision/one_euro.h"
+#include "vision/pose_filter.h"
 
 namespace handar {
 
 struct HandPoseParams {
-  double inlier_px = 8;            // a point farther than this from its projection is an outlier
-  double clean_px = 3;             // all points this close: no outlier search
-  double max_rms_px = 8;           // a pose whose inliers fit worse than this is not tracked
-  int max_outliers = 2;            // points that may be left out (never below four)
-  bool use_palm_center = true;     // the palm centre stands in for a missing fingertip
-  double ambiguity_ratio = 1.6;    // two solutions within this error ratio: the prior decides
-  double min_distance_mm = 80;     // hand closer than this to the camera: not a pose
-  double max_distance_mm = 5000;   // ... or farther than this
-  int max_lost_frames = 5;         // frames without a pose before filter and prior reset
-  bool smooth = true;              // One Euro filter on the output pose
-  double translation_min_cutoff_hz = 1.0;
-  double translation_beta = 0.05;  // per mm/s
-  double rotation_min_cutoff_hz = 1.0;
-  double rotation_beta = 3.0;  // per unit/s of quaternion components
-  double derivative_cutoff_hz = 1.0;
-  std::string marker_side = "left";  // the hand that is the marker
+  double inlier_px = 8;           // a point farther than this from its projection is an outlier
+  double clean_px = 3;            // all points this close: no outlier search
+  double max_rms_px = 8;          // a pose whose inliers fit worse than this is not tracked
+  int max_outliers = 2;           // points that may be left out (never below four)
+  double border_px = 2;           // a tip this close to the image edge is a cut finger
+  bool use_palm_center = true;    // the palm centre stands in for a missing fingertip
+  double ambiguity_ratio = 1.6;   // two solutions within this error ratio: the prior decides
+  double min_distance_mm = 80;    // hand closer than this to the camera: not a pose
+  double max_distance_mm = 5000;  // ... or farther than this
+  int max_lost_frames = 5;        // frames without a pose before filter and prior reset
+  bool smooth = true;             // PoseFilter on the output pose
+  // Measured on synthetic scenes (make eval-pose and the static sequence): the still hand's
+  // anchor within 0.3 px RMS, a steadily moving one predicted rather than trailed.
+  double filter_min_cutoff_hz = 1.0;  // cut-off for a pose the prediction explains
+  double filter_beta_per_px2 = 0.3;   // cut-off growth per squared pixel of discrepancy
+  bool filter_predict = true;         // constant-velocity prediction of the pose
+  std::string marker_side = "left";   // the hand that is the marker
 
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
@@ -63,6 +69,8 @@ struct HandPoseParams {
     v("max_rms_px", self.max_rms_px, RealRange{0.1, 1000},
       "largest RMS reprojection error of the inliers for a tracked pose, px");
     v("max_outliers", self.max_outliers, IntRange{0, 2}, "points that may be left out as wrong");
+    v("border_px", self.border_px, RealRange{0, 1000},
+      "a fingertip this close to the image edge is where a finger leaves the image, px");
     v("use_palm_center", self.use_palm_center,
       "the palm centre is a correspondence when fewer than five fingertips are seen");
     v("ambiguity_ratio", self.ambiguity_ratio, RealRange{1, 100},
@@ -73,17 +81,13 @@ struct HandPoseParams {
       "farthest hand distance that is a pose, mm");
     v("max_lost_frames", self.max_lost_frames, IntRange{0, 100000},
       "frames without a pose before the filter and the prior reset");
-    v("smooth", self.smooth, "One Euro filter on the output pose");
-    v("translation_min_cutoff_hz", self.translation_min_cutoff_hz, RealRange{0.01, 1000},
-      "One Euro cut-off at rest, translation");
-    v("translation_beta", self.translation_beta, RealRange{0, 100},
-      "One Euro speed coefficient, translation (per mm/s)");
-    v("rotation_min_cutoff_hz", self.rotation_min_cutoff_hz, RealRange{0.01, 1000},
-      "One Euro cut-off at rest, rotation");
-    v("rotation_beta", self.rotation_beta, RealRange{0, 1000},
-      "One Euro speed coefficient, rotation (per quaternion unit/s)");
-    v("derivative_cutoff_hz", self.derivative_cutoff_hz, RealRange{0.01, 1000},
-      "One Euro derivative cut-off");
+    v("smooth", self.smooth, "filter the output pose over frames");
+    v("filter_min_cutoff_hz", self.filter_min_cutoff_hz, RealRange{0.01, 1000},
+      "pose filter cut-off when the prediction explains the measured pose, Hz");
+    v("filter_beta_per_px2", self.filter_beta_per_px2, RealRange{0, 1000},
+      "pose filter cut-off growth per squared pixel between predicted and measured pose");
+    v("filter_predict", self.filter_predict,
+      "pose filter carries the pose forward by its velocity (else a plain low-pass)");
     v("marker_side", self.marker_side, Choices{"left", "right"}, "the hand used as the marker");
   }
   void CheckConsistency(const std::string& section) const;
@@ -151,10 +155,10 @@ class HandPoseEstimator {
     Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
     Eigen::Vector3d translation = Eigen::Vector3d::Zero();
     std::array<double, kPosePoints> error_px{};  // per point, over every present point
-    int inliers = 0;        // points within inlier_px
-    int clean = 0;          // points within clean_px
-    double rms_px = 1e300;  // over inliers
-    double cost = 1e300;    // sum of squared errors, each capped at inlier_px^2 (MSAC)
+    int inliers = 0;                             // points within inlier_px
+    int clean = 0;                               // points within clean_px
+    double rms_px = 1e300;                       // over inliers
+    double cost = 1e300;  // sum of squared errors, each capped at inlier_px^2 (MSAC)
     bool valid = false;
   };
   // Solves with the points of `use`; fills the best of the two planar solutions.
@@ -162,6 +166,9 @@ class HandPoseEstimator {
   void Score(Candidate* c) const;
   bool Better(const Candidate& a, const Candidate& b) const;  // a preferred over b
   bool SolveWithOutliers(Candidate* result);
+  // The named order, and when it does not fit cleanly (or there are no names) the other
+  // orderings of the tips along the hand; the chosen one is left in present_/normalized_.
+  bool SolveOrderings(const PoseObservation& observation, int tips, Candidate* best);
   void Filter(double t, const Candidate& c, HandPose* pose);
 
   HandPoseParams params_;
@@ -171,17 +178,14 @@ class HandPoseEstimator {
   std::array<Eigen::Vector2d, kPosePoints> normalized_{};
   std::array<bool, kPosePoints> present_{};
   std::vector<cv::Point2f> pixel_buffer_, undistorted_buffer_;
-  std::vector<cv::Point3d> object_buffer_;
-  std::vector<cv::Point2d> image_buffer_;
+  bool has_distortion_ = false;
+  cv::Matx33d inverse_camera_matrix_;
   // Temporal state.
   bool has_prior_ = false;
   Eigen::Quaterniond prior_rotation_;
   int lost_frames_ = 0;
   bool was_tracked_ = false;
-  std::array<OneEuroFilter, 3> translation_filter_;
-  std::array<OneEuroFilter, 4> rotation_filter_;
-  Eigen::Quaterniond filtered_rotation_;
-  bool filter_started_ = false;
+  PoseFilter filter_;
 };
 
 }  // namespace handar

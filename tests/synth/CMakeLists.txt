@@ -6,7 +6,8 @@ add_executable(handar_synth_tests
   synth_cli_test.cc
   foundation_on_synth_test.cc
   hand_model_on_synth_test.cc)
-target_link_libraries(handar_synth_tests PRIVATE handar_app GTest::gtest GTest::gtest_main)
+target_link_libraries(handar_synth_tests PRIVATE handar_app handar_hand_model_fit GTest::gtest
+  GTest::gtest_main)
 target_compile_definitions(handar_synth_tests PRIVATE HANDAR_BINARY="$<TARGET_FILE:handar>")
 add_dependencies(handar_synth_tests handar)
 gtest_discover_tests(handar_synth_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,37 +1,42 @@
 // The bundled hand model against the synthetic generator it was made from: its tips are
-// the outstretched left hand's finger ends (the generator's fingertips carried
-// kFingertipInsetMm further along the distal bone), so a change to the rig that is not
-// followed by build/tools/handar_make_hand_model fails here instead of silently tilting
-// every pose measured on synthetic scenes.
+// the outstretched left hand's fingertips as the detector finds them, triangulated over
+// rendered views (synth/hand_model_fit.h), so a change to the rig or to the detector that
+// is not followed by build/tools/handar_make_hand_model fails here instead of silently
+// tilting every pose measured on synthetic scenes.
 #include <gtest/gtest.h>
 
 #include "core/paths.h"
 #include "render/gltf_model.h"
+#include "synth/hand_model_fit.h"
 #include "synth/hand_pose.h"
 #include "vision/hand_model.h"
 
 namespace handar {
 namespace {
 
-TEST(BundledHandModel, HoldsTheSyntheticHandsFingerEnds) {
+TEST(BundledHandModel, HoldsTheDetectedTipsOfTheSyntheticHand) {
+  const HandModel model = LoadHandModel(DataPath(kDefaultHandModel));
+  const HandModelFit fit =
+      FitHandModelToDetector(SynthParams{}, HandFeatureParams{}, HandModelFitSpec{});
+  EXPECT_LT(model.palm_center.norm(), 1e-9);
+  for (int f = 0; f < 5; ++f) {
+    // The file keeps 1e-3 mm; rendering and detection are deterministic.
+    EXPECT_LT((model.fingertips[f] - fit.model.fingertips[f]).norm(), 0.01) << "finger " << f;
+    EXPECT_GE(fit.rays[f], 30) << "finger " << f;
+    EXPECT_LT(fit.rms_px[f], 3.0) << "finger " << f;  // one point explains every view
+  }
+}
+
+// The detected tips lie at the ends of the fingers' silhouettes: within a few millimetres
+// of the generator's fingertips, never at another finger.
+TEST(BundledHandModel, TipsLieAtTheGeneratorsFingertips) {
   const HandModel model = LoadHandModel(DataPath(kDefaultHandModel));
   const GltfModel hand = LoadGltf(HandModelPath(HandSide::kLeft));
   const HandRig rig(hand, HandSide::kLeft);
-  const HandShape& shape = FindNamedPose("outstretched").shape;
-  const std::array<cv::Point3d, 5> tips = rig.Fingertips(shape);
-  const std::vector<cv::Point3d> joints = rig.Joints(shape);
-  std::vector<cv::Point3d> distal;
-  for (size_t j = 0; j < joints.size(); ++j)
-    if (rig.JointNames()[j].ends_with("phalanx-distal")) distal.push_back(joints[j]);
-  ASSERT_EQ(distal.size(), 5u);
-  EXPECT_LT(model.palm_center.norm(), 1e-9);
-  for (size_t f = 0; f < 5; ++f) {
-    const cv::Point3d end(model.fingertips[f].x(), model.fingertips[f].y(),
-                          model.fingertips[f].z());
-    const cv::Point3d beyond = end - tips[f], bone = tips[f] - distal[f];
-    // 1.5 mm past the generator's fingertip, along the distal bone (JSON keeps 1e-3 mm).
-    EXPECT_NEAR(cv::norm(beyond), HandRig::kFingertipInsetMm, 0.01) << "finger " << f;
-    EXPECT_GT(beyond.dot(bone) / (cv::norm(beyond) * cv::norm(bone)), 0.9999) << "finger " << f;
+  const std::array<cv::Point3d, 5> tips = rig.Fingertips(FindNamedPose("outstretched").shape);
+  for (int f = 0; f < 5; ++f) {
+    const Eigen::Vector3d tip(tips[f].x, tips[f].y, tips[f].z);
+    EXPECT_LT((model.fingertips[f] - tip).norm(), 4.0) << "finger " << f;
   }
 }
 
