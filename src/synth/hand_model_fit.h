@@ -18,9 +18,9 @@ namespace handar {
 
 struct HandModelFitSpec {
   uint64_t seed = 3;     // not the seed of make eval-pose's scenes
-  int views = 60;        // frames rendered
-  int frame_step = 10;   // frames apart along the smooth sequence (varied poses)
-  double match_px = 10;  // a detected tip within this of a projected fingertip is that finger
+  int views = 120;       // frames rendered
+  int frame_step = 5;    // frames apart along the smooth sequence (varied poses)
+  double match_px = 15;  // a detected tip within this of a projected fingertip is that finger
 };
 
 struct HandModelFit {
