@@ -39,7 +39,6 @@ add_library(handar_vision STATIC
   vision/hand_model.cc
   vision/hand_pose.cc
   vision/pose_filter.cc
-  vision/planar_pose.cc
   vision/hand_calibration.cc
   vision/square_morphology.cc)
 target_link_libraries(handar_vision PUBLIC handar_core Eigen3::Eigen ${OpenCV_LIBS} opencv_calib3d)

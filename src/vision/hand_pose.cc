@@ -4,12 +4,20 @@
 #include <bit>
 #include <cmath>
 #include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
 
 #include "core/errors.h"
-#include "vision/planar_pose.h"
 
 namespace handar {
 namespace {
+
+Eigen::Matrix3d RotationFromRvec(const cv::Vec3d& rvec) {
+  cv::Matx33d r;
+  cv::Rodrigues(rvec, r);
+  Eigen::Matrix3d out;
+  cv::cv2eigen(r, out);
+  return out;
+}
 
 // Rotation vector (OpenCV's rvec) of a rotation, without OpenCV's allocating Rodrigues.
 cv::Vec3d RvecFromRotation(const Eigen::Matrix3d& rotation) {
@@ -218,7 +226,7 @@ bool HandPoseEstimator::SolveSubset(const std::array<bool, kPosePoints>& use, Ca
     if (use[i]) centroid += model_points_[i], ++n;
   if (n < 4) return false;
   centroid /= n;
-  // The model's best-fit plane gives the planar starts; LM then uses the true points.
+  // The model's best-fit plane: IPPE needs exactly planar points; LM then uses the true ones.
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
   for (int i = 0; i < kPosePoints; ++i)
     if (use[i])
@@ -227,23 +235,33 @@ bool HandPoseEstimator::SolveSubset(const std::array<bool, kPosePoints>& use, Ca
   Eigen::Matrix3d to_plane;
   const Eigen::Vector3d e1 = eigen.eigenvectors().col(2), e2 = eigen.eigenvectors().col(1);
   to_plane << e1.transpose(), e2.transpose(), e1.cross(e2).transpose();
-  std::array<Eigen::Vector3d, kPosePoints> object;
-  std::array<Eigen::Vector2d, kPosePoints> image, plane;
-  int m = 0;
+  // IPPE (solvePnPGeneric) allocates on every call anyway.
+  std::vector<cv::Point3d> object_buffer_;
+  std::vector<cv::Point2d> image_buffer_;
   for (int i = 0; i < kPosePoints; ++i) {
     if (!use[i]) continue;
-    plane[m] = (to_plane * (model_points_[i] - centroid)).head<2>();
-    object[m] = model_points_[i];
-    image[m++] = normalized_[i];
+    const Eigen::Vector3d q = to_plane * (model_points_[i] - centroid);
+    object_buffer_.emplace_back(q.x(), q.y(), 0.0);
+    image_buffer_.emplace_back(normalized_[i].x(), normalized_[i].y());
   }
-  std::array<Eigen::Matrix3d, 2> rotations;
-  std::array<Eigen::Vector3d, 2> translations;
-  const int starts = PlanarPoseStarts(plane.data(), image.data(), m, &rotations, &translations);
+  std::vector<cv::Mat> rvecs, tvecs;
+  const cv::Matx33d identity = cv::Matx33d::eye();
+  const int solutions = cv::solvePnPGeneric(object_buffer_, image_buffer_, identity, cv::noArray(),
+                                            rvecs, tvecs, false, cv::SOLVEPNP_IPPE);
+  // LM on the true (not flattened) model points.
+  std::array<Eigen::Vector3d, kPosePoints> object;
+  std::array<Eigen::Vector2d, kPosePoints> image;
+  int m = 0;
+  for (int i = 0; i < kPosePoints; ++i)
+    if (use[i]) object[m] = model_points_[i], image[m++] = normalized_[i];
   bool any = false;
-  for (int s = 0; s < starts; ++s) {
+  for (int s = 0; s < solutions; ++s) {
+    const Eigen::Matrix3d r_plane = RotationFromRvec(cv::Vec3d(rvecs[s]));
+    Eigen::Vector3d t_plane;
+    cv::cv2eigen(cv::Vec3d(tvecs[s]), t_plane);
     Candidate c;
-    c.rotation = rotations[s] * to_plane;
-    c.translation = translations[s] - c.rotation * centroid;
+    c.rotation = r_plane * to_plane;
+    c.translation = t_plane - c.rotation * centroid;
     RefinePoseLM(object.data(), image.data(), m, 20, &c.rotation, &c.translation);
     Score(&c);
     if (!any || Better(c, *best)) *best = c;
@@ -385,11 +403,13 @@ void HandPoseEstimator::Process(double t, const PoseObservation& observation, Ha
     present_[i] = observation.present[i];
     pixel_buffer_.push_back(observation.points[i]);
   }
-  // A finger cut by the image edge ends on the edge, not at its tip.
+  // A finger cut by the image edge ends on the edge, not at its tip. (A point outside the
+  // image is no detected tip but a prediction or a synthetic projection: kept.)
   const cv::Size size = camera_.image_size;
   for (int i = 0; i < 5; ++i) {
     const cv::Point2f& p = observation.points[i];
-    if (size.width > 0 &&
+    const bool inside = p.x >= 0 && p.y >= 0 && p.x <= size.width - 1 && p.y <= size.height - 1;
+    if (size.width > 0 && inside &&
         (p.x < params_.border_px || p.y < params_.border_px ||
          p.x > size.width - 1 - params_.border_px || p.y > size.height - 1 - params_.border_px))
       present_[i] = false;

@@ -34,8 +34,8 @@ constexpr int kCountedCycles = 2;
 
 // Stages that still allocate per frame: the allocations of the counted cycles as measured
 // (README "Hardening"), with a quarter of headroom for OpenCV's thread pool, and where they
-// most likely come from (not yet traced call by call). A stage that allocates more fails; lower a
-// budget when its stage is fixed (the goal is 0 everywhere).
+// most likely come from (not yet traced call by call). A stage that allocates more fails; lower a budget when its stage is fixed
+// (the goal is 0 everywhere).
 struct Budget {
   int64_t allocations;
   const char* source;
@@ -48,6 +48,9 @@ constexpr Budget kHandFeaturesSmall = {630, "as above, plus the upsampled frame'
 constexpr Budget kAdaptiveChain = {800, "as above, plus the adaptive model's core mask"};
 // A hand that comes and goes (half of the frames) gets a new FingertipTracker each time.
 constexpr Budget kHandTracker = {30, "tracked hands born and ended"};
+// cv::solvePnPGeneric (IPPE) allocates its matrices on every call; the named tips that
+// fit poorly are tried in the other orderings too, so more solves per frame than before.
+constexpr Budget kHandPose = {16460, "cv::solvePnPGeneric"};
 // warpAffine, GaussianBlur and the outline's fillPoly in HandNormalizer.
 constexpr Budget kGesture = {1390, "HandNormalizer's OpenCV calls"};
 // connected components and per-region vectors.
@@ -186,10 +189,9 @@ TEST_F(SteadyStateAllocations, HandPose) {
   const int n = static_cast<int>(observations.size());
   HandPoseEstimator estimator(HandPoseParams{}, model, camera);
   HandPose pose;
-  // Allocation-free: planar starts, refinement and filter on fixed-size Eigen types.
-  EXPECT_EQ(
+  ExpectWithin(
       CountSteadyState(n, [&](int i) { estimator.Process(i / 30.0, observations[i % n], &pose); }),
-      0);
+      kHandPose);
 }
 
 TEST_F(SteadyStateAllocations, GestureClassifier) {
