@@ -46,8 +46,9 @@ struct Budget {
 };
 // cv::resize's internal buffers when a small image is upsampled (one call per frame).
 constexpr Budget kHandFeaturesSmall = {40, "cv::resize(INTER_LINEAR) of the small frame"};
-// cv::solvePnP (IPPE and iterative) allocates its matrices on every call.
-constexpr Budget kHandPose = {6650, "cv::solvePnP"};
+// cv::solvePnPGeneric (IPPE) allocates its matrices on every call; the named tips that
+// fit poorly are tried in the other orderings too, so more solves per frame than before.
+constexpr Budget kHandPose = {16460, "cv::solvePnPGeneric"};
 // The outline's fillPoly in HandNormalizer (blur and fingertip discs are its own now):
 // 80 measured, 5 a frame.
 constexpr Budget kGesture = {100, "HandNormalizer's fillPoly"};

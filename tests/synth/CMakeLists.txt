@@ -6,7 +6,7 @@ add_executable(handar_synth_tests
   synth_cli_test.cc
   foundation_on_synth_test.cc
   hand_model_on_synth_test.cc)
-target_link_libraries(handar_synth_tests PRIVATE handar_app handar_cli_test_support GTest::gtest
+target_link_libraries(handar_synth_tests PRIVATE handar_app handar_cli_test_support handar_hand_model_fit GTest::gtest
   GTest::gtest_main)
 target_compile_definitions(handar_synth_tests PRIVATE HANDAR_BINARY="$<TARGET_FILE:handar>")
 add_dependencies(handar_synth_tests handar)
