@@ -62,7 +62,7 @@ TEST_F(RecordFromSource, CountsDownSkipsPoorFramesAndTheStoreClassifies) {
   ASSERT_EQ(Record("zoom_in", open), 0);
   EXPECT_TRUE(fs::exists(dir_ / "store" / "zoom_in_1.png"));
   EXPECT_TRUE(fs::exists(dir_ / "store" / "zoom_in_2.png"));
-  const std::string index = Slurp(dir_ / "store" / "index.json");
+  const std::string index = handar::test::Slurp(dir_ / "store" / "index.json");
   EXPECT_NE(index.find("\"frames\": 6"), std::string::npos) << index;
 
   // Photos the templates were not made from.

@@ -173,7 +173,9 @@ TEST(HandPose, UnnamedTipsOfABackFacingHandGetTheTruePose) {
     estimator.Process(0, obs, &pose);
     ASSERT_TRUE(pose.tracked) << i;
     EXPECT_EQ(pose.palm_faces_camera, palm) << i;
-    close += RotationErrorDeg(pose.rvec, rvec) < 6.0;
+    // The true pose, not its mirror: a mirrored solution is off by 20° and more, a single
+    // unsmoothed frame with 0.5 px noise on five near-coplanar points by up to ~7°.
+    close += RotationErrorDeg(pose.rvec, rvec) < 10.0;
   }
   EXPECT_GE(close, 38);  // single frames, no prior: the planar ambiguity may win rarely
 }
