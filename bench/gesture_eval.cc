@@ -361,7 +361,7 @@ SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
   std::map<std::string, std::pair<int, int>> by_shape;
   for (int run = 0; run < setup.none_test_runs; ++run) {
     SceneGenerator generator(params, setup.test_seed + run);
-    GestureDebouncer debouncer(classifier_params.debounce_frames);
+    GestureDebouncer debouncer(classifier_params);
     for (int f = 0; f < setup.none_test_frames; ++f) {
       generator.Render(f, &bgr, &mask, &truth);
       sample(-1, &s);

@@ -31,7 +31,7 @@ ArPipeline::ArPipeline(const Config& config, const HandModel& hand_model, const 
                        const TemplateStore& templates, double thermal_mm_per_px)
     : pose_pipeline_(config, hand_model, camera, /*track=*/true),
       normalizer_(templates.params()),
-      debouncer_(config.classifier.debounce_frames),
+      debouncer_(config.classifier),
       mapper_(config.commands),
       touch_detector_(config.touch, thermal_mm_per_px) {
   if (!templates.templates().empty()) classifier_.emplace(config.classifier, templates);

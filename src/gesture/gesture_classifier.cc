@@ -86,7 +86,7 @@ GestureDebouncer::Change GestureDebouncer::Process(const std::optional<std::stri
     candidate_ = label;
     held_ = 1;
   }
-  if (held_ >= frames_ && candidate_ != active_) {
+  if (held_ >= (candidate_ ? frames_ : release_frames_) && candidate_ != active_) {
     change.ended = active_;
     change.started = candidate_;
     active_ = candidate_;

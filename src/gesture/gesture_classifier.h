@@ -25,6 +25,7 @@ inline constexpr const char* kNoGestureName = "none";
 struct GestureClassifierParams {
   double min_score = 0.55;        // Pearson r below this: no command
   int debounce_frames = 3;        // frames a label must hold before its command starts
+  int release_frames = 3;         // frames without a label before the active command ends
   double finger_penalty = 0.1;    // taken off r per finger a template's count differs by
   double thumb_penalty = 0.1;     // taken off r when the thumb is out in one of template/frame
   double reject_margin = 0.0;     // a command must beat the best "none" template by this
@@ -34,7 +35,9 @@ struct GestureClassifierParams {
   static void Fields(Self& self, V& v) {
     v("min_score", self.min_score, RealRange{-1, 1}, "least correlation that is a command");
     v("debounce_frames", self.debounce_frames, IntRange{1, 1000},
-      "frames a gesture must hold before its command starts (and be gone before it ends)");
+      "frames a gesture must hold before its command starts (or another command replaces it)");
+    v("release_frames", self.release_frames, IntRange{1, 1000},
+      "frames without any command's label before the active command ends");
     v("finger_penalty", self.finger_penalty, RealRange{0, 2},
       "score taken off per extended finger by which a template's count differs from the frame's");
     v("thumb_penalty", self.thumb_penalty, RealRange{0, 2},
@@ -92,7 +95,12 @@ class GestureClassifier {
 // ends once another label (or none) has held for k frames.
 class GestureDebouncer {
  public:
-  explicit GestureDebouncer(int frames) : frames_(frames) {}
+  // A label starts its command after `frames` frames; no label (null) ends the active
+  // command after `release_frames`.
+  explicit GestureDebouncer(int frames, int release_frames)
+      : frames_(frames), release_frames_(release_frames) {}
+  explicit GestureDebouncer(const GestureClassifierParams& params)
+      : GestureDebouncer(params.debounce_frames, params.release_frames) {}
 
   struct Change {
     std::optional<std::string> ended, started;
@@ -101,7 +109,7 @@ class GestureDebouncer {
   const std::optional<std::string>& active() const { return active_; }
 
  private:
-  int frames_;
+  int frames_, release_frames_;
   std::optional<std::string> active_, candidate_;
   int held_ = 0;
 };

@@ -293,7 +293,7 @@ TEST_F(Store, MalformedIndexNamesTheFile) {
 }
 
 TEST(Debouncer, CommandsStartAfterKStableFramesAndEndCleanly) {
-  GestureDebouncer debounce(3);
+  GestureDebouncer debounce(3, 3);
   const std::optional<std::string> none, open = "zoom_in", fist = "zoom_out";
   EXPECT_FALSE(debounce.Process(open).started);
   EXPECT_FALSE(debounce.Process(open).started);
@@ -307,6 +307,24 @@ TEST(Debouncer, CommandsStartAfterKStableFramesAndEndCleanly) {
   const auto gone = debounce.Process(none);
   ASSERT_TRUE(gone.ended.has_value());
   EXPECT_EQ(*gone.ended, "zoom_in");
+  EXPECT_FALSE(gone.started.has_value());
+  EXPECT_FALSE(debounce.active().has_value());
+}
+
+TEST(Debouncer, NoLabelEndsTheCommandAfterTheReleaseFrames) {
+  GestureDebouncer debounce(3, 1);
+  const std::optional<std::string> none, open = "zoom_in", fist = "zoom_out";
+  for (int i = 0; i < 3; ++i) debounce.Process(open);
+  ASSERT_EQ(debounce.active(), open);
+  // Another command still needs its three frames to take over ...
+  EXPECT_FALSE(debounce.Process(fist).started);
+  EXPECT_FALSE(debounce.Process(fist).started);
+  const auto swap = debounce.Process(fist);
+  EXPECT_EQ(swap.ended, open);
+  EXPECT_EQ(swap.started, fist);
+  // ... but one frame without a label ends it.
+  const auto gone = debounce.Process(none);
+  EXPECT_EQ(gone.ended, fist);
   EXPECT_FALSE(gone.started.has_value());
   EXPECT_FALSE(debounce.active().has_value());
 }
