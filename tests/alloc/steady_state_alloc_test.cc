@@ -217,15 +217,22 @@ TEST_F(SteadyStateAllocations, GestureClassifier) {
                kGesture);
 }
 
-TEST_F(SteadyStateAllocations, TouchDetector) {
-  ThermalSceneSpec spec =
-      ProtocolSequence(SimulatedUsers()[0], "paper", ProtocolAction::kTouch, 21);
-  spec.frames = 120;
-  ThermalSceneSimulator sim(spec);
+// 120 simulated thermal frames of one touch on paper (the first simulated user), and
+// their spec.
+std::vector<cv::Mat> SimulatedTouchFrames(ThermalSceneSpec* spec) {
+  *spec = ProtocolSequence(SimulatedUsers()[0], "paper", ProtocolAction::kTouch, 21);
+  spec->frames = 120;
+  ThermalSceneSimulator sim(*spec);
   std::vector<cv::Mat> frames;
   cv::Mat f;
   double t;
   while (sim.Next(&f, &t)) frames.push_back(f.clone());
+  return frames;
+}
+
+TEST_F(SteadyStateAllocations, TouchDetector) {
+  ThermalSceneSpec spec;
+  const std::vector<cv::Mat> frames = SimulatedTouchFrames(&spec);
   const int n = static_cast<int>(frames.size());
   TouchDetector detector(TouchDetectorParams{}, spec.mm_per_px);
   std::vector<TouchEvent> events;
@@ -291,14 +298,8 @@ TEST_F(SteadyStateAllocations, LivePipelineWithThermalAndEvents) {
   CameraModel camera;
   camera.camera_matrix = cv::Matx33d(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
   camera.image_size = {k.width, k.height};
-  ThermalSceneSpec spec =
-      ProtocolSequence(SimulatedUsers()[0], "paper", ProtocolAction::kTouch, 21);
-  spec.frames = 120;
-  ThermalSceneSimulator sim(spec);
-  std::vector<cv::Mat> thermal;
-  cv::Mat f;
-  double t;
-  while (sim.Next(&f, &t)) thermal.push_back(f.clone());
+  ThermalSceneSpec spec;
+  const std::vector<cv::Mat> thermal = SimulatedTouchFrames(&spec);
   CyclingThermalFeed feed(thermal, spec.fps);
 
   ArInputs inputs;
