@@ -7,6 +7,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <opencv2/imgproc.hpp>
 #include <set>
+#include <utility>
 
 #include "core/errors.h"
 #include "render/gltf_accessor.h"
@@ -229,6 +230,20 @@ bool IsBinaryGltf(const std::string& path, const GltfAccessorReader& reader) {
 }
 
 }  // namespace
+
+GltfModel SingleMeshModel(GltfPrimitive primitive, GltfMaterial material, const std::string& name) {
+  GltfModel model;
+  if (material.name.empty()) material.name = name;
+  model.materials.push_back(std::move(material));
+  primitive.material = 0;
+  model.meshes.push_back({name, {std::move(primitive)}});
+  GltfNode node;
+  node.name = name;
+  node.mesh = 0;
+  model.nodes.push_back(std::move(node));
+  model.roots.push_back(0);
+  return model;
+}
 
 int GltfModel::FindNode(const std::string& name) const {
   for (size_t i = 0; i < nodes.size(); ++i)

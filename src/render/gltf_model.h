@@ -118,6 +118,11 @@ struct GltfModel {
   int FindNode(const std::string& name) const;
 };
 
+// A model of one node drawing one primitive with one material (meshes made in code or
+// read from formats without a scene graph); `name` names the node and mesh, and the
+// material when it has no name of its own.
+GltfModel SingleMeshModel(GltfPrimitive primitive, GltfMaterial material, const std::string& name);
+
 // Loads `path` (.gltf with its files, or .glb). A missing, malformed or inconsistent
 // file, or a texture file that cannot be read, is an InputError naming the file.
 GltfModel LoadGltf(const std::string& path);

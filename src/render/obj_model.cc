@@ -59,22 +59,13 @@ GltfModel LoadObj(const std::string& path) {
     primitive.min = glm::min(primitive.min, p);
     primitive.max = glm::max(primitive.max, p);
   }
-  GltfModel model;
-  model.path = path;
   GltfMaterial grey;
-  grey.name = "obj";
   grey.base_color_factor = glm::vec4(0.75f, 0.75f, 0.75f, 1.0f);
   grey.metallic_factor = 0;
   grey.roughness_factor = 0.6f;
   grey.double_sided = true;
-  model.materials.push_back(grey);
-  primitive.material = 0;
-  model.meshes.push_back({"obj", {primitive}});
-  GltfNode node;
-  node.name = "obj";
-  node.mesh = 0;
-  model.nodes.push_back(node);
-  model.roots.push_back(0);
+  GltfModel model = SingleMeshModel(std::move(primitive), grey, "obj");
+  model.path = path;
   return model;
 }
 

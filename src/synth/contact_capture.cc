@@ -228,23 +228,14 @@ void PerturbPose(const ContactCaptureSpec& spec, SceneRandom* random, ContactCam
 }  // namespace
 
 GltfModel MakeContactTeapot() {
-  GltfModel model;
-  model.path = "teapot (generated, mm)";
   GltfMaterial glaze;
   glaze.name = "glaze";
   glaze.base_color_factor = glm::vec4(0.8f, 0.78f, 0.72f, 1.0f);
   glaze.metallic_factor = 0;
   glaze.roughness_factor = 0.5f;
   glaze.double_sided = true;
-  model.materials.push_back(glaze);
-  GltfPrimitive teapot = TessellateTeapot(8, 1000.0 / 30);
-  teapot.material = 0;
-  model.meshes.push_back({"teapot", {teapot}});
-  GltfNode node;
-  node.name = "teapot";
-  node.mesh = 0;
-  model.nodes.push_back(node);
-  model.roots.push_back(0);
+  GltfModel model = SingleMeshModel(TessellateTeapot(8, 1000.0 / 30), glaze, "teapot");
+  model.path = "teapot (generated, mm)";
   return model;
 }
 
