@@ -45,8 +45,9 @@ void RenderContext::ReadColor(cv::Mat* bgr) {
   gl::GetIntegerv(GL_IMPLEMENTATION_COLOR_READ_FORMAT, &format);
   gl::GetIntegerv(GL_IMPLEMENTATION_COLOR_READ_TYPE, &type);
   // A context without the query (GL_ARB_ES2_compatibility) reports an invalid enum: forget
-  // it, the frame is then read as RGBA.
-  while (gl::GetError() != GL_NO_ERROR) {
+  // it, the frame is then read as RGBA. GL keeps at most one flag per error kind, so a few
+  // reads clear them all (a lost context could report one for ever: do not loop on it).
+  for (int i = 0; i < 8 && gl::GetError() != GL_NO_ERROR; ++i) {
   }
   const bool bgra = format == GL_BGRA && type == GL_UNSIGNED_BYTE;
   ReadBuffer(bgra ? GL_BGRA : GL_RGBA, GL_UNSIGNED_BYTE, CV_8UC4, "reading the colour buffer");
