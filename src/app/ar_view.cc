@@ -85,8 +85,7 @@ void ArView::AddHandOverlays(const ArPipeline& pipeline, const ViewOptions& opti
       overlay_.AddPoint(tip.position, 4, color);
       if (tip.finger != Finger::kUnknown)
         overlay_.AddText(tip.position + cv::Point2f(5, -5),
-                         std::string(kFingerNames[static_cast<int>(tip.finger)].substr(0, 1)), 12,
-                         kWhite);
+                         kFingerNames[static_cast<int>(tip.finger)].substr(0, 1), 12, kWhite);
     }
   }
   const HandPose& pose = pipeline.pose();

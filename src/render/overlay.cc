@@ -94,7 +94,7 @@ void Overlay::AddPolyline(const std::vector<cv::Point2f>& points, bool closed, f
   }
 }
 
-void Overlay::AddText(const cv::Point2f& origin, const std::string& text, float height,
+void Overlay::AddText(const cv::Point2f& origin, std::string_view text, float height,
                       const cv::Scalar& color, float alpha) {
   const GlyphAtlas& atlas = GlyphAtlas::Default();
   const float scale = height / atlas.height();

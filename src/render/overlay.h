@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 #include <opencv2/core.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "render/camera.h"
@@ -62,7 +63,7 @@ class Overlay {
                    const cv::Scalar& color, float alpha = 1.0f);
   // `origin` is the left end of the baseline, as for cv::putText; `height` the cell
   // height in pixels.
-  void AddText(const cv::Point2f& origin, const std::string& text, float height,
+  void AddText(const cv::Point2f& origin, std::string_view text, float height,
                const cv::Scalar& color, float alpha = 1.0f);
   // The x (red), y (green), z (blue) axes of a pose, projected with cv::projectPoints.
   void AddAxes(const CameraIntrinsics& camera, const cv::Vec3d& rvec, const cv::Vec3d& tvec,
