@@ -1,7 +1,9 @@
 #include "io/video_capture_source.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <string>
 #include <opencv2/imgproc.hpp>
 
 #include "core/errors.h"
@@ -15,6 +17,15 @@ void ToBgr8(cv::Mat* image) {
   if (image->depth() != CV_8U) image->convertTo(*image, CV_8U, 1.0 / 256);
   if (image->channels() == 1) cv::cvtColor(*image, *image, cv::COLOR_GRAY2BGR);
   if (image->channels() == 4) cv::cvtColor(*image, *image, cv::COLOR_BGRA2BGR);
+}
+
+// "640x480 at 30 fps": the size the capture delivers and the given rate.
+std::string SizeAndRate(const cv::VideoCapture& capture, double fps) {
+  char text[64];
+  std::snprintf(text, sizeof(text), "%dx%d at %.3g fps",
+                static_cast<int>(capture.get(cv::CAP_PROP_FRAME_WIDTH)),
+                static_cast<int>(capture.get(cv::CAP_PROP_FRAME_HEIGHT)), fps);
+  return text;
 }
 
 }  // namespace
@@ -57,11 +68,7 @@ bool VideoFileSource::Read(Frame& frame) {
 }
 
 std::string VideoFileSource::Describe() const {
-  char text[64];
-  std::snprintf(text, sizeof(text), "%dx%d at %.3g fps",
-                static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_WIDTH)),
-                static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_HEIGHT)), fps_);
-  std::string description = path_ + ": " + text;
+  std::string description = path_ + ": " + SizeAndRate(capture_, fps_);
   if (frame_count_ > 0) description += ", " + std::to_string(frame_count_) + " frames";
   return description;
 }
@@ -106,12 +113,7 @@ bool OpenCvCameraSource::Read(Frame& frame) {
 }
 
 std::string OpenCvCameraSource::Describe() const {
-  char text[64];
-  std::snprintf(text, sizeof(text), "%dx%d at %.3g fps",
-                static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_WIDTH)),
-                static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_HEIGHT)),
-                capture_.get(cv::CAP_PROP_FPS));
-  return device_ + " (through OpenCV): " + text;
+  return device_ + " (through OpenCV): " + SizeAndRate(capture_, capture_.get(cv::CAP_PROP_FPS));
 }
 
 }  // namespace handar
