@@ -6,8 +6,9 @@
 // (RSS) and heap in use (mallinfo2), after a warm-up, at their peak and at the end.
 // Frames come from the scene generator in memory (none stored on disk), each shown with
 // its own time stamp so the trackers and filters run as on a live stream. The right hand
-// does what a user does: by default it cycles through zoom_in, rotate_y, zoom_out and no
-// command, --segment frames each (so the model grows and shrinks again, as in use);
+// does what a user does: by default it cycles through a zoom, rotate_y, a zoom and no
+// command, --segment frames each, each zoom toward the model's own size (zoom_in while the
+// model is no larger than it, zoom_out while larger), so it grows and shrinks as in use;
 // --gesture NAME holds one gesture throughout instead (zoom_in: the model grows to
 // commands.max_scale and fills the frame, the renderer's worst case). --cycle K distinct
 // frames are rendered per gesture and shown in turn.
@@ -119,8 +120,18 @@ int Run(const SoakOptions& o) {
   int64_t tracked = 0;
   double scale_sum = 0, scale_max = 0;
   Frame frame;
+  const auto index_of = [&](const char* name) {
+    return static_cast<size_t>(std::find(gestures.begin(), gestures.end(), name) - gestures.begin());
+  };
+  const size_t zoom_in = index_of("zoom_in"), zoom_out = index_of("zoom_out");
+  size_t g = 0;
   for (int64_t i = 0; i < o.frames; ++i) {
-    const size_t g = static_cast<size_t>(i / o.segment) % gestures.size();
+    if (i % o.segment == 0) {
+      g = static_cast<size_t>(i / o.segment) % gestures.size();
+      // The user cycle's zoom segments: toward the model's own size.
+      if (o.gesture.empty() && (g == zoom_in || g == zoom_out))
+        g = pipeline->model_transform().scale <= 1.0 ? zoom_in : zoom_out;
+    }
     frame.image = images[g][i % o.cycle];
     frame.t = i / fps;
     frame.index = i;
@@ -171,7 +182,7 @@ int Run(const SoakOptions& o) {
     std::printf(
         "frames %lld at %dx%d, right hand %s, tracked %lld, model scale mean %.2f max %.2f\n",
         static_cast<long long>(o.frames), k.width, k.height,
-        o.gesture.empty() ? "cycling zoom_in, rotate_y, zoom_out, none" : o.gesture.c_str(),
+        o.gesture.empty() ? "cycling zoom, rotate_y, zoom, none" : o.gesture.c_str(),
         static_cast<long long>(tracked), mean_scale, scale_max);
     std::printf("median per frame: pipeline %.3f ms, render %.3f ms, read-back %.3f ms\n",
                 Median(pipeline_ms), Median(render_ms), Median(read_ms));
