@@ -1,6 +1,20 @@
 include(GoogleTest)
 add_subdirectory(support)
 
+# Environment of the tests that open a GLFW window on xvfb. Under the sanitizer build
+# (make test-asan) leak checking is off for them: the GL driver that GLX loads leaks
+# and is unloaded before LeakSanitizer runs, so its reports name no module a
+# suppression could match (a bare GLFW program leaks the same way); address and UB
+# errors are still caught.
+set(HANDAR_WINDOW_TEST_ENV "HANDAR_REQUIRE_DISPLAY=1")
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=[a-z,]*address")
+  file(READ ${CMAKE_SOURCE_DIR}/.sanitizers/asan_options asan_options)
+  string(STRIP "${asan_options}" asan_options)
+  list(APPEND HANDAR_WINDOW_TEST_ENV "ASAN_OPTIONS=${asan_options}:detect_leaks=0")
+endif()
+# A sanitizer report fails a test even where the test passes on its output.
+set(HANDAR_SANITIZER_REPORT "ERROR: [A-Za-z]+Sanitizer|runtime error:")
+
 add_executable(handar_tests
   app/cli_test.cc
   app/pose_cli_test.cc
@@ -58,6 +72,7 @@ add_test(NAME run_window_under_xvfb
           --widgets ${CMAKE_SOURCE_DIR}/assets/demo/widgets.json
           --script 10:m,15:c,20:n,25:s,30:r,40:q --out ${CMAKE_BINARY_DIR}/run_window_test)
 set_tests_properties(run_window_under_xvfb PROPERTIES TIMEOUT 180
+  ENVIRONMENT "${HANDAR_WINDOW_TEST_ENV}" FAIL_REGULAR_EXPRESSION "${HANDAR_SANITIZER_REPORT}"
   PASS_REGULAR_EXPRESSION "saved .*screenshot-001.png.*40 frames in [0-9.]+ s \\([0-9.]+ fps\\), quit by key\n")
 
 # The live pipeline with the off-screen render over 500 synthetic frames (no timing

@@ -221,7 +221,9 @@ int FakeV4l2Device::Dequeue(v4l2_buffer* buffer) {
   const uint32_t index = static_cast<uint32_t>(it - queued_.begin());
   queued_[index] = false;
   std::vector<uint8_t>& memory = cam.buffers[index];
-  std::memcpy(memory.data(), event.bytes.data(), std::min(memory.size(), event.bytes.size()));
+  // An empty (damaged) frame copies nothing: memcpy may not be given its null data.
+  if (!event.bytes.empty())
+    std::memcpy(memory.data(), event.bytes.data(), std::min(memory.size(), event.bytes.size()));
   buffer->index = index;
   buffer->bytesused = static_cast<uint32_t>(event.bytes.size());
   buffer->flags = event.flags;

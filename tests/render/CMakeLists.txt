@@ -18,7 +18,7 @@ add_test(NAME render_glfw_window_under_xvfb
   COMMAND xvfb-run -a -s "-screen 0 800x600x24"
           $<TARGET_FILE:handar_render_tests> --gtest_filter=GlfwWindow.*)
 set_tests_properties(render_glfw_window_under_xvfb PROPERTIES
-  ENVIRONMENT "HANDAR_REQUIRE_DISPLAY=1" TIMEOUT 120)
+  ENVIRONMENT "${HANDAR_WINDOW_TEST_ENV}" TIMEOUT 120)
 
 # The headless render regression against render_snapshots/*.png.
 add_test(NAME render_snapshots
