@@ -98,7 +98,8 @@ FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_FLAGS = -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 # A subset: make fuzz FUZZ_TARGETS="frame_convert hand_model" (names of tests/fuzz/).
-FUZZ_TARGETS ?= gltf config template_index camera_yaml hand_model thermal_meta thermal_frame frame_convert
+FUZZ_TARGETS ?= gltf config template_index camera_yaml hand_model thermal_meta thermal_frame frame_convert \
+  widget_layout surface obj_mesh thermal_rig contact_camera
 fuzz: deps
 	@cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
 	  -DHANDAR_LIBFUZZER=ON -DCMAKE_CXX_FLAGS="$(FUZZ_FLAGS)" \
