@@ -35,6 +35,7 @@ add_library(handar_vision STATIC
   vision/fingertip_tracker.cc
   vision/hand_features.cc
   vision/camera_model.cc
+  vision/file_storage.cc
   vision/camera_calibration.cc
   vision/hand_model.cc
   vision/hand_pose.cc

@@ -12,6 +12,7 @@
 #include "io/thermal_sequence.h"
 #include "render/object_views.h"
 #include "render/renderer.h"
+#include "vision/file_storage.h"
 
 namespace handar {
 namespace fs = std::filesystem;
@@ -29,19 +30,10 @@ CameraIntrinsics PinholeOf(const CameraModel& model) {
 }
 
 cv::Vec3d ReadVector(const cv::FileStorage& file, const char* key, const std::string& path) {
-  const cv::FileNode node = file[key];
-  if (node.empty()) throw InputError(path + ": camera file has no '" + key + "' (object pose)");
-  cv::Mat m;
-  try {
-    node >> m;
-  } catch (const cv::Exception&) {
-    m.release();
-  }
-  if (m.empty() || m.total() != 3)
-    throw InputError(path + ": '" + key + "' must be a 3x1 OpenCV matrix");
-  m.convertTo(m, CV_64F);
-  if (!cv::checkRange(m, true, nullptr, -1e9, 1e9))
-    throw InputError(path + ": '" + key + "' holds a NaN or infinite value");
+  if (file[key].empty())
+    throw InputError(path + ": camera file has no '" + key + "' (object pose)");
+  const cv::Mat m = ReadSmallMatrix(file.root(), key, path);
+  if (m.total() != 3) throw InputError(path + ": '" + key + "' must be a 3x1 OpenCV matrix");
   return cv::Vec3d(m.ptr<double>()[0], m.ptr<double>()[1], m.ptr<double>()[2]);
 }
 
@@ -64,7 +56,8 @@ cv::Scalar ContactColor(size_t i) {
 ContactCamera ReadContactCamera(const std::string& path) {
   ContactCamera camera;
   camera.model = ReadCameraModel(path);
-  const cv::FileStorage file(path, cv::FileStorage::READ);
+  cv::FileStorage file;
+  OpenFileStorage(path, "camera file", &file);
   camera.rvec = ReadVector(file, "rvec", path);
   camera.tvec = ReadVector(file, "tvec", path);
   return camera;

@@ -61,7 +61,19 @@ void GltfAccessorReader::Fail(const std::string& message) const {
 size_t GltfAccessorReader::Count(int index, const std::string& what) const {
   if (index < 0 || index >= static_cast<int>(model_.accessors.size()))
     Fail(what + " refers to missing accessor " + std::to_string(index));
-  return model_.accessors[static_cast<size_t>(index)].count;
+  const tinygltf::Accessor& accessor = model_.accessors[static_cast<size_t>(index)];
+  // The readers allocate count elements before ForEach checks them against the buffer, so
+  // bound the count first: by the view's bytes (an element is at least one byte), or for an
+  // accessor without data (all zeros) by 16M elements.
+  const bool in_view =
+      accessor.bufferView >= 0 && accessor.bufferView < static_cast<int>(model_.bufferViews.size());
+  const size_t limit = in_view
+                           ? model_.bufferViews[static_cast<size_t>(accessor.bufferView)].byteLength
+                           : (size_t{1} << 24);
+  if (accessor.count > limit)
+    Fail(what + " (accessor " + std::to_string(index) + ") has count " +
+         std::to_string(accessor.count) + ", more than its data holds");
+  return accessor.count;
 }
 
 int GltfAccessorReader::Components(int index, const std::string& what) const {
@@ -80,8 +92,15 @@ void GltfAccessorReader::ForEach(int index, int components, const std::string& w
   if (actual != components)
     Fail(name + " has " + std::to_string(actual) + " components, expected " +
          std::to_string(components));
-  const int size = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(accessor.componentType));
-  if (size <= 0) Fail(name + " has an unknown component type");
+  // glTF's six component types (spec 3.6.2.2); tinygltf also knows INT and DOUBLE, which
+  // glTF does not allow (and ComponentValue would read as floats).
+  const int type = accessor.componentType;
+  const bool gltf_type =
+      type == TINYGLTF_COMPONENT_TYPE_BYTE || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+      type == TINYGLTF_COMPONENT_TYPE_SHORT || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ||
+      type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT || type == TINYGLTF_COMPONENT_TYPE_FLOAT;
+  const int size = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(type));
+  if (!gltf_type || size <= 0) Fail(name + " has an unknown component type");
   if (accessor.sparse.isSparse) Fail(name + " is sparse (sparse accessors are not supported)");
   if (accessor.bufferView < 0) {  // no data: all zeros (spec 3.6.2.3)
     for (size_t i = 0; i < count; ++i)
@@ -96,10 +115,16 @@ void GltfAccessorReader::ForEach(int index, int components, const std::string& w
   const std::vector<unsigned char>& data = model_.buffers[static_cast<size_t>(view.buffer)].data;
   const size_t element = static_cast<size_t>(size) * static_cast<size_t>(components);
   const size_t stride = view.byteStride ? view.byteStride : element;
-  const size_t begin = view.byteOffset + accessor.byteOffset;
-  const size_t end = count == 0 ? begin : begin + stride * (count - 1) + element;
-  if (end > view.byteOffset + view.byteLength || view.byteOffset + view.byteLength > data.size())
+  // Every sum and product below is checked before it is formed: offsets and counts come
+  // from the file and could wrap around.
+  const auto past_end = [&] {
     Fail(name + " reads past the end of its buffer (the file is truncated or corrupt)");
+  };
+  if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset) past_end();
+  if (accessor.byteOffset > view.byteLength) past_end();
+  const size_t room = view.byteLength - accessor.byteOffset;
+  if (count > 0 && (element > room || (count - 1) > (room - element) / stride)) past_end();
+  const size_t begin = view.byteOffset + accessor.byteOffset;
   for (size_t i = 0; i < count; ++i) {
     const unsigned char* p = data.data() + begin + i * stride;
     for (int c = 0; c < components; ++c)

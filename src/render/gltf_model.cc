@@ -3,6 +3,7 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <glm/gtc/type_ptr.hpp>
 #include <opencv2/imgproc.hpp>
@@ -221,6 +222,10 @@ void ConvertAnimations(const tinygltf::Model& model, const GltfAccessorReader& r
 }
 
 bool IsBinaryGltf(const std::string& path, const GltfAccessorReader& reader) {
+  // A directory opens as a stream whose size tinygltf reads as ~2^63 bytes (std::bad_alloc);
+  // a FIFO or device would block.
+  if (std::filesystem::exists(path) && !std::filesystem::is_regular_file(path))
+    reader.Fail("not a regular file");
   std::ifstream in(path, std::ios::binary);
   char magic[4] = {};
   if (!in) reader.Fail("cannot read the file");

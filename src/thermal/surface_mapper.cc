@@ -6,6 +6,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include "core/errors.h"
+#include "vision/file_storage.h"
 
 namespace handar {
 
@@ -108,20 +109,14 @@ SurfaceMapper SurfaceMapping::Mapper() const {
 
 namespace {
 
-// A pose stored as two 3-vectors (rvec, tvec); nullopt when either is missing or bad.
-std::optional<RigidPose> ReadPose(const cv::FileStorage& fs, const char* rvec_key,
-                                  const char* tvec_key) {
-  cv::Mat rvec, tvec;
-  try {
-    fs[rvec_key] >> rvec;
-    fs[tvec_key] >> tvec;
-  } catch (const cv::Exception&) {
-    return std::nullopt;
-  }
-  if (rvec.total() != 3 || tvec.total() != 3 || !cv::checkRange(rvec) || !cv::checkRange(tvec))
-    return std::nullopt;
-  rvec.convertTo(rvec, CV_64F);
-  tvec.convertTo(tvec, CV_64F);
+// A pose stored as two 3-vectors (rvec, tvec); InputError naming the file when either is
+// missing, not a small matrix of 3 finite values.
+RigidPose ReadPose(const cv::FileNode& map, const char* rvec_key, const char* tvec_key,
+                   const std::string& path) {
+  const cv::Mat rvec = ReadSmallMatrix(map, rvec_key, path);
+  const cv::Mat tvec = ReadSmallMatrix(map, tvec_key, path);
+  if (rvec.total() != 3 || tvec.total() != 3)
+    throw InputError(path + ": needs '" + rvec_key + "' and '" + tvec_key + "' (3 values each)");
   return RigidPose::FromRvecTvec(cv::Vec3d(rvec.reshape(1, 3)), cv::Vec3d(tvec.reshape(1, 3)));
 }
 
@@ -148,19 +143,12 @@ std::string SurfaceMappingYaml(const SurfaceMapping& mapping) {
 }
 
 SurfaceMapping ReadSurfaceMapping(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such surface file");
   cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception&) {
-  }
-  if (!fs.isOpened()) throw InputError(path + ": not an OpenCV FileStorage (YAML/XML) file");
+  OpenFileStorage(path, "surface file", &fs);
   if (!fs["thermal"].isMap()) throw InputError(path + ": no 'thermal' camera map");
   SurfaceMapping mapping;
   mapping.thermal = ReadCameraModel(fs["thermal"], path + " (thermal)");
-  const std::optional<RigidPose> surface_to_thermal = ReadPose(fs, "surface_rvec", "surface_tvec");
-  if (!surface_to_thermal)
-    throw InputError(path + ": needs 'surface_rvec' and 'surface_tvec' (3 values each)");
+  mapping.surface_to_thermal = ReadPose(fs.root(), "surface_rvec", "surface_tvec", path);
   std::vector<double> plane;
   try {
     fs["plane_mm"] >> plane;
@@ -169,15 +157,11 @@ SurfaceMapping ReadSurfaceMapping(const std::string& path) {
   if (plane.size() != 4 || !std::isfinite(plane[0]) || !std::isfinite(plane[1]) ||
       !(plane[2] > 0 && plane[3] > 0 && std::isfinite(plane[2]) && std::isfinite(plane[3])))
     throw InputError(path + ": 'plane_mm' must be [x, y, width, height] with a positive size");
-  mapping.surface_to_thermal = *surface_to_thermal;
   mapping.plane_mm = cv::Rect2d(plane[0], plane[1], plane[2], plane[3]);
   if (fs["markers"].isInt()) mapping.markers = static_cast<int>(fs["markers"]);
   if (fs["reproj_px"].isReal()) mapping.reproj_px = static_cast<double>(fs["reproj_px"]);
-  if (!fs["visible_rvec"].empty() || !fs["visible_tvec"].empty()) {
-    const auto pose = ReadPose(fs, "visible_rvec", "visible_tvec");
-    if (!pose) throw InputError(path + ": needs 'visible_rvec' and 'visible_tvec' (3 values each)");
-    mapping.surface_to_visible = *pose;
-  }
+  if (!fs["visible_rvec"].empty() || !fs["visible_tvec"].empty())
+    mapping.surface_to_visible = ReadPose(fs.root(), "visible_rvec", "visible_tvec", path);
   if (!fs["mesh"].empty()) {
     if (!fs["mesh"].isString() || static_cast<std::string>(fs["mesh"]).empty())
       throw InputError(path + ": 'mesh' must be a file name");

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/errors.h"
+#include "vision/file_storage.h"
 
 namespace handar {
 
@@ -51,30 +52,17 @@ std::string ThermalRigYaml(const ThermalRig& rig) {
 }
 
 ThermalRig ReadThermalRig(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path))
-    throw InputError(path + ": no such camera-pair calibration file");
   cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception&) {
-  }
-  if (!fs.isOpened()) throw InputError(path + ": not an OpenCV FileStorage (YAML/XML) file");
+  OpenFileStorage(path, "camera-pair calibration file", &fs);
   for (const char* key : {"visible", "thermal"})
     if (!fs[key].isMap()) throw InputError(path + ": no '" + key + "' camera map");
   ThermalRig rig;
   rig.visible = ReadCameraModel(fs["visible"], path + " (visible)");
   rig.thermal = ReadCameraModel(fs["thermal"], path + " (thermal)");
-  cv::Mat rotation, translation;
-  try {
-    fs["rotation"] >> rotation;
-    fs["translation"] >> translation;
-  } catch (const cv::Exception&) {
-  }
-  if (rotation.rows != 3 || rotation.cols != 3 || translation.total() != 3 ||
-      !cv::checkRange(rotation) || !cv::checkRange(translation))
+  const cv::Mat rotation = ReadSmallMatrix(fs.root(), "rotation", path);
+  const cv::Mat translation = ReadSmallMatrix(fs.root(), "translation", path);
+  if (rotation.rows != 3 || rotation.cols != 3 || translation.total() != 3)
     throw InputError(path + ": needs 'rotation' (3x3) and 'translation' (3 values)");
-  rotation.convertTo(rotation, CV_64F);
-  translation.convertTo(translation, CV_64F);
   rig.visible_to_thermal.rotation = cv::Matx33d(rotation);
   rig.visible_to_thermal.translation = cv::Vec3d(translation.reshape(1, 3));
   if (cv::norm(rig.visible_to_thermal.rotation * rig.visible_to_thermal.rotation.t() -

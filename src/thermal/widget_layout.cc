@@ -84,7 +84,7 @@ WidgetLayout LoadWidgetLayout(const std::string& path) {
   nlohmann::json json;
   try {
     json = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error; out_of_range for 1e999
     Fail(path, std::string("not valid JSON (") + e.what() + ")");
   }
   if (!json.is_object()) Fail(path, "a widget layout must be a JSON object");

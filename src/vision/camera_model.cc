@@ -1,38 +1,12 @@
 #include "vision/camera_model.h"
 
 #include <cmath>
-#include <filesystem>
 
 #include "core/errors.h"
+#include "vision/file_storage.h"
 
 namespace handar {
 namespace {
-
-bool AllFinite(const cv::Mat& m) { return cv::checkRange(m, true, nullptr, -1e12, 1e12); }
-
-cv::Mat ReadMatrix(const cv::FileNode& fs, const char* key, const std::string& path) {
-  const cv::FileNode node = fs[key];
-  if (node.empty()) throw InputError(path + ": camera file has no '" + key + "'");
-  // The matrices here are 3x3 or at most 14 values: a larger header is not one of ours
-  // (and must not make OpenCV allocate it).
-  if (!node.isMap()) throw InputError(path + ": '" + key + "' is not an OpenCV matrix");
-  const cv::FileNode rows = node["rows"], cols = node["cols"];
-  const auto small = [](const cv::FileNode& n) {
-    return n.isInt() && static_cast<int>(n) >= 1 && static_cast<int>(n) <= 64;
-  };
-  if (!small(rows) || !small(cols))
-    throw InputError(path + ": '" + key + "' needs integer rows and cols of at most 64");
-  cv::Mat m;
-  try {
-    node >> m;
-  } catch (const std::exception&) {  // cv::Exception, and std::length_error from a bad node
-    throw InputError(path + ": '" + key + "' is not an OpenCV matrix");
-  }
-  if (m.empty()) throw InputError(path + ": '" + key + "' is not an OpenCV matrix");
-  m.convertTo(m, CV_64F);
-  if (!AllFinite(m)) throw InputError(path + ": '" + key + "' holds a NaN or infinite value");
-  return m;
-}
 
 int ReadPositiveInt(const cv::FileNode& fs, const char* key, const std::string& path) {
   const cv::FileNode node = fs[key];
@@ -46,28 +20,19 @@ int ReadPositiveInt(const cv::FileNode& fs, const char* key, const std::string& 
 }  // namespace
 
 CameraModel ReadCameraModel(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw InputError(path + ": no such camera file");
-  if (std::filesystem::is_directory(path)) throw InputError(path + ": is a directory");
   cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const std::exception&) {
-    throw InputError(path + ": not an OpenCV FileStorage (YAML/XML) camera file");
-  }
-  if (!fs.isOpened()) throw InputError(path + ": not an OpenCV FileStorage (YAML/XML) camera file");
-  // The top level must be a map of named values (OpenCV asserts on lookups otherwise).
-  if (!fs.root().isMap()) throw InputError(path + ": not a camera file (no named values)");
+  OpenFileStorage(path, "camera file", &fs);
   return ReadCameraModel(fs.root(), path);
 }
 
 CameraModel ReadCameraModel(const cv::FileNode& fs, const std::string& path) {
   CameraModel model;
-  const cv::Mat k = ReadMatrix(fs, "camera_matrix", path);
+  const cv::Mat k = ReadSmallMatrix(fs, "camera_matrix", path);
   if (k.rows != 3 || k.cols != 3) throw InputError(path + ": 'camera_matrix' must be 3x3");
   model.camera_matrix = cv::Matx33d(k);
   if (!(model.fx() > 0 && model.fy() > 0))
     throw InputError(path + ": 'camera_matrix' focal lengths must be positive");
-  const cv::Mat d = ReadMatrix(fs, "distortion_coefficients", path);
+  const cv::Mat d = ReadSmallMatrix(fs, "distortion_coefficients", path);
   const int n = static_cast<int>(d.total());
   if (n != 4 && n != 5 && n != 8 && n != 12 && n != 14)
     throw InputError(path + ": 'distortion_coefficients' must hold 4, 5, 8, 12 or 14 values, not " +

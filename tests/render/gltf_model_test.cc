@@ -116,6 +116,11 @@ TEST(GltfModel, GeneratedModelsSurviveAWriteReadRoundTrip) {
 
 TEST(GltfModel, MissingFileIsAnInputError) {
   ExpectLoadError(TempPath("does-not-exist.glb"), "cannot read");
+  // Found by fuzzing a surface file's `mesh: /`: tinygltf took a directory's size as ~2^63
+  // bytes and threw std::bad_alloc.
+  const std::string dir = TempPath("a-folder.glb");
+  std::filesystem::create_directories(dir);
+  ExpectLoadError(dir, "not a regular file");
 }
 
 TEST(GltfModel, CorruptGlbIsAnInputError) {
@@ -166,6 +171,47 @@ TEST(GltfModel, AccessorPastItsBufferIsAnInputError) {
   const std::string path = TempPath("overrun.gltf");
   WriteFile(path, gltf);
   ExpectLoadError(path, "POSITION");
+}
+
+// Found by fuzzing: tinygltf accepts INT (5124) and DOUBLE (5130) components, which glTF
+// does not allow; they were read as 4-byte floats, and a signed-int index converted to an
+// out-of-range uint32 (undefined behaviour). Both are refused by name now.
+TEST(GltfModel, ComponentTypesOutsideGltfAreInputErrors) {
+  for (const char* type : {"5124", "5130"}) {
+    std::string gltf = WithMaterial(TriangleGltf(""), ",\"indices\":1");
+    gltf.replace(
+        gltf.find("\"min\":[0,0,0],\"max\":[1,1,0]}"), 28,
+        std::string("\"min\":[0,0,0],\"max\":[1,1,0]},{\"bufferView\":0,\"componentType\":") +
+            type + ",\"count\":3,\"type\":\"SCALAR\"}");
+    const std::string path = TempPath(std::string("component_") + type + ".gltf");
+    WriteFile(path, gltf);
+    ExpectLoadError(path, "unknown component type");
+  }
+}
+
+// Counts and offsets from the file could wrap around: a count of 2^62 VEC3 floats asked the
+// reader for 3 x 2^62 floats and spans 12 x 2^62 bytes, 0 modulo 2^64, so the bounds check
+// passed. They are checked before any sum or product is formed now (tinygltf refuses a huge
+// byteStride itself).
+TEST(GltfModel, HugeCountsAndOffsetsAreInputErrors) {
+  const struct {
+    const char* from;
+    const char* to;
+    const char* problem;
+  } cases[] = {
+      {"\"count\":3", "\"count\":4611686018427387904", "more than its data holds"},
+      {"\"bufferView\":0,", "\"bufferView\":0,\"byteOffset\":18446744073709551612,",
+       "past the end"},
+      {"\"byteLength\":36}]", "\"byteLength\":36,\"byteStride\":9223372036854775808}]",
+       "byteStride"},
+  };
+  for (const auto& c : cases) {
+    std::string gltf = WithMaterial(TriangleGltf(""), "");
+    gltf.replace(gltf.find(c.from), std::string(c.from).size(), c.to);
+    const std::string path = TempPath("huge.gltf");
+    WriteFile(path, gltf);
+    ExpectLoadError(path, c.problem);
+  }
 }
 
 TEST(GltfModel, MissingTextureFileIsAnInputErrorNamingIt) {

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "bench/numpad_eval.h"
 #include "core/errors.h"
@@ -136,6 +137,74 @@ TEST(SurfaceMapping, RigFileReadsBack) {
   EXPECT_EQ(back.views, 7);
   const std::string bad = TempFile("badrig.yml", "%YAML:1.0\nvisible: {a: 1}\n");
   EXPECT_THROW(ReadThermalRig(bad), Error);
+}
+
+// Found by fuzzing: OpenCV's YAML reader did not return on this camera file with NUL bytes
+// (libFuzzer's timeout, tests/fuzz/camera_yaml/nul_bytes_timeout.yml; it hangs only in some
+// runs, as if the reader went on past the NUL into whatever memory follows), and a matrix
+// header asking for 100000x100000 values made OpenCV allocate 80 GB before reading them (as
+// the camera file did before). Each is an InputError naming the file and the problem now, in
+// every FileStorage file handar reads.
+TEST(SurfaceMapping, FileStorageFilesWithNulBytesOrHugeMatrixHeadersAreInputErrors) {
+  const char nul_text[] =
+      "%YAML:1.0\n"
+      "-\000\000\000\000\000\000\000\000%YAML:1.0\n"
+      "---*i\265agh\362t: 480\n"
+      "c\000\000\000\000\000\000\000\000\000\000\000\000\000\000\000\000\000\000\000\000\000"
+      "\000\000\000\000\000\000\000amer\000\000\000\000\000\000\000\000\000\000\000\000\000--\n"
+      "iJ\236\230\227\015\213\305\3374:80\n"
+      "camer 2: .2.252\n"
+      "5\n";
+  const std::string nul_yaml(nul_text, sizeof(nul_text) - 1);
+  const auto huge = [](const char* key) {
+    return std::string(key) + ": !!opencv-matrix\n   rows: 100000\n   cols: 100000\n   dt: d\n" +
+           "   data: [ 0. ]\n";
+  };
+  SurfaceMapping mapping;
+  mapping.thermal = SimulatedThermalRig().thermal;
+  mapping.plane_mm = {0, 0, 100, 100};
+  const std::string surface = SurfaceMappingYaml(mapping);
+  const std::string rig = ThermalRigYaml(SimulatedThermalRig());
+  // The written file with `key`'s matrix replaced by the huge header: from the key's line to
+  // the next line that starts another top-level key.
+  const auto with_huge = [&](const std::string& text, const char* key) {
+    const size_t at = text.find(std::string("\n") + key + ":") + 1;
+    size_t next = text.find('\n', at);
+    while (next + 1 < text.size() && text[next + 1] == ' ') next = text.find('\n', next + 1);
+    return text.substr(0, at) + huge(key) + text.substr(next + 1);
+  };
+  const auto reads_surface = [](const std::string& p) { ReadSurfaceMapping(p); };
+  const auto reads_rig = [](const std::string& p) { ReadThermalRig(p); };
+  const auto reads_camera = [](const std::string& p) { ReadCameraModel(p); };
+  const struct {
+    const char* name;
+    std::string text;
+    std::function<void(const std::string&)> read;
+    const char* problem;
+  } cases[] = {
+      {"nul_surface.yml", nul_yaml, reads_surface, "NUL byte"},
+      {"nul_rig.yml", nul_yaml, reads_rig, "NUL byte"},
+      {"nul_camera.yml", nul_yaml, reads_camera, "NUL byte"},
+      {"huge_surface_rvec.yml", with_huge(surface, "surface_rvec"), reads_surface,
+       "'surface_rvec' needs integer rows and cols of at most 64"},
+      {"huge_rotation.yml", with_huge(rig, "rotation"), reads_rig,
+       "'rotation' needs integer rows and cols of at most 64"},
+      {"huge_translation.yml", with_huge(rig, "translation"), reads_rig,
+       "'translation' needs integer rows and cols of at most 64"},
+  };
+  for (const auto& c : cases) {
+    const std::string path = TempFile(c.name, c.text);
+    try {
+      c.read(path);
+      ADD_FAILURE() << c.name << " was accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ExitCode::kBadInput) << c.name;
+      const std::string message = e.what();
+      EXPECT_NE(message.find(path), std::string::npos) << message;
+      EXPECT_NE(message.find(c.problem), std::string::npos) << message;
+    }
+  }
+  EXPECT_THROW(ReadSurfaceMapping("/dev/null"), Error);  // not a regular file
 }
 
 TEST(SurfaceMapping, TargetPoseTrackedInARenderedFrame) {

@@ -115,6 +115,9 @@ TEST(WidgetLayout, MalformedFilesAreInputErrorsNamingTheProblem) {
     const char* problem;
   } cases[] = {
       {"notjson.json", "{\"widgets\": [", "not valid JSON"},
+      // Found by fuzzing: a number past a double's range escaped as nlohmann's out_of_range.
+      {"overflow.json", R"({"widgets":[{"id":"a","kind":"button","rect_mm":[1e999,0,1,1]}]})",
+       "number overflow"},
       {"array.json", "[]", "must be a JSON object"},
       {"nowidgets.json", R"({"name":"x"})", "'widgets' must be a non-empty array"},
       {"empty.json", R"({"widgets":[]})", "'widgets' must be a non-empty array"},

@@ -137,6 +137,39 @@ TEST_F(CameraFile, BadFilesNameTheProblem) {
   EXPECT_NE(ErrorOf(nan_k).find("NaN"), std::string::npos) << ErrorOf(nan_k);
 }
 
+// Found by libFuzzer (timeouts): OpenCV's YAML reader loops for ever on a document start
+// "---" with more on its line; each such file is refused before OpenCV reads it, and so is
+// one with a NUL byte. A valid file with "---" alone on its line still reads.
+TEST_F(CameraFile, YamlThatOpenCvCannotReadIsRefusedFirst) {
+  const std::string model = CameraModelYaml(ReadCameraModel(kBoards + "/left_intrinsics.yml"));
+  ASSERT_NE(model.find("\n---\n"), std::string::npos);
+  EXPECT_NO_THROW(ReadCameraModel(Write("good.yml", model)));
+  const struct {
+    const char* name;
+    std::string text;
+    const char* problem;
+  } cases[] = {
+      {"dash_line.yml", "%YAML:1.0\n---o:0\n 50\n-\n", "line 2 has more after the document start"},
+      {"directive_line.yml", "%YAML:1.\xff\xff--o:0\n -]\n50\n-]\n",
+       "line 1 has more after the '%YAML' directive"},
+      {"dashes.yml",
+       "%YAML:1.0\n---------------------OOO----------  d-6\n---- d\n   datpr  datprojeerror: "
+       "0.25\n",
+       "line 2 has more after the document start"},
+      {"nul.yml",
+       std::string("%YAML:1.0\n---\nimage_width: 6\0"
+                   "40\n",
+                   32),
+       "NUL byte"},
+  };
+  for (const auto& c : cases) {
+    const std::string path = Write(c.name, c.text);
+    const std::string error = ErrorOf(path);
+    EXPECT_NE(error.find(path), std::string::npos) << c.name << ": " << error;
+    EXPECT_NE(error.find(c.problem), std::string::npos) << c.name << ": " << error;
+  }
+}
+
 TEST_F(CameraFile, FramesOfAnotherSizeAreRejected) {
   const CameraModel model = ReadCameraModel(kBoards + "/left_intrinsics.yml");
   EXPECT_NO_THROW(CheckFrameSize(model, {640, 480}, "f.png"));
