@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <glm/gtc/type_ptr.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <set>
 
@@ -63,6 +64,54 @@ GltfMaterial ConvertMaterial(const tinygltf::Material& m, Unsupported* unsupport
   out.double_sided = m.doubleSided;
   for (const auto& [name, value] : m.extensions) unsupported->Add("material extension " + name);
   return out;
+}
+
+// Texture images for tinygltf, decoded by OpenCV, RGBA8 as tinygltf's own loader gives.
+// tinygltf hands an image in a buffer view to the loader without checking that the view lies
+// inside its buffer (libFuzzer with AddressSanitizer: stb_image, and OpenCV after it, read
+// past a 1268-byte buffer), so the view is checked here first; `model` is the one loading.
+bool DecodeImage(tinygltf::Image* image, const int, std::string* error, std::string*, int, int,
+                 const unsigned char* bytes, int size, void* model) {
+  const auto fail = [&](const std::string& what) {
+    if (error) *error += what + "\n";
+    return false;
+  };
+  if (image->bufferView >= 0) {
+    const auto& m = *static_cast<const tinygltf::Model*>(model);
+    const size_t v = static_cast<size_t>(image->bufferView);
+    if (v >= m.bufferViews.size()) return fail("an image refers to a missing buffer view");
+    const tinygltf::BufferView& view = m.bufferViews[v];
+    if (view.buffer < 0 || static_cast<size_t>(view.buffer) >= m.buffers.size())
+      return fail("an image refers to a missing buffer");
+    const size_t length = m.buffers[static_cast<size_t>(view.buffer)].data.size();
+    if (view.byteOffset > length || view.byteLength > length - view.byteOffset)
+      return fail("an image's buffer view reads past the end of its buffer");
+  }
+  cv::Mat decoded;
+  try {
+    if (size > 0)
+      decoded = cv::imdecode(cv::Mat(1, size, CV_8U, const_cast<unsigned char*>(bytes)),
+                             cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception&) {
+    decoded.release();
+  }
+  const int channels = decoded.channels();
+  if (decoded.empty() || (channels != 1 && channels != 3 && channels != 4))
+    return fail("an image cannot be decoded");
+  if (decoded.depth() != CV_8U)
+    decoded.convertTo(decoded, CV_8U, decoded.depth() == CV_16U ? 1.0 / 257 : 1.0);
+  cv::Mat rgba;
+  cv::cvtColor(decoded, rgba,
+               channels == 1   ? cv::COLOR_GRAY2RGBA
+               : channels == 3 ? cv::COLOR_BGR2RGBA
+                               : cv::COLOR_BGRA2RGBA);
+  image->width = rgba.cols;
+  image->height = rgba.rows;
+  image->component = 4;
+  image->bits = 8;
+  image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+  image->image.assign(rgba.data, rgba.data + rgba.total() * rgba.elemSize());
+  return true;
 }
 
 // Pixels of image `index` as RGBA8, or an InputError naming the image's file.
@@ -245,6 +294,7 @@ GltfModel LoadGltf(const std::string& path) {
   tinygltf::Model model;
   const GltfAccessorReader reader(model, path);
   tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(DecodeImage, &model);
   std::string error, warning;
   const bool binary = IsBinaryGltf(path, reader);
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &error, &warning, path)

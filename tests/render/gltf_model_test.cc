@@ -214,6 +214,20 @@ TEST(GltfModel, HugeCountsAndOffsetsAreInputErrors) {
   }
 }
 
+// Found by libFuzzer with AddressSanitizer: tinygltf hands an image in a buffer view to the
+// image decoder without checking that the view lies inside its buffer, and the decoder read
+// past the buffer's end. LoadGltf's decoder checks the view first.
+TEST(GltfModel, ImageBufferViewPastItsBufferIsAnInputError) {
+  std::string gltf =
+      WithMaterial(TriangleGltf(R"(,"images":[{"bufferView":1,"mimeType":"image/png"}])"), "");
+  gltf.replace(gltf.find("\"bufferViews\":[{\"buffer\":0,\"byteLength\":36}]"), 44,
+               "\"bufferViews\":[{\"buffer\":0,\"byteLength\":36},"
+               "{\"buffer\":0,\"byteOffset\":20,\"byteLength\":4000}]");
+  const std::string path = TempPath("image_view_past_buffer.gltf");
+  WriteFile(path, gltf);
+  ExpectLoadError(path, "");
+}
+
 TEST(GltfModel, MissingTextureFileIsAnInputErrorNamingIt) {
   const std::string path = TempPath("missing-texture.gltf");
   WriteFile(path, WithMaterial(TriangleGltf(R"(,
