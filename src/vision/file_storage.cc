@@ -13,28 +13,33 @@ namespace {
 bool AllFinite(const cv::Mat& m) { return cv::checkRange(m, true, nullptr, -1e12, 1e12); }
 
 // Refuses what OpenCV 4.6's YAML reader does not return on (libFuzzer timeouts in
-// tests/fuzz/camera_yaml/ and contact_camera/): a document start "---" or a "%YAML"
-// directive with more on its line ("--- a: 0\n 50\n-\n" loops for ever), and NUL bytes (the first
+// tests/fuzz/camera_yaml/, contact_camera/, surface/): a document start "---" or a "%YAML"
+// directive with more on its line ("--- a: 0\n 50\n-\n" loops for ever) or after the
+// first document's start, and NUL bytes (the first
 // timeout's file had both and hung in some runs only). OpenCV writes neither, and no hand-written
 // text file has one.
 void CheckYamlOpenCvCanRead(const std::string& text, const std::string& path,
                             const std::string& kind) {
   if (text.find('\0') != std::string::npos)
     throw InputError(path + ": holds a NUL byte, not a YAML/XML " + kind);
-  for (size_t line = 0; line < text.size();) {
+  size_t number = 1;
+  for (size_t line = 0; line < text.size(); ++number) {
     const size_t end = std::min(text.find('\n', line), text.size());
-    const auto refuse = [&](const char* what) {
-      throw InputError(path + ": line " +
-                       std::to_string(std::count(text.begin(), text.begin() + line, '\n') + 1) +
-                       " has more after " + what + " (OpenCV cannot read it)");
+    const auto refuse = [&](const std::string& what) {
+      throw InputError(path + ": line " + std::to_string(number) + ": " + what +
+                       " (OpenCV cannot read it)");
     };
-    if (text.compare(line, 3, "---") == 0 && text.find_first_not_of(" \t\r", line + 3) < end)
-      refuse("the document start '---'");
-    // "%YAML:1.0" or "%YAML 1.0": the version, then nothing.
-    if (text.compare(line, 5, "%YAML") == 0) {
+    const bool directive = text.compare(line, 5, "%YAML") == 0;
+    const bool document_start = text.compare(line, 3, "---") == 0;
+    // One document: "%YAML:1.0" (or "%YAML 1.0") on line 1, "---" on line 1 or 2.
+    if (directive && number != 1) refuse("a '%YAML' directive after the first line");
+    if (document_start && number > 2) refuse("a second document start '---'");
+    if (document_start && text.find_first_not_of(" \t\r", line + 3) < end)
+      refuse("more after the document start '---'");
+    if (directive) {
       const size_t version_end = text.find_first_not_of("0123456789.", line + 6);
       if (text.find_first_not_of(" \t\r", std::min(version_end, end)) < end)
-        refuse("the '%YAML' directive");
+        refuse("more after the '%YAML' directive");
     }
     line = end + 1;
   }

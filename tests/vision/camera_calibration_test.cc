@@ -149,13 +149,15 @@ TEST_F(CameraFile, YamlThatOpenCvCannotReadIsRefusedFirst) {
     std::string text;
     const char* problem;
   } cases[] = {
-      {"dash_line.yml", "%YAML:1.0\n---o:0\n 50\n-\n", "line 2 has more after the document start"},
+      {"dash_line.yml", "%YAML:1.0\n---o:0\n 50\n-\n", "line 2: more after the document start"},
       {"directive_line.yml", "%YAML:1.\xff\xff--o:0\n -]\n50\n-]\n",
-       "line 1 has more after the '%YAML' directive"},
+       "line 1: more after the '%YAML' directive"},
       {"dashes.yml",
        "%YAML:1.0\n---------------------OOO----------  d-6\n---- d\n   datpr  datprojeerror: "
        "0.25\n",
-       "line 2 has more after the document start"},
+       "line 2: more after the document start"},
+      {"two_documents.yml", "%YAML:1.0\n---\na: 1\n---\nb: 2\n", "line 4: a second document start"},
+      {"late_directive.yml", "%YAML:1.0\n---\na: 1\n%YAML:1.0\n", "line 4: a '%YAML' directive"},
       {"nul.yml",
        std::string("%YAML:1.0\n---\nimage_width: 6\0"
                    "40\n",
