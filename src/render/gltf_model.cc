@@ -273,7 +273,9 @@ void ConvertAnimations(const tinygltf::Model& model, const GltfAccessorReader& r
 bool IsBinaryGltf(const std::string& path, const GltfAccessorReader& reader) {
   // A directory opens as a stream whose size tinygltf reads as ~2^63 bytes (std::bad_alloc);
   // a FIFO or device would block.
-  if (std::filesystem::exists(path) && !std::filesystem::is_regular_file(path))
+  std::error_code ignored;  // a name too long to look up is refused by the open below
+  const std::filesystem::file_status status = std::filesystem::status(path, ignored);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
     reader.Fail("not a regular file");
   std::ifstream in(path, std::ios::binary);
   char magic[4] = {};

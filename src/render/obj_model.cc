@@ -13,7 +13,9 @@
 namespace handar {
 
 GltfModel LoadObj(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such mesh file");
+  std::error_code ignored;  // a name too long to look up is no such file, not an exception
+  if (!std::filesystem::is_regular_file(path, ignored))
+    throw InputError(path + ": no such mesh file");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot read the mesh file");
   GltfPrimitive primitive;

@@ -48,10 +48,14 @@ void CheckYamlOpenCvCanRead(const std::string& text, const std::string& path,
 }  // namespace
 
 void OpenFileStorage(const std::string& path, const std::string& kind, cv::FileStorage* fs) {
-  if (!std::filesystem::exists(path)) throw InputError(path + ": no such " + kind);
-  if (std::filesystem::is_directory(path)) throw InputError(path + ": is a directory");
+  // The non-throwing status: a name too long to look up is "no such file", not a
+  // filesystem_error (libFuzzer found that through a surface file's `mesh:`).
+  std::error_code ignored;
+  const std::filesystem::file_status status = std::filesystem::status(path, ignored);
+  if (!std::filesystem::exists(status)) throw InputError(path + ": no such " + kind);
+  if (std::filesystem::is_directory(status)) throw InputError(path + ": is a directory");
   // A FIFO or device would block or never end.
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": not a regular file");
+  if (!std::filesystem::is_regular_file(status)) throw InputError(path + ": not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot read the " + kind);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -121,6 +121,9 @@ TEST(GltfModel, MissingFileIsAnInputError) {
   const std::string dir = TempPath("a-folder.glb");
   std::filesystem::create_directories(dir);
   ExpectLoadError(dir, "not a regular file");
+  // Found by libFuzzer (a surface file's `mesh:`): a name longer than the system allows threw
+  // std::filesystem::filesystem_error from the file-type check.
+  ExpectLoadError(TempPath(std::string(5000, 'm') + ".glb"), "cannot read");
 }
 
 TEST(GltfModel, CorruptGlbIsAnInputError) {

@@ -164,6 +164,10 @@ TEST_F(CameraFile, YamlThatOpenCvCannotReadIsRefusedFirst) {
                    32),
        "NUL byte"},
   };
+  // A name too long for the system is no such file, not a std::filesystem exception.
+  EXPECT_NE(
+      ErrorOf((dir_ / (std::string(5000, 'c') + ".yml")).string()).find("no such camera file"),
+      std::string::npos);
   for (const auto& c : cases) {
     const std::string path = Write(c.name, c.text);
     const std::string error = ErrorOf(path);
