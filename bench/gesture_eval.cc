@@ -108,6 +108,13 @@ void Score(const GestureSample& sample, GestureClassifier& classifier, Confusion
   }
 }
 
+// The extended fingers of the frame's hand by the generator's truth (-1: no hand).
+int TrueFingers(const FrameTruth& truth) {
+  if (truth.hands.empty()) return -1;
+  return static_cast<int>(
+      std::count(truth.hands[0].extended.begin(), truth.hands[0].extended.end(), true));
+}
+
 Confusion EmptyConfusion() {
   const size_t n = DefaultGestures().size();
   Confusion confusion;
@@ -300,7 +307,7 @@ SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
   for (size_t c = 0; c < DefaultGestures().size(); ++c) {
     params.gesture = DefaultGestures()[c].command;
     for (int run = 0; run < setup.template_runs; ++run) {
-      SceneGenerator generator(params, 1000 + run);
+      SceneGenerator generator(params, setup.template_seed + run);
       for (int f = 0; f < setup.per_template; ++f) {
         generator.Render(5 * f, &bgr, &mask, &truth);  // a sixth of a second apart
         GestureSample s;
@@ -317,7 +324,7 @@ SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
   // held (the generator labels a shape once its blend from the last one is done).
   params.gesture = "none";
   for (int run = 0; run < setup.none_template_runs; ++run) {
-    SceneGenerator generator(params, 1000 + run);
+    SceneGenerator generator(params, setup.template_seed + run);
     std::vector<GestureSample> group;
     std::string shape;
     for (int f = 0; f < 360; f += 5) {
@@ -340,6 +347,7 @@ SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
     }
   }
   GestureClassifier classifier(classifier_params, templates);
+  result.templates = templates;
 
   result.confusion = EmptyConfusion();
   GestureScores scores;
@@ -352,8 +360,16 @@ SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
         generator.Render(f, &bgr, &mask, &truth);
         sample(static_cast<int>(c), &s);
         s.path = params.gesture + " seed " + std::to_string(setup.test_seed + run) + " frame " +
-                 std::to_string(f);
+                 std::to_string(f) + " fingers " + std::to_string(s.input.fingers) + "/" +
+                 std::to_string(TrueFingers(truth)) + " thumb " + std::to_string(s.input.thumb);
+        const size_t missed = result.confusion.misses.size();
         Score(s, classifier, &result.confusion, &result.gesture_scores);
+        result.skin_tone_of_seed[setup.test_seed + run] = truth.skin_tone;
+        auto& [correct, frames] = result.gesture_by_seed[setup.test_seed + run];
+        ++frames;
+        correct += result.confusion.misses.size() == missed;
+        if (result.confusion.misses.size() != missed)
+          result.miss_images.push_back(s.input.normalized.clone());
       }
     }
   }
@@ -375,6 +391,8 @@ SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
       result.none_commanded += commanded;
       ++by_shape[shape].second;
       by_shape[shape].first += commanded;
+      ++result.none_by_seed[setup.test_seed + run].second;
+      result.none_by_seed[setup.test_seed + run].first += commanded;
       if (commanded) {
         std::ostringstream miss;
         miss << shape << " seed " << setup.test_seed + run << " frame " << f << ": "

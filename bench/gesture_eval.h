@@ -5,6 +5,7 @@
 // Shared by the test suite and `make eval-gestures`.
 #pragma once
 
+#include <map>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -82,6 +83,7 @@ struct SynthGestureSetup {
   std::vector<std::string> backgrounds;
   int template_runs = 5, per_template = 6, test_runs = 4, test_frames = 40;
   int none_template_runs = 0, none_test_runs = 8, none_test_frames = 120;
+  int template_seed = 1000;  // first seed of the template runs (gesture and none)
   // First seed of the classified runs: 5000 the test runs; another (e.g. 3000) gives
   // validation runs, disjoint from both, to choose parameters on.
   int test_seed = 5000;
@@ -94,7 +96,14 @@ struct SynthGestureResult {
   std::vector<std::string> none_misses;    // "pose seed frame: label (score)", commanded
   std::vector<std::pair<std::string, std::pair<int, int>>> none_by_shape;  // commanded/frames
   int empty_frames = 0, empty_labelled = 0;                                // no hand
-  std::vector<double> gesture_scores, none_scores;  // best score of each frame with a hand
+  std::vector<double> gesture_scores, none_scores;     // best score of each frame with a hand
+  std::map<int, std::pair<int, int>> gesture_by_seed;  // test seed -> correct, frames
+  std::map<int, std::pair<int, int>> none_by_seed;     // test seed -> commanded, frames
+  std::map<int, int> skin_tone_of_seed;                // test seed -> Fitzpatrick type
+  // The templates and the misclassified gesture frames' normalised images (their
+  // Confusion::misses in the same order), for montages.
+  std::vector<GestureTemplate> templates;
+  std::vector<cv::Mat> miss_images;
 };
 SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
                                         const HandTemplateParams& normalizer,
