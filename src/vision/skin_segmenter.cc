@@ -70,7 +70,6 @@ void SkinSegmenter::SetAdaptiveModel() {
 void SkinSegmenter::Classify(const cv::Mat& bgr, cv::Mat* mask) const {
   mask->create(bgr.size(), CV_8UC1);
   const int rows = bgr.rows, cols = bgr.cols;
-  const int weak_cr_min = WeakCrMin();
   for (int y = 0; y < rows; ++y) {
     const uint8_t* in = bgr.ptr<uint8_t>(y);
     uint8_t* out = mask->ptr<uint8_t>(y);
@@ -78,9 +77,9 @@ void SkinSegmenter::Classify(const cv::Mat& bgr, cv::Mat* mask) const {
     for (int x = done; x < cols; ++x) {
       const int cb = ChromaCb(in[3 * x], in[3 * x + 1], in[3 * x + 2]);
       const int cr = ChromaCr(in[3 * x], in[3 * x + 1], in[3 * x + 2]);
-      // 255 in the box, 1 in its weak extension below cr_min (hysteresis), else 0.
-      const bool chroma_ok = cb >= box_.cb_min && cb <= box_.cb_max && cr <= box_.cr_max;
-      out[x] = !chroma_ok || cr < weak_cr_min ? 0 : cr >= box_.cr_min ? 255 : 1;
+      out[x] = (cb >= box_.cb_min && cb <= box_.cb_max && cr >= box_.cr_min && cr <= box_.cr_max)
+                   ? 255
+                   : 0;
     }
   }
 }
@@ -95,9 +94,7 @@ int SkinSegmenter::ClassifyRowSimd(const uint8_t* in, int cols, uint8_t* out) co
   const cv::v_int16x8 cb_lo = cv::v_setall_s16(static_cast<int16_t>(box_.cb_min)),
                       cb_hi = cv::v_setall_s16(static_cast<int16_t>(box_.cb_max)),
                       cr_lo = cv::v_setall_s16(static_cast<int16_t>(box_.cr_min)),
-                      cr_hi = cv::v_setall_s16(static_cast<int16_t>(box_.cr_max)),
-                      cr_weak = cv::v_setall_s16(static_cast<int16_t>(WeakCrMin()));
-  const cv::v_uint16x8 weak_mark = cv::v_setall_u16(1);
+                      cr_hi = cv::v_setall_s16(static_cast<int16_t>(box_.cr_max));
   // One chroma channel of 8 pixels: the dot products of the interleaved pair (first,
   // second) plus `halved` * 2^14 and the offset, shifted down.
   auto chroma = [&](const cv::v_int16x8& first, const cv::v_int16x8& second,
@@ -117,10 +114,7 @@ int SkinSegmenter::ClassifyRowSimd(const uint8_t* in, int cols, uint8_t* out) co
                         sr = cv::v_reinterpret_as_s16(r);
     const cv::v_int16x8 cb = chroma(sr, sg, b, cb_rg);
     const cv::v_int16x8 cr = chroma(sg, sb, r, cr_gb);
-    const cv::v_int16x8 chroma_ok = (cb >= cb_lo) & (cb <= cb_hi) & (cr <= cr_hi);
-    const cv::v_uint16x8 strong = cv::v_reinterpret_as_u16(chroma_ok & (cr >= cr_lo));
-    const cv::v_uint16x8 weak = cv::v_reinterpret_as_u16(chroma_ok & (cr >= cr_weak));
-    return strong | (weak & weak_mark);  // saturating pack: 0xFFFF -> 255, 1 -> 1
+    return cv::v_reinterpret_as_u16((cb >= cb_lo) & (cb <= cb_hi) & (cr >= cr_lo) & (cr <= cr_hi));
   };
   int x = 0;
   for (; x + 16 <= cols; x += 16) {
@@ -139,47 +133,6 @@ int SkinSegmenter::ClassifyRowSimd(const uint8_t* in, int cols, uint8_t* out) co
 #endif
 }
 
-void SkinSegmenter::KeepConnectedWeak(int reach, cv::Mat* mask) {
-  // Breadth-first growth of the strong pixels (255) into 8-connected weak ones (1), one
-  // layer per step, reached pixels marked 254 so a layer does not feed itself; flood_
-  // only grows, so once it has held a frame's weak pixels nothing is allocated.
-  constexpr uint8_t kStrong = 255, kReached = 254, kWeak = 1;
-  const int rows = mask->rows, cols = mask->cols, step = static_cast<int>(mask->step);
-  uint8_t* m = mask->data;  // pixel (x, y) at y * step + x
-  auto for_neighbours = [&](int p, auto&& visit) {
-    const int py = p / step, px = p - py * step;
-    for (int y = std::max(0, py - 1); y <= std::min(rows - 1, py + 1); ++y)
-      for (int x = std::max(0, px - 1); x <= std::min(cols - 1, px + 1); ++x) visit(y * step + x);
-  };
-  flood_.clear();
-  if (reach > 0)
-    for (int y = 0; y < rows; ++y)
-      for (int x = 0; x < cols; ++x) {
-        const int p = y * step + x;
-        if (m[p] != kWeak) continue;
-        bool touches = false;
-        for_neighbours(p, [&](int q) { touches |= m[q] == kStrong; });
-        if (touches) flood_.push_back(p);
-      }
-  for (int p : flood_) m[p] = kReached;
-  size_t layer_begin = 0;
-  for (int layer = 1; layer < reach && layer_begin < flood_.size(); ++layer) {
-    const size_t layer_end = flood_.size();
-    for (size_t i = layer_begin; i < layer_end; ++i)
-      for_neighbours(flood_[i], [&](int q) {
-        if (m[q] != kWeak) return;
-        m[q] = kReached;
-        flood_.push_back(q);
-      });
-    layer_begin = layer_end;
-  }
-  // Weak pixels out of reach are background.
-  for (int y = 0; y < rows; ++y) {
-    uint8_t* row = m + y * step;
-    for (int x = 0; x < cols; ++x) row[x] = row[x] >= kReached ? 255 : 0;
-  }
-}
-
 void SkinSegmenter::CleanUp(cv::Mat* mask) {
   if (kernel_rows_ != mask->rows) {
     const double scale = FrameScale(mask->rows);
@@ -189,12 +142,7 @@ void SkinSegmenter::CleanUp(cv::Mat* mask) {
   }
   // The kernels are (2r+1)-squares; the opening and closing run without OpenCV's filter
   // engines, which allocate on every call (scratch_ holds the pass along rows).
-  // With hysteresis the opening runs on the three-level mask (0, weak 1, strong 255): a
-  // flat opening keeps each level's set opened, so specks of the box cannot seed growth.
   SquareOpen(open_kernel_.rows / 2, mask, &scratch_);
-  if (params_.cr_hysteresis > 0)
-    KeepConnectedWeak(
-        static_cast<int>(std::lround(params_.cr_hysteresis_reach * FrameScale(mask->rows))), mask);
   SquareClose(close_kernel_.rows / 2, mask, &scratch_);
 }
 

@@ -8,12 +8,10 @@
 // so it follows changing light at the same cost per pixel.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <opencv2/core.hpp>
 #include <string>
-#include <vector>
 
 #include "core/params.h"
 
@@ -25,11 +23,6 @@ struct SkinParams {
   int cb_max = 127;
   int cr_min = 134;
   int cr_max = 173;
-  // Hysteresis on Cr (as Canny's on gradients): pixels down to cr_min - cr_hysteresis
-  // are skin only where 8-connected, within cr_hysteresis_reach px (480 lines), to skin
-  // of the box that survives the opening; 0 turns it off.
-  int cr_hysteresis = 0;
-  double cr_hysteresis_reach = 8.0;
   // Morphological clean-up; radii in pixels for a 480-line frame, scaled to the frame.
   double open_radius = 1.5;
   double close_radius = 1.6;
@@ -46,10 +39,6 @@ struct SkinParams {
     v("cb_max", self.cb_max, IntRange{0, 255}, "highest Cb of skin");
     v("cr_min", self.cr_min, IntRange{0, 255}, "lowest Cr of skin");
     v("cr_max", self.cr_max, IntRange{0, 255}, "highest Cr of skin");
-    v("cr_hysteresis", self.cr_hysteresis, IntRange{0, 64},
-      "levels below cr_min kept where connected to skin in the box");
-    v("cr_hysteresis_reach", self.cr_hysteresis_reach, RealRange{0, 1000},
-      "how far the weak skin may reach from the box's skin, px at 480 lines");
     v("open_radius", self.open_radius, RealRange{0, 20}, "opening radius, px at 480 lines");
     v("close_radius", self.close_radius, RealRange{0, 20}, "closing radius, px at 480 lines");
     v("adaptive", self.adaptive, "learn the skin chrominance from the tracked hand");
@@ -90,11 +79,6 @@ class SkinSegmenter {
   void Classify(const cv::Mat& bgr, cv::Mat* mask) const;
   // The vectorised part of a row; returns how many pixels it classified.
   int ClassifyRowSimd(const uint8_t* bgr, int cols, uint8_t* mask) const;
-  // Lowest Cr of a weak pixel (hysteresis), below the box in use.
-  int WeakCrMin() const { return std::max(0, box_.cr_min - params_.cr_hysteresis); }
-  // Hysteresis: weak pixels (1) connected to strong ones (255) within `reach` steps
-  // become 255, the rest 0.
-  void KeepConnectedWeak(int reach, cv::Mat* mask);
   void CleanUp(cv::Mat* mask);
 
   SkinParams params_;
@@ -102,7 +86,6 @@ class SkinSegmenter {
     int cb_min, cb_max, cr_min, cr_max;
   } box_{};
   cv::Mat scratch_;
-  std::vector<int> flood_;  // weak pixels reached, by layer; capacity kept between frames
   cv::Mat open_kernel_, close_kernel_;
   int kernel_rows_ = -1;  // frame height the kernels were built for
   bool learned_ = false;

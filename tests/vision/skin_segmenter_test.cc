@@ -34,12 +34,10 @@ bool InDefaultBox(const Chroma& c) {
   return cb >= p.cb_min && cb <= p.cb_max && cr >= p.cr_min && cr <= p.cr_max;
 }
 
-// The bare box: no morphology and no hysteresis, so each pixel's class is its own.
 SkinParams NoMorphology() {
   SkinParams params;
   params.open_radius = 0;
   params.close_radius = 0;
-  params.cr_hysteresis = 0;
   return params;
 }
 
@@ -279,57 +277,6 @@ TEST(SkinSegmenter, InconsistentBoxIsAnInputError) {
   params = SkinParams{};
   params.cr_max = 300;
   EXPECT_THROW(SkinSegmenter{params}, Error);
-}
-
-// --- Hysteresis on Cr -----------------------------------------------------------
-
-TEST(SkinSegmenter, HysteresisKeepsWeakPixelsConnectedToTheBox) {
-  // Strong: Cb 111.3, Cr 149.6 (in the box). Weak: Cb 116.3, Cr 131.8 -> 132 (below
-  // cr_min 134, within 4 levels). Grey: Cr 128, outside both.
-  const cv::Vec3b strong(100, 120, 160), weak(110, 132, 136);
-  ASSERT_NEAR(Eq1(strong).cr, 149.6, 0.1);
-  ASSERT_NEAR(Eq1(weak).cr, 131.8, 0.1);
-  ASSERT_NEAR(Eq1(weak).cb, 116.3, 0.1);
-  cv::Mat frame(60, 90, CV_8UC3, cv::Scalar(128, 128, 128));
-  frame(cv::Rect(10, 10, 20, 20)).setTo(cv::Scalar(strong[0], strong[1], strong[2]));
-  // A weak band touching the strong square only at one diagonal corner pixel, then
-  // running on: connected by 8-neighbourhood.
-  frame(cv::Rect(30, 30, 25, 6)).setTo(cv::Scalar(weak[0], weak[1], weak[2]));
-  // A weak square apart from any strong pixel.
-  frame(cv::Rect(65, 10, 15, 15)).setTo(cv::Scalar(weak[0], weak[1], weak[2]));
-  SkinParams params = NoMorphology();
-  params.cr_hysteresis = 4;
-  SkinSegmenter segmenter{params};
-  cv::Mat mask;
-  segmenter.Process(frame, &mask);
-  EXPECT_EQ(cv::countNonZero(mask(cv::Rect(10, 10, 20, 20))), 400);
-  EXPECT_EQ(cv::countNonZero(mask(cv::Rect(30, 30, 25, 6))), 150);
-  EXPECT_EQ(cv::countNonZero(mask(cv::Rect(65, 10, 15, 15))), 0);
-  EXPECT_EQ(cv::countNonZero(mask), 550);
-  for (int y = 0; y < mask.rows; ++y)
-    for (int x = 0; x < mask.cols; ++x) ASSERT_TRUE(mask.at<uint8_t>(y, x) % 255 == 0);
-
-  // Two levels (weak from Cr 132) still hold the band; one (from 133) does not.
-  params.cr_hysteresis = 2;
-  SkinSegmenter two{params};
-  two.Process(frame, &mask);
-  EXPECT_EQ(cv::countNonZero(mask), 550);
-  params.cr_hysteresis = 1;
-  SkinSegmenter one{params};
-  one.Process(frame, &mask);
-  EXPECT_EQ(cv::countNonZero(mask), 400);
-  // Off: the box alone.
-  params.cr_hysteresis = 0;
-  SkinSegmenter off{params};
-  off.Process(frame, &mask);
-  EXPECT_EQ(cv::countNonZero(mask), 400);
-}
-
-TEST(SkinSegmenter, HysteresisOnAWholeWeakFrameFindsNoSkin) {
-  SkinParams params;
-  params.cr_hysteresis = 4;
-  SkinSegmenter segmenter{params};
-  EXPECT_EQ(SkinFraction(&segmenter, {110, 132, 136}, {37, 23}), 0.0);
 }
 
 // --- Adaptive chrominance model --------------------------------------------------
