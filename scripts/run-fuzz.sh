@@ -28,12 +28,15 @@ for exe in "${exes[@]}"; do
   mkdir -p "$corpus" "$artifacts"
   cp -n "$src/tests/fuzz/$target"/* "$corpus"/ 2>/dev/null
   log=$build/fuzz-$target.log
+  # Artifacts of earlier runs stay; only what this run writes counts.
+  started=$build/fuzz-$target.started
+  touch "$started"
   # -fork=0, one process: crashes stop the target; the artifact holds the input.
   ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} "$exe" -max_total_time="$seconds" -timeout=20 \
     -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" >"$log" 2>&1
   rc=$?
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
-  crashes=$(find "$artifacts" -type f | wc -l)
+  crashes=$(find "$artifacts" -type f -newer "$started" | wc -l)
   printf '%-16s %12s %8s %s\n' "$target" "${execs:-?}" "$crashes" "$artifacts"
   if [ $rc -ne 0 ] || [ "$crashes" -ne 0 ]; then
     status=1
