@@ -183,7 +183,7 @@ TriangleMesh MeshFromGltf(const GltfModel& model) {
         for (int c = 0; c < 3; ++c)
           t[c] = base + static_cast<int>(primitive.indices.empty()
                                              ? k + c
-                                             : primitive.indices[static_cast<size_t>(k + c)]);
+                                             : primitive.indices[static_cast<size_t>(k) + c]);
         triangles.push_back(t);
       }
     }

@@ -127,7 +127,7 @@ void Overlay::AddAxes(const CameraIntrinsics& camera, const cv::Vec3d& rvec, con
   cv::projectPoints(ends, rvec, tvec, k, cv::noArray(), image);
   const cv::Scalar colors[3] = {{0, 0, 255}, {0, 255, 0}, {255, 0, 0}};
   for (int axis = 0; axis < 3; ++axis)
-    AddPolyline({image[0], image[static_cast<size_t>(axis + 1)]}, false, thickness, colors[axis]);
+    AddPolyline({image[0], image[static_cast<size_t>(axis) + 1]}, false, thickness, colors[axis]);
 }
 
 void Overlay::AddWidget(const OverlayWidget& widget) { widgets_.push_back(widget); }

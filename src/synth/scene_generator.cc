@@ -196,7 +196,7 @@ Placement SceneGenerator::Impl::Place(int hand, int hands_in_scene, double s) co
   const bool fast = sequence == "fast";
   const double t = sequence == "static" ? 0 : s * (fast ? 3.5 : 1.0);
   const auto wave = [&](int k) {
-    return synth_random::Wave(seed, static_cast<uint64_t>(hand * 16 + k), t, 4, 12);
+    return synth_random::Wave(seed, static_cast<uint64_t>(hand) * 16 + k, t, 4, 12);
   };
   const bool pair = hands_in_scene == 2;
   const double inplane_max = pair ? std::min(params.inplane_max_deg, 25.0) : params.inplane_max_deg;
@@ -246,7 +246,7 @@ void SceneGenerator::Impl::Shape(HandSide side, double s, HandState* state) cons
       for (const std::string& g : GestureNames()) choices.push_back(&PoseForGesture(g));
     const int segment = static_cast<int>(std::floor(s / kShapeHoldS));
     const auto pick = [&](int seg) {
-      return choices[Hash(seed, kShape, static_cast<uint64_t>(seg + 1000000)) % choices.size()];
+      return choices[Hash(seed, kShape, static_cast<uint64_t>(seg) + 1000000) % choices.size()];
     };
     const NamedPose* now = pick(segment);
     const NamedPose* before = pick(segment - 1);

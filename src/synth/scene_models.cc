@@ -66,7 +66,7 @@ GltfModel MakeForearmModel(const cv::Point3d& wrist_mm) {
   p.normals.emplace_back(0, -1, 0);
   for (int s = 0; s < kSegments; ++s) {
     const uint32_t first = static_cast<uint32_t>(p.positions.size());
-    p.positions.push_back(p.positions[static_cast<size_t>(kSegments + s)]);
+    p.positions.push_back(p.positions[static_cast<size_t>(kSegments) + s]);
     p.normals.emplace_back(0, -1, 0);
     if (s > 0) p.indices.insert(p.indices.end(), {centre, first - 1, first});
   }
