@@ -216,7 +216,7 @@ const SceneRenderer::LoadedModel& SceneRenderer::Load(const std::string& file,
   loaded.gpu = renderer_->Upload(*loaded.model);
   if (unsupported)
     for (const std::string& feature : loaded.model->unsupported)
-      unsupported->push_back(file + ": " + feature);
+      unsupported->emplace_back(file).append(": ").append(feature);
   return models_.emplace(file, std::move(loaded)).first->second;
 }
 

@@ -11,8 +11,11 @@ namespace {
 
 constexpr int kBorder = 2;
 constexpr int kShift = 16;
-// The mask's steps in 16.16 fixed point, rounded as OpenCV rounds them.
-constexpr uint32_t Fixed(double v) { return static_cast<uint32_t>(v * (1 << kShift) + 0.5); }
+// The mask's steps in 16.16 fixed point, rounded as OpenCV rounds them (adding 0.5 and
+// truncating: to nearest for these positive constants; lround is not constexpr).
+constexpr uint32_t Fixed(double v) {
+  return static_cast<uint32_t>(v * (1 << kShift) + 0.5);  // NOLINT(bugprone-incorrect-roundings)
+}
 constexpr uint32_t kAxial = Fixed(1.0), kDiagonal = Fixed(1.4f), kKnight = Fixed(2.1969f);
 // Outside the image, and the distance of a pixel no background can be reached from.
 constexpr uint32_t kFar = INT_MAX >> 2;
