@@ -6,6 +6,25 @@
 #include "core/errors.h"
 
 namespace handar {
+
+const tinygltf::BufferView* CheckedBufferView(const tinygltf::Model& model, int index,
+                                              std::string* problem) {
+  if (index < 0 || static_cast<size_t>(index) >= model.bufferViews.size()) {
+    *problem = "refers to a missing buffer view";
+    return nullptr;
+  }
+  const tinygltf::BufferView& view = model.bufferViews[static_cast<size_t>(index)];
+  if (view.buffer < 0 || static_cast<size_t>(view.buffer) >= model.buffers.size()) {
+    *problem = "refers to a missing buffer";
+    return nullptr;
+  }
+  const size_t length = model.buffers[static_cast<size_t>(view.buffer)].data.size();
+  if (view.byteOffset > length || view.byteLength > length - view.byteOffset) {
+    *problem = "reads past the end of its buffer (the file is truncated or corrupt)";
+    return nullptr;
+  }
+  return &view;
+}
 namespace {
 
 double ComponentValue(const unsigned char* p, int type) {
@@ -107,11 +126,10 @@ void GltfAccessorReader::ForEach(int index, int components, const std::string& w
       for (int c = 0; c < components; ++c) visit(i, c, 0.0, accessor.componentType, false);
     return;
   }
-  if (accessor.bufferView >= static_cast<int>(model_.bufferViews.size()))
-    Fail(name + " refers to a missing buffer view");
-  const tinygltf::BufferView& view = model_.bufferViews[static_cast<size_t>(accessor.bufferView)];
-  if (view.buffer < 0 || view.buffer >= static_cast<int>(model_.buffers.size()))
-    Fail(name + " refers to a missing buffer");
+  std::string problem;
+  const tinygltf::BufferView* checked = CheckedBufferView(model_, accessor.bufferView, &problem);
+  if (!checked) Fail(name + " " + problem);
+  const tinygltf::BufferView& view = *checked;
   const std::vector<unsigned char>& data = model_.buffers[static_cast<size_t>(view.buffer)].data;
   const size_t element = static_cast<size_t>(size) * static_cast<size_t>(components);
   const size_t stride = view.byteStride ? view.byteStride : element;
@@ -120,7 +138,6 @@ void GltfAccessorReader::ForEach(int index, int components, const std::string& w
   const auto past_end = [&] {
     Fail(name + " reads past the end of its buffer (the file is truncated or corrupt)");
   };
-  if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset) past_end();
   if (accessor.byteOffset > view.byteLength) past_end();
   const size_t room = view.byteLength - accessor.byteOffset;
   if (count > 0 && (element > room || (count - 1) > (room - element) / stride)) past_end();

@@ -11,6 +11,12 @@
 
 namespace handar {
 
+// Buffer view `index` of `model` when it and its buffer exist and the view lies inside the
+// buffer (offset and length checked without wrapping); else null, with `problem` saying why
+// ("refers to a missing buffer view", ...).
+const tinygltf::BufferView* CheckedBufferView(const tinygltf::Model& model, int index,
+                                              std::string* problem);
+
 class GltfAccessorReader {
  public:
   GltfAccessorReader(const tinygltf::Model& model, const std::string& path)

@@ -77,17 +77,10 @@ bool DecodeImage(tinygltf::Image* image, const int, std::string* error, std::str
     if (error) *error += what + "\n";
     return false;
   };
-  if (image->bufferView >= 0) {
-    const auto& m = *static_cast<const tinygltf::Model*>(model);
-    const size_t v = static_cast<size_t>(image->bufferView);
-    if (v >= m.bufferViews.size()) return fail("an image refers to a missing buffer view");
-    const tinygltf::BufferView& view = m.bufferViews[v];
-    if (view.buffer < 0 || static_cast<size_t>(view.buffer) >= m.buffers.size())
-      return fail("an image refers to a missing buffer");
-    const size_t length = m.buffers[static_cast<size_t>(view.buffer)].data.size();
-    if (view.byteOffset > length || view.byteLength > length - view.byteOffset)
-      return fail("an image's buffer view reads past the end of its buffer");
-  }
+  std::string problem;
+  if (image->bufferView >= 0 &&
+      !CheckedBufferView(*static_cast<const tinygltf::Model*>(model), image->bufferView, &problem))
+    return fail("an image " + problem);
   cv::Mat decoded;
   try {
     if (size > 0)
