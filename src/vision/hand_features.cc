@@ -22,18 +22,34 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands)
     input = &working_;
   }
   segmenter_.Process(*input, &mask_);
-  extractor_.Process(mask_, hands);
+  FindHands(*input, hands);
+  // A pale hand grows into the Cr levels below the box, and the hands are found again.
+  bool grown = false;
   for (int i = 0; i < static_cast<int>(hands->size()); ++i) {
-    Hand& hand = (*hands)[i];
-    fingertips_.Process(extractor_.region(i), input->size(), &hand);
-    if (segmenter_.params().adaptive && i == 0) {
-      // The confident core: well inside the palm, away from edges and shadows.
-      extractor_.CoreMask(i, 0.5, hand.palm_radius, &core_);
-      segmenter_.Adapt(*input, core_, hand.bbox.tl() - cv::Point(1, 1));
-    }
+    const Hand& hand = (*hands)[i];
+    const int margin =
+        static_cast<int>(std::ceil(segmenter_.params().pale_reach * hand.palm_radius));
+    const cv::Rect reach(hand.bbox.x - margin, hand.bbox.y - margin, hand.bbox.width + 2 * margin,
+                         hand.bbox.height + 2 * margin);
+    const cv::Point seed(cvRound(hand.palm_center.x), cvRound(hand.palm_center.y));
+    const int near = static_cast<int>(std::ceil(segmenter_.params().pale_near * hand.palm_radius));
+    grown |= segmenter_.GrowPaleHand(*input, extractor_.region(i), hand.bbox.tl() - cv::Point(1, 1),
+                                     seed, reach, near, &mask_);
   }
-  identifier_.Process(hands);
+  if (grown) FindHands(*input, hands);
+  if (segmenter_.params().adaptive && !hands->empty()) {
+    // The confident core: well inside the palm, away from edges and shadows.
+    extractor_.CoreMask(0, 0.5, hands->front().palm_radius, &core_);
+    segmenter_.Adapt(*input, core_, hands->front().bbox.tl() - cv::Point(1, 1));
+  }
   for (Hand& hand : *hands) ToInputCoordinates(&hand);
+}
+
+void HandFeatureExtractor::FindHands(const cv::Mat& input, std::vector<Hand>* hands) {
+  extractor_.Process(mask_, hands);
+  for (int i = 0; i < static_cast<int>(hands->size()); ++i)
+    fingertips_.Process(extractor_.region(i), input.size(), &(*hands)[i]);
+  identifier_.Process(hands);
 }
 
 void HandFeatureExtractor::ToInputCoordinates(Hand* hand) const {

@@ -43,6 +43,8 @@ class HandFeatureExtractor {
   SkinSegmenter& segmenter() { return segmenter_; }
 
  private:
+  // Hand regions, fingertips and finger names from mask_, in `input`'s pixels.
+  void FindHands(const cv::Mat& input, std::vector<Hand>* hands);
   void ToInputCoordinates(Hand* hand) const;
 
   HandFeatureParams params_;

@@ -5,6 +5,7 @@
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/image_buffer.h"
 #include "vision/square_morphology.h"
 
 namespace handar {
@@ -25,6 +26,12 @@ inline int ChromaCb(int b, int g, int r) {
 }
 inline int ChromaCr(int b, int g, int r) {
   return (kCrR * r + kCrG * g + kCrB * b + kOffset) >> kFix;
+}
+// Luminance (eq. 1's Y) in the same fixed point.
+inline int Luma(int b, int g, int r) {
+  constexpr int kYR = 9798, kYG = 19234, kYB = 3736;
+  static_assert(kYR + kYG + kYB == 1 << kFix, "white must map to 255");
+  return (kYR * r + kYG * g + kYB * b + (1 << (kFix - 1))) >> kFix;
 }
 
 // Square structuring elements: separable, so opening and closing cost O(r) per pixel in
@@ -67,34 +74,33 @@ void SkinSegmenter::SetAdaptiveModel() {
           bound(std::min(mean_[1] + cr_half, params_.cr_max + m))};
 }
 
-void SkinSegmenter::Classify(const cv::Mat& bgr, cv::Mat* mask) const {
+void SkinSegmenter::Classify(const cv::Mat& bgr, const Box& box, cv::Mat* mask) {
   mask->create(bgr.size(), CV_8UC1);
   const int rows = bgr.rows, cols = bgr.cols;
   for (int y = 0; y < rows; ++y) {
     const uint8_t* in = bgr.ptr<uint8_t>(y);
     uint8_t* out = mask->ptr<uint8_t>(y);
-    const int done = ClassifyRowSimd(in, cols, out);
+    const int done = ClassifyRowSimd(in, cols, box, out);
     for (int x = done; x < cols; ++x) {
       const int cb = ChromaCb(in[3 * x], in[3 * x + 1], in[3 * x + 2]);
       const int cr = ChromaCr(in[3 * x], in[3 * x + 1], in[3 * x + 2]);
-      out[x] = (cb >= box_.cb_min && cb <= box_.cb_max && cr >= box_.cr_min && cr <= box_.cr_max)
-                   ? 255
-                   : 0;
+      out[x] =
+          (cb >= box.cb_min && cb <= box.cb_max && cr >= box.cr_min && cr <= box.cr_max) ? 255 : 0;
     }
   }
 }
 
-int SkinSegmenter::ClassifyRowSimd(const uint8_t* in, int cols, uint8_t* out) const {
+int SkinSegmenter::ClassifyRowSimd(const uint8_t* in, int cols, const Box& box, uint8_t* out) {
 #if CV_SIMD128
   // ChromaCb/ChromaCr 16 pixels at a time: pairs of 16-bit channels times pairs of
   // coefficients summed into 32-bit lanes (v_dotprod), the 0.5 term as a shift.
   const cv::v_int16x8 cb_rg = cv::v_int16x8(kCbR, kCbG, kCbR, kCbG, kCbR, kCbG, kCbR, kCbG);
   const cv::v_int16x8 cr_gb = cv::v_int16x8(kCrG, kCrB, kCrG, kCrB, kCrG, kCrB, kCrG, kCrB);
   const cv::v_int32x4 offset = cv::v_setall_s32(kOffset);
-  const cv::v_int16x8 cb_lo = cv::v_setall_s16(static_cast<int16_t>(box_.cb_min)),
-                      cb_hi = cv::v_setall_s16(static_cast<int16_t>(box_.cb_max)),
-                      cr_lo = cv::v_setall_s16(static_cast<int16_t>(box_.cr_min)),
-                      cr_hi = cv::v_setall_s16(static_cast<int16_t>(box_.cr_max));
+  const cv::v_int16x8 cb_lo = cv::v_setall_s16(static_cast<int16_t>(box.cb_min)),
+                      cb_hi = cv::v_setall_s16(static_cast<int16_t>(box.cb_max)),
+                      cr_lo = cv::v_setall_s16(static_cast<int16_t>(box.cr_min)),
+                      cr_hi = cv::v_setall_s16(static_cast<int16_t>(box.cr_max));
   // One chroma channel of 8 pixels: the dot products of the interleaved pair (first,
   // second) plus `halved` * 2^14 and the offset, shifted down.
   auto chroma = [&](const cv::v_int16x8& first, const cv::v_int16x8& second,
@@ -128,28 +134,122 @@ int SkinSegmenter::ClassifyRowSimd(const uint8_t* in, int cols, uint8_t* out) co
   }
   return x;
 #else
-  (void)in, (void)cols, (void)out;
+  (void)in, (void)cols, (void)box, (void)out;
   return 0;
 #endif
 }
 
-void SkinSegmenter::CleanUp(cv::Mat* mask) {
-  if (kernel_rows_ != mask->rows) {
-    const double scale = FrameScale(mask->rows);
+void SkinSegmenter::CleanUp(int frame_rows, cv::Mat* mask, cv::Mat* scratch) {
+  if (kernel_rows_ != frame_rows) {
+    const double scale = FrameScale(frame_rows);
     open_kernel_ = SquareKernel(params_.open_radius * scale);
     close_kernel_ = SquareKernel(params_.close_radius * scale);
-    kernel_rows_ = mask->rows;
+    kernel_rows_ = frame_rows;
   }
   // The kernels are (2r+1)-squares; the opening and closing run without OpenCV's filter
-  // engines, which allocate on every call (scratch_ holds the pass along rows).
-  SquareOpen(open_kernel_.rows / 2, mask, &scratch_);
-  SquareClose(close_kernel_.rows / 2, mask, &scratch_);
+  // engines, which allocate on every call (scratch holds the pass along rows).
+  SquareOpen(open_kernel_.rows / 2, mask, scratch);
+  SquareClose(close_kernel_.rows / 2, mask, scratch);
 }
 
 void SkinSegmenter::Process(const cv::Mat& bgr, cv::Mat* mask) {
   CV_Assert(bgr.type() == CV_8UC3);
-  Classify(bgr, mask);
-  CleanUp(mask);
+  Classify(bgr, box_, mask);
+  CleanUp(bgr.rows, mask, &scratch_);
+}
+
+bool SkinSegmenter::GrowPaleHand(const cv::Mat& bgr, const cv::Mat& region, cv::Point offset,
+                                 cv::Point seed, cv::Rect reach, int near, cv::Mat* mask) {
+  CV_Assert(bgr.type() == CV_8UC3 && region.type() == CV_8UC1 && mask->size() == bgr.size());
+  if (params_.pale_extension == 0 || box_.cr_min == 0) return false;
+  // How much of the hand sits at the box's lower Cr edge.
+  const int edge = box_.cr_min + params_.pale_band;
+  long at_edge = 0, total = 0;
+  double luma_sum = 0;
+  // The region's margin may lie outside the frame; its pixels are all 0.
+  for (int y = std::max(0, -offset.y); y < std::min(region.rows, bgr.rows - offset.y); ++y) {
+    const uint8_t* r = region.ptr<uint8_t>(y);
+    const uint8_t* row = bgr.ptr<uint8_t>(y + offset.y);
+    for (int x = std::max(0, -offset.x); x < std::min(region.cols, bgr.cols - offset.x); ++x) {
+      if (!r[x]) continue;
+      const uint8_t* in = row + 3 * (x + offset.x);
+      ++total;
+      at_edge += ChromaCr(in[0], in[1], in[2]) < edge;
+      luma_sum += Luma(in[0], in[1], in[2]);
+    }
+  }
+  if (total == 0 || at_edge < params_.pale_fraction * total) return false;
+
+  // The lowered box near the hand, cleaned up as the whole frame was.
+  reach &= cv::Rect(0, 0, bgr.cols, bgr.rows);
+  if (!reach.contains(seed)) return false;
+  // Below the box only where lit: pale skin loses its chrominance toward the light's white
+  // where it is bright, while the shadows between fingers held together are dark.
+  const int cr_low = std::max(0, box_.cr_min - params_.pale_extension);
+  const double min_luma = params_.pale_min_luma * luma_sum / total;
+  cv::Mat grown = GrowView(&pale_storage_, reach.height, reach.width, CV_8UC1);
+  cv::Mat scratch = GrowView(&pale_scratch_storage_, reach.height, reach.width, CV_8UC1);
+  for (int y = 0; y < reach.height; ++y) {
+    const uint8_t* in = bgr.ptr<uint8_t>(y + reach.y) + 3 * reach.x;
+    uint8_t* out = grown.ptr<uint8_t>(y);
+    for (int x = 0; x < reach.width; ++x, in += 3) {
+      const int cb = ChromaCb(in[0], in[1], in[2]), cr = ChromaCr(in[0], in[1], in[2]);
+      const bool chroma = cb >= box_.cb_min && cb <= box_.cb_max && cr <= box_.cr_max;
+      out[x] = chroma && (cr >= box_.cr_min || (cr >= cr_low && Luma(in[0], in[1], in[2]) >= min_luma))
+                   ? 255
+                   : 0;
+    }
+  }
+  CleanUp(bgr.rows, &grown, &scratch);
+  // Within `near` px of the region (a square dilation of it): the lit side of a finger,
+  // not what lies beyond the hand.
+  cv::Mat close_by = GrowView(&pale_near_storage_, reach.height, reach.width, CV_8UC1);
+  for (int y = 0; y < reach.height; ++y) {
+    uint8_t* out = close_by.ptr<uint8_t>(y);
+    const int ry = y + reach.y - offset.y;
+    for (int x = 0; x < reach.width; ++x) {
+      const int rx = x + reach.x - offset.x;
+      out[x] = ry >= 0 && ry < region.rows && rx >= 0 && rx < region.cols
+                   ? region.at<uint8_t>(ry, rx)
+                   : 0;
+    }
+  }
+  SquareDilate(near, &close_by, &scratch);
+
+  // Keep what the hand reaches through lowered-box pixels (8-connected): the rest of the
+  // lowered box near the hand is background that only happens to be close in colour.
+  const cv::Point start = seed - reach.tl();
+  if (!grown.at<uint8_t>(start)) return false;
+  constexpr uint8_t kReached = 128;
+  const int cols = reach.width, rows = reach.height;
+  flood_.clear();
+  flood_.push_back(start.y * cols + start.x);
+  grown.at<uint8_t>(start) = kReached;
+  while (!flood_.empty()) {
+    const int p = flood_.back();
+    flood_.pop_back();
+    const int py = p / cols, px = p % cols;
+    for (int y = std::max(0, py - 1); y <= std::min(rows - 1, py + 1); ++y) {
+      uint8_t* row = grown.ptr<uint8_t>(y);
+      const uint8_t* allowed = close_by.ptr<uint8_t>(y);
+      for (int x = std::max(0, px - 1); x <= std::min(cols - 1, px + 1); ++x) {
+        if (row[x] != 255 || !allowed[x]) continue;
+        row[x] = kReached;
+        flood_.push_back(y * cols + x);
+      }
+    }
+  }
+  bool added = false;
+  for (int y = 0; y < rows; ++y) {
+    const uint8_t* g = grown.ptr<uint8_t>(y);
+    uint8_t* m = mask->ptr<uint8_t>(y + reach.y) + reach.x;
+    for (int x = 0; x < cols; ++x) {
+      if (g[x] != kReached || m[x]) continue;
+      m[x] = 255;
+      added = true;
+    }
+  }
+  return added;
 }
 
 void SkinSegmenter::Adapt(const cv::Mat& bgr, const cv::Mat& core, cv::Point offset) {

@@ -5,13 +5,18 @@
 // (README, "Skin model"). Beyond the paper, an optional adaptive model learns the mean
 // and spread of (Cb, Cr) over the confident core of the hand, updated slowly, and
 // classifies with the box they give (kept inside the static box grown by a margin),
-// so it follows changing light at the same cost per pixel.
+// so it follows changing light at the same cost per pixel. Also beyond the paper, pale
+// skin: a hand whose chrominance presses against the box's lowest Cr (fair skin under
+// white light, most on the lit side of the fingers) is grown into the few Cr levels
+// below it, near the hand and connected to it only, so the box stays as tight as before
+// for every other pixel of the frame.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 #include "core/params.h"
 
@@ -32,6 +37,13 @@ struct SkinParams {
   double adaptive_sigma = 2.5;    // half-width of the learned box, standard deviations
   double adaptive_margin = 12.0;  // the learned box stays in the static box grown by this
   int adaptive_min_pixels = 200;  // fewer core pixels than this: no update
+  // Pale hands (beyond the paper).
+  int pale_band = 2;            // Cr levels at the box's lower edge that tell a pale hand
+  double pale_fraction = 0.2;   // of a hand's pixels in that band to count it pale
+  int pale_extension = 0;       // Cr levels below cr_min a pale hand grows into; 0: off
+  double pale_reach = 1.0;      // how far beyond its box it grows, palm radii
+  double pale_min_luma = 1.0;   // below the box only as bright as this times the hand's mean
+  double pale_near = 0.25;      // and this close to the hand's box pixels, palm radii
 
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
@@ -49,6 +61,18 @@ struct SkinParams {
       "growth of the static box that bounds the learned one");
     v("adaptive_min_pixels", self.adaptive_min_pixels, IntRange{1, 1 << 30},
       "core pixels needed for an update");
+    v("pale_band", self.pale_band, IntRange{1, 64},
+      "Cr levels from cr_min up whose share tells a pale hand");
+    v("pale_fraction", self.pale_fraction, RealRange{0, 1},
+      "share of a hand's pixels in the pale band that makes it pale");
+    v("pale_extension", self.pale_extension, IntRange{0, 64},
+      "Cr levels below cr_min a pale hand grows into (0: off)");
+    v("pale_reach", self.pale_reach, RealRange{0, 10},
+      "how far beyond its bounding box a pale hand grows, palm radii");
+    v("pale_min_luma", self.pale_min_luma, RealRange{0, 4},
+      "luminance the pixels below the box need, times the hand's mean luminance");
+    v("pale_near", self.pale_near, RealRange{0, 10},
+      "how far from the hand's box pixels a pale hand grows, palm radii");
   }
   void CheckConsistency(const std::string& section) const;
 };
@@ -67,6 +91,18 @@ class SkinSegmenter {
   // or an ROI of it at `offset`). No-op when adaptive is off.
   void Adapt(const cv::Mat& bgr, const cv::Mat& core, cv::Point offset);
 
+  // Pale skin: when at least pale_fraction of the pixels under `region` (CV_8UC1, the
+  // hand's filled region, an ROI of `bgr` at `offset`) lie in the lowest pale_band Cr
+  // levels of the box, the
+  // pixels of `bgr` within `reach` that pass the box lowered by pale_extension (those
+  // below the box only when at least pale_min_luma times as bright as the region's
+  // mean), cleaned up as Process() cleans, within `near` px of the region (square
+  // distance) and connected to it through each other are added
+  // to `mask` (Process()'s output for `bgr`). `seed` is a pixel of the region (frame
+  // coordinates). Returns whether `mask` gained pixels.
+  bool GrowPaleHand(const cv::Mat& bgr, const cv::Mat& region, cv::Point offset, cv::Point seed,
+                    cv::Rect reach, int near, cv::Mat* mask);
+
   const SkinParams& params() const { return params_; }
   // Mean (Cb, Cr) of the adaptive model and the box in use, for the HUD and tests.
   cv::Vec2d model_mean() const { return mean_; }
@@ -76,16 +112,21 @@ class SkinSegmenter {
  private:
   void SetBoxModel();
   void SetAdaptiveModel();
-  void Classify(const cv::Mat& bgr, cv::Mat* mask) const;
-  // The vectorised part of a row; returns how many pixels it classified.
-  int ClassifyRowSimd(const uint8_t* bgr, int cols, uint8_t* mask) const;
-  void CleanUp(cv::Mat* mask);
-
-  SkinParams params_;
   struct Box {
     int cb_min, cb_max, cr_min, cr_max;
-  } box_{};
+  };
+  static void Classify(const cv::Mat& bgr, const Box& box, cv::Mat* mask);
+  // The vectorised part of a row; returns how many pixels it classified.
+  static int ClassifyRowSimd(const uint8_t* bgr, int cols, const Box& box, uint8_t* mask);
+  // Opening and closing with the kernels of a frame of `frame_rows` lines; `scratch`
+  // holds a pass (a view of mask's size, so that nothing is allocated).
+  void CleanUp(int frame_rows, cv::Mat* mask, cv::Mat* scratch);
+
+  SkinParams params_;
+  Box box_{};
   cv::Mat scratch_;
+  cv::Mat pale_storage_, pale_scratch_storage_, pale_near_storage_;  // views for pale hands
+  std::vector<int> flood_;                       // pixel stack of the pale hand's fill
   cv::Mat open_kernel_, close_kernel_;
   int kernel_rows_ = -1;  // frame height the kernels were built for
   bool learned_ = false;

@@ -106,5 +106,47 @@ TEST(FoundationOnSynth, GestureShapesShowTheirFingerCounts) {
   }
 }
 
+// Frames of `gesture` (of 8, 10 apart) whose tips are exactly the extended fingers.
+int FramesWithTheirFingers(const SynthParams& params, uint64_t seed, const SkinParams& skin) {
+  SceneGenerator generator(params, seed);
+  HandFeatureParams features;
+  features.skin = skin;
+  HandFeatureExtractor extractor{features};
+  cv::Mat bgr, mask;
+  FrameTruth truth;
+  std::vector<Hand> hands;
+  int right = 0;
+  for (int i = 0; i < 8; ++i) {
+    generator.Render(i * 10, &bgr, &mask, &truth);
+    extractor.Process(bgr, &hands);
+    const HandTruth& hand = truth.hands.front();
+    const FrameScore s = ScoreFrame(hands, hand, truth.intrinsics);
+    const int extended =
+        static_cast<int>(std::count(hand.extended.begin(), hand.extended.end(), true));
+    if (s.hand_found && s.matched == extended && s.spurious == 0) ++right;
+  }
+  return right;
+}
+
+TEST(FoundationOnSynth, APaleHandKeepsItsFingers) {
+  // Fitzpatrick type 1 under white light: much of the lit side of the fingers falls a few
+  // levels below the box's cr_min, so the box alone leaves them ragged and the detector
+  // finds tips along them; grown into those levels (skin.pale_extension) they are whole.
+  // (The growth is off by default: README "Pale skin" says why.)
+  SkinParams pale;
+  pale.pale_extension = 3;
+  for (const char* gesture : {"rotate_x", "rotate_y"}) {
+    SynthParams p = MarkerScene(1);
+    p.gesture = gesture;
+    const int grown = FramesWithTheirFingers(p, 43, pale);
+    const int box = FramesWithTheirFingers(p, 43, SkinParams{});
+    std::printf("%s, skin type 1: %d/8 frames with their fingers, %d/8 with the box alone\n",
+                gesture, grown, box);
+    // Reached: 6/8 and 8/8 grown, 0/8 and 0/8 with the box alone.
+    EXPECT_GE(grown, 6) << gesture;
+    EXPECT_LE(box, 2) << gesture << ": the scene no longer tests a pale hand";
+  }
+}
+
 }  // namespace
 }  // namespace handar

@@ -411,5 +411,98 @@ TEST(SkinSegmenter, AdaptNeedsEnoughPixelsAndTheAdaptiveMode) {
   EXPECT_TRUE(on.model_learned());
 }
 
+// A colour of luminance about `y` whose rounded eq. 1 chrominance is exactly (cb, cr).
+cv::Vec3b ColourWith(int y, int cb, int cr) {
+  for (int db = -3; db <= 3; ++db)
+    for (int dg = -3; dg <= 3; ++dg)
+      for (int dr = -3; dr <= 3; ++dr) {
+        const auto channel = [](double v) { return cv::saturate_cast<uint8_t>(v); };
+        const cv::Vec3b bgr(channel(y + 1.772 * (cb - 128) + db),
+                            channel(y - 0.344 * (cb - 128) - 0.714 * (cr - 128) + dg),
+                            channel(y + 1.402 * (cr - 128) + dr));
+        const Chroma c = Eq1(bgr);
+        if (std::lround(c.cb) == cb && std::lround(c.cr) == cr) return bgr;
+      }
+  ADD_FAILURE() << "no colour with Cb " << cb << " Cr " << cr;
+  return {};
+}
+
+// A palm of Cr `palm_cr` with a finger of the same colour whose lit side lies just below
+// the box (Cr 132, within pale_extension 3 of cr_min 134, brighter than the palm); a patch
+// of that colour that does not touch the hand and a spur of it that reaches 40 px away
+// from the hand; touching it a strip too far below the box (Cr 129) and a shadow of Cr
+// 132 darker than the palm; on a grey (Cr 128) background.
+struct PaleScene {
+  static inline const cv::Rect kPalm{200, 200, 100, 100}, kFinger{240, 100, 20, 100},
+      kLitSide{260, 100, 8, 100}, kLoose{350, 120, 40, 40}, kSpur{300, 250, 40, 10},
+      kTooLow{200, 300, 100, 20}, kShadow{170, 220, 30, 40};
+  static constexpr int kNear = 12;  // px the hand may grow by
+  cv::Mat frame;
+  explicit PaleScene(int palm_cr) : frame(480, 640, CV_8UC3, cv::Scalar(128, 128, 128)) {
+    const cv::Scalar lit(ColourWith(220, 110, 132));
+    frame(kPalm).setTo(cv::Scalar(ColourWith(200, 110, palm_cr)));
+    frame(kFinger).setTo(cv::Scalar(ColourWith(200, 110, palm_cr)));
+    frame(kLitSide).setTo(lit);
+    frame(kLoose).setTo(lit);
+    frame(kSpur).setTo(lit);
+    frame(kTooLow).setTo(cv::Scalar(ColourWith(220, 110, 129)));
+    frame(kShadow).setTo(cv::Scalar(ColourWith(150, 110, 132)));
+  }
+  // The box's pixels (the hand) as the region, GrowPaleHand with a reach around everything.
+  bool Grow(SkinSegmenter* segmenter, cv::Mat* mask) const {
+    segmenter->Process(frame, mask);
+    const cv::Mat region = mask->clone();
+    return segmenter->GrowPaleHand(frame, region, {0, 0}, {250, 250}, {150, 50, 300, 320}, kNear,
+                                   mask);
+  }
+};
+
+// The pale-hand growth on (off by default, README "Pale skin"): 3 levels below cr_min.
+SkinParams PaleGrowth() {
+  SkinParams params;
+  params.pale_extension = 3;
+  return params;
+}
+
+TEST(SkinSegmenter, APaleHandGrowsIntoTheLevelsBelowTheBoxWhereConnectedAndNear) {
+  SkinSegmenter segmenter{PaleGrowth()};
+  const PaleScene scene(135);  // the palm within pale_band 2 of cr_min: pale
+  cv::Mat mask;
+  segmenter.Process(scene.frame, &mask);
+  const int hand = PaleScene::kPalm.area() + PaleScene::kFinger.area();
+  ASSERT_EQ(cv::countNonZero(mask), hand) << "the box holds the palm and finger only";
+  ASSERT_TRUE(scene.Grow(&segmenter, &mask));
+  EXPECT_EQ(cv::countNonZero(mask(PaleScene::kLitSide)), PaleScene::kLitSide.area());
+  EXPECT_EQ(cv::countNonZero(mask(PaleScene::kLoose)), 0) << "not connected to the hand";
+  EXPECT_EQ(cv::countNonZero(mask(PaleScene::kSpur)), PaleScene::kNear * PaleScene::kSpur.height)
+      << "only the spur's first kNear columns are near the hand";
+  EXPECT_EQ(cv::countNonZero(mask(PaleScene::kTooLow)), 0) << "below cr_min - pale_extension";
+  EXPECT_EQ(cv::countNonZero(mask(PaleScene::kShadow)), 0) << "below the box and darker";
+  EXPECT_EQ(cv::countNonZero(mask),
+            hand + PaleScene::kLitSide.area() + PaleScene::kNear * PaleScene::kSpur.height);
+}
+
+TEST(SkinSegmenter, APaleHandGrowsOnlyWithinItsReach) {
+  SkinSegmenter segmenter{PaleGrowth()};
+  const PaleScene scene(135);
+  cv::Mat mask;
+  segmenter.Process(scene.frame, &mask);
+  const cv::Mat region = mask.clone();
+  // The reach starts 60 rows below the finger's top: its lit side's upper 60 rows stay out.
+  ASSERT_TRUE(segmenter.GrowPaleHand(scene.frame, region, {0, 0}, {250, 250},
+                                     {150, 160, 300, 200}, PaleScene::kNear, &mask));
+  EXPECT_EQ(cv::countNonZero(mask(PaleScene::kLitSide)), 40 * PaleScene::kLitSide.width);
+}
+
+TEST(SkinSegmenter, AHandWellInsideTheBoxOrTheExtensionOffDoesNotGrow) {
+  cv::Mat mask;
+  SkinSegmenter segmenter{PaleGrowth()};
+  EXPECT_FALSE(PaleScene(140).Grow(&segmenter, &mask)) << "Cr 140 is not at the box's edge";
+  EXPECT_EQ(cv::countNonZero(mask), PaleScene::kPalm.area() + PaleScene::kFinger.area());
+  SkinSegmenter no_growth{SkinParams{}};  // off by default
+  EXPECT_FALSE(PaleScene(135).Grow(&no_growth, &mask));
+  EXPECT_EQ(cv::countNonZero(mask), PaleScene::kPalm.area() + PaleScene::kFinger.area());
+}
+
 }  // namespace
 }  // namespace handar
