@@ -36,6 +36,7 @@ add_library(handar_vision STATIC
   vision/hand_features.cc
   vision/camera_model.cc
   vision/file_storage.cc
+  vision/file_storage_yaml.cc
   vision/camera_calibration.cc
   vision/hand_model.cc
   vision/hand_pose.cc

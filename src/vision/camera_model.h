@@ -31,7 +31,7 @@ struct CalibrationReport {
 };
 
 // Reads a camera file. InputError naming the file when it is missing, not FileStorage
-// YAML/XML, or lacks camera_matrix (3x3), distortion_coefficients (4, 5, 8, 12 or 14
+// YAML (vision/file_storage.h), or lacks camera_matrix (3x3), distortion_coefficients (4, 5, 8, 12 or 14
 // values), image_width or image_height, or holds non-finite or non-positive values.
 CameraModel ReadCameraModel(const std::string& path);
 

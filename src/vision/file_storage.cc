@@ -1,49 +1,18 @@
 #include "vision/file_storage.h"
 
-#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 
 #include "core/errors.h"
+#include "vision/file_storage_yaml.h"
 
 namespace handar {
 namespace {
 
-bool AllFinite(const cv::Mat& m) { return cv::checkRange(m, true, nullptr, -1e12, 1e12); }
+constexpr size_t kMaxFileBytes = size_t{16} << 20;
 
-// Refuses what OpenCV 4.6's YAML reader does not return on (libFuzzer timeouts in
-// tests/fuzz/camera_yaml/, contact_camera/, surface/): a document start "---" or a "%YAML"
-// directive with more on its line ("--- a: 0\n 50\n-\n" loops for ever) or after the
-// first document's start, and NUL bytes (the first
-// timeout's file had both and hung in some runs only). OpenCV writes neither, and no hand-written
-// text file has one.
-void CheckYamlOpenCvCanRead(const std::string& text, const std::string& path,
-                            const std::string& kind) {
-  if (text.find('\0') != std::string::npos)
-    throw InputError(path + ": holds a NUL byte, not a YAML/XML " + kind);
-  size_t number = 1;
-  for (size_t line = 0; line < text.size(); ++number) {
-    const size_t end = std::min(text.find('\n', line), text.size());
-    const auto refuse = [&](const std::string& what) {
-      throw InputError(path + ": line " + std::to_string(number) + ": " + what +
-                       " (OpenCV cannot read it)");
-    };
-    const bool directive = text.compare(line, 5, "%YAML") == 0;
-    const bool document_start = text.compare(line, 3, "---") == 0;
-    // One document: "%YAML:1.0" (or "%YAML 1.0") on line 1, "---" on line 1 or 2.
-    if (directive && number != 1) refuse("a '%YAML' directive after the first line");
-    if (document_start && number > 2) refuse("a second document start '---'");
-    if (document_start && text.find_first_not_of(" \t\r", line + 3) < end)
-      refuse("more after the document start '---'");
-    if (directive) {
-      const size_t version_end = text.find_first_not_of("0123456789.", line + 6);
-      if (text.find_first_not_of(" \t\r", std::min(version_end, end)) < end)
-        refuse("more after the '%YAML' directive");
-    }
-    line = end + 1;
-  }
-}
+bool AllFinite(const cv::Mat& m) { return cv::checkRange(m, true, nullptr, -1e12, 1e12); }
 
 }  // namespace
 
@@ -58,16 +27,23 @@ void OpenFileStorage(const std::string& path, const std::string& kind, cv::FileS
   if (!std::filesystem::is_regular_file(status)) throw InputError(path + ": not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot read the " + kind);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (!in.good() && !in.eof()) throw InputError(path + ": cannot read the " + kind);
-  CheckYamlOpenCvCanRead(text, path, kind);
-  const std::string not_storage = path + ": not an OpenCV FileStorage (YAML/XML) " + kind;
-  try {
-    fs->open(path, cv::FileStorage::READ);
-  } catch (const std::exception&) {  // cv::Exception, and std::length_error from a bad node
-    throw InputError(not_storage);
+  std::string text;
+  std::array<char, 1 << 16> chunk;
+  while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) {
+    text.append(chunk.data(), static_cast<size_t>(in.gcount()));
+    // The largest file of ours is a few kilobytes (a calibration with its extrinsics).
+    if (text.size() > kMaxFileBytes) throw InputError(path + ": larger than 16 MiB, not a " + kind);
   }
-  if (!fs->isOpened()) throw InputError(not_storage);
+  if (in.bad()) throw InputError(path + ": cannot read the " + kind);
+  // OpenCV's YAML reader loops for ever on some malformed files: it reads only text that
+  // passed the strict grammar, from memory (the file is read once).
+  CheckFileStorageYaml(text, path);
+  try {
+    fs->open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+  } catch (const std::exception&) {  // cv::Exception, and std::length_error from a bad node
+    throw InputError(path + ": not a " + kind + " OpenCV can read");
+  }
+  if (!fs->isOpened()) throw InputError(path + ": not a " + kind + " OpenCV can read");
   // The top level must be a map of named values (OpenCV asserts on lookups otherwise).
   if (!fs->root().isMap()) throw InputError(path + ": not a " + kind + " (no named values)");
 }

@@ -117,6 +117,11 @@ fs::path BuildBadInputFixtures(const fs::path& f) {
   WriteFile(f / "zero_size.yml", Replace(yml, "image_width: 640", "image_width: 0"));
   WriteFile(f / "huge_size.yml", Replace(yml, "image_width: 640", "image_width: 1000000000"));
   WriteFile(f / "truncated.yml", yml.substr(0, yml.find("distortion_coefficients") + 30));
+  WriteFile(f / "yaml_hang.yml", "%YAML:1.\n -]\xff\xff--k:0\n -]\n50\n-]\n");
+  WriteFile(f / "yaml_hang_body.yml", "%YAML:1.0\n -]\xff\xff--k:0\n -]\n50\n-]\n");
+  WriteFile(f / "camera.xml",
+            "<?xml version=\"1.0\"?>\n<opencv_storage>\n<image_width>640</image_width>\n"
+            "</opencv_storage>\n");
   WriteFile(f / "hand_overflow.json",
         R"({"format":"handar-hand-model","version":1,"side":"left","units":"mm",)"
         R"("palm_center":[0,0,0],"fingertips":[[1e999,0,0],[0,1,0],[0,2,0],[0,3,0],[0,4,0]]})");

@@ -151,7 +151,7 @@ TEST_F(CameraFile, YamlThatOpenCvCannotReadIsRefusedFirst) {
   } cases[] = {
       {"dash_line.yml", "%YAML:1.0\n---o:0\n 50\n-\n", "line 2: more after the document start"},
       {"directive_line.yml", "%YAML:1.\xff\xff--o:0\n -]\n50\n-]\n",
-       "line 1: more after the '%YAML' directive"},
+       "line 1: an unsupported '%YAML' directive"},
       {"dashes.yml",
        "%YAML:1.0\n---------------------OOO----------  d-6\n---- d\n   datpr  datprojeerror: "
        "0.25\n",
