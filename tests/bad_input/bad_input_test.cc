@@ -96,6 +96,15 @@ const std::vector<Case> kCases = {
     {"pose_zero_byte_yaml", "pose --images {F}/frames --intrinsics {F}/zero.yml", 2, "zero.yml"},
     {"pose_truncated_yaml", "pose --images {F}/frames --intrinsics {F}/truncated.yml", 2,
      "truncated.yml"},
+    // OpenCV 4.6's YAML reader loops for ever on these (libFuzzer, contact_camera); the
+    // grammar check refuses them first, at the line that leaves the subset.
+    {"pose_yaml_opencv_loops_on", "pose --images {F}/frames --intrinsics {F}/yaml_hang.yml", 2,
+     "yaml_hang.yml: line 1:"},
+    {"pose_yaml_opencv_loops_on_after_a_valid_directive",
+     "pose --images {F}/frames --intrinsics {F}/yaml_hang_body.yml", 2,
+     "yaml_hang_body.yml: line 2:"},
+    {"pose_xml_camera_file", "pose --images {F}/frames --intrinsics {F}/camera.xml", 2,
+     "camera.xml: line 1: an XML FileStorage file"},
     {"pose_yaml_is_a_directory", "pose --images {F}/frames --intrinsics {F}/empty", 2, "empty"},
     {"pose_hand_model_overflow",
      "pose --images {F}/frames --intrinsics {F}/good.yml --hand-model {F}/hand_overflow.json", 2,
@@ -296,6 +305,9 @@ void ExpectOneErrorLine(const RunResult& run, int exit_code, const std::string& 
        it != fs::recursive_directory_iterator(); ++it)
     EXPECT_NE(it->path().extension(), ".tmp") << "temporary file left: " << it->path();
 }
+
+// How gtest, and so ctest's list of tests, shows a case: by its name, not its bytes.
+void PrintTo(const Case& c, std::ostream* out) { *out << c.name; }
 
 class BadInput : public ::testing::TestWithParam<Case> {};
 
