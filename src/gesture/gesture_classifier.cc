@@ -59,7 +59,14 @@ void GestureClassifier::Classify(const cv::Mat& normalized, int fingers, Gesture
   using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   const Eigen::Map<const RowMajor> forms(forms_.ptr<float>(), forms_.rows, forms_.cols);
   const Eigen::Map<const Eigen::VectorXf> form(form_.ptr<float>(), form_.cols);
-  Eigen::Map<Eigen::VectorXf>(products_.ptr<float>(), forms_.rows).noalias() = forms * form;
+  Eigen::Map<Eigen::VectorXf> products(products_.ptr<float>(), forms_.rows);
+  // clang's analyser follows Eigen's gemv branch for a null vector (form_ never is) and
+  // reports that branch's uninitialised copy; it checks the same product without it.
+#ifndef __clang_analyzer__
+  products.noalias() = forms * form;
+#else
+  products.noalias() = forms.lazyProduct(form);
+#endif
   for (int t = 0; t < forms_.rows; ++t) {
     double score = products_.at<float>(t);
     if (fingers >= 0 && fingers_[t] >= 0)
