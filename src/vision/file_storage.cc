@@ -29,11 +29,10 @@ void OpenFileStorage(const std::string& path, const std::string& kind, cv::FileS
   if (!in) throw InputError(path + ": cannot read the " + kind);
   std::string text;
   std::array<char, 1 << 16> chunk;
-  while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) {
+  while (text.size() <= kMaxFileBytes && (in.read(chunk.data(), chunk.size()) || in.gcount() > 0))
     text.append(chunk.data(), static_cast<size_t>(in.gcount()));
-    // The largest file of ours is a few kilobytes (a calibration with its extrinsics).
-    if (text.size() > kMaxFileBytes) throw InputError(path + ": larger than 16 MiB, not a " + kind);
-  }
+  // The largest file of ours is a few kilobytes (a calibration with its extrinsics).
+  if (text.size() > kMaxFileBytes) throw InputError(path + ": larger than 16 MiB, not a " + kind);
   if (in.bad()) throw InputError(path + ": cannot read the " + kind);
   // OpenCV's YAML reader loops for ever on some malformed files: it reads only text that
   // passed the strict grammar, from memory (the file is read once).

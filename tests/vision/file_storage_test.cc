@@ -259,14 +259,16 @@ TEST_F(FileStorageYaml, FormsOutsideTheGrammarAreRefusedAtTheirLine) {
 
 // The opener applies the grammar before OpenCV reads a byte: the input OpenCV 4.6 loops for
 // ever on (a ctest replay of contact_camera found it) is one InputError naming the file and
-// the line; so is an XML FileStorage file.
+// the line; so is an XML FileStorage file. A file over 16 MiB is not read whole.
 TEST_F(FileStorageYaml, TheOpenerRefusesWhatOpenCvWouldLoopOn) {
   for (const auto& [name, text, problem] :
        std::vector<std::tuple<std::string, std::string, std::string>>{
            {"hang.yml", "%YAML:1.\n -]\xff\xff--k:0\n -]\n50\n-]\n", ": line 1: "},
            {"hang_body.yml", "%YAML:1.0\n -]\xff\xff--k:0\n -]\n50\n-]\n", ": line 2: "},
            {"camera.xml", "<?xml version=\"1.0\"?>\n<opencv_storage>\n</opencv_storage>\n",
-            ": line 1: an XML FileStorage file"}}) {
+            ": line 1: an XML FileStorage file"},
+           {"huge.yml", "%YAML:1.0\n" + std::string((16 << 20) + 1, '\n') + "a: 1\n",
+            ": larger than 16 MiB"}}) {
     const std::string path = Write(name, text);
     cv::FileStorage in;
     try {
