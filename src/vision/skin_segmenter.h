@@ -39,7 +39,7 @@ struct SkinParams {
   int adaptive_min_pixels = 200;  // fewer core pixels than this: no update
   // Pale hands (beyond the paper).
   int pale_band = 2;            // Cr levels at the box's lower edge that tell a pale hand
-  double pale_fraction = 0.2;   // of a hand's pixels in that band to count it pale
+  double pale_fraction = 0.08;  // of a hand's pixels in that band to count it pale
   int pale_extension = 0;       // Cr levels below cr_min a pale hand grows into; 0: off
   double pale_reach = 1.0;      // how far beyond its box it grows, palm radii
   double pale_min_luma = 1.0;   // below the box only as bright as this times the hand's mean
