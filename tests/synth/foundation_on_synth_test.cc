@@ -80,34 +80,10 @@ TEST(FoundationOnSynth, TrackerKeepsFingertipIds) {
   EXPECT_LE(s.id_swaps(), 10);
 }
 
-TEST(FoundationOnSynth, GestureShapesShowTheirFingerCounts) {
-  // The right hand in each command's shape: the detector's tips are exactly the extended
-  // fingers (reached: every frame for these four; zoom_out, with no finger held out, gets
-  // spurious tips on about half of its frames, see README).
-  for (const char* gesture : {"zoom_in", "rotate_x", "rotate_y", "rotate_z"}) {
-    SynthParams p = MarkerScene(3);
-    p.gesture = gesture;
-    SceneGenerator generator(p, 41);
-    HandFeatureExtractor extractor{HandFeatureParams()};
-    cv::Mat bgr, mask;
-    FrameTruth truth;
-    std::vector<Hand> hands;
-    int right = 0;
-    for (int i = 0; i < 4; ++i) {
-      generator.Render(i * 20, &bgr, &mask, &truth);
-      extractor.Process(bgr, &hands);
-      const HandTruth& hand = truth.hands.front();
-      const FrameScore s = ScoreFrame(hands, hand, truth.intrinsics);
-      const int extended =
-          static_cast<int>(std::count(hand.extended.begin(), hand.extended.end(), true));
-      if (s.hand_found && s.matched == extended && s.spurious == 0) ++right;
-    }
-    EXPECT_GE(right, 3) << gesture;
-  }
-}
-
-// Frames of `gesture` (of 8, 10 apart) whose tips are exactly the extended fingers.
-int FramesWithTheirFingers(const SynthParams& params, uint64_t seed, const SkinParams& skin) {
+// Frames of the scene (`frames` of them, `step` apart) in which the detector's tips are
+// exactly the right hand's extended fingers.
+int FramesWithTheirFingers(const SynthParams& params, uint64_t seed, const SkinParams& skin,
+                           int frames, int step) {
   SceneGenerator generator(params, seed);
   HandFeatureParams features;
   features.skin = skin;
@@ -116,8 +92,8 @@ int FramesWithTheirFingers(const SynthParams& params, uint64_t seed, const SkinP
   FrameTruth truth;
   std::vector<Hand> hands;
   int right = 0;
-  for (int i = 0; i < 8; ++i) {
-    generator.Render(i * 10, &bgr, &mask, &truth);
+  for (int i = 0; i < frames; ++i) {
+    generator.Render(i * step, &bgr, &mask, &truth);
     extractor.Process(bgr, &hands);
     const HandTruth& hand = truth.hands.front();
     const FrameScore s = ScoreFrame(hands, hand, truth.intrinsics);
@@ -126,6 +102,17 @@ int FramesWithTheirFingers(const SynthParams& params, uint64_t seed, const SkinP
     if (s.hand_found && s.matched == extended && s.spurious == 0) ++right;
   }
   return right;
+}
+
+TEST(FoundationOnSynth, GestureShapesShowTheirFingerCounts) {
+  // The right hand in each command's shape: the detector's tips are exactly the extended
+  // fingers (reached: every frame for these four; zoom_out, with no finger held out, gets
+  // spurious tips on about half of its frames, see README).
+  for (const char* gesture : {"zoom_in", "rotate_x", "rotate_y", "rotate_z"}) {
+    SynthParams p = MarkerScene(3);
+    p.gesture = gesture;
+    EXPECT_GE(FramesWithTheirFingers(p, 41, SkinParams{}, 4, 20), 3) << gesture;
+  }
 }
 
 TEST(FoundationOnSynth, APaleHandKeepsItsFingers) {
@@ -138,8 +125,8 @@ TEST(FoundationOnSynth, APaleHandKeepsItsFingers) {
   for (const char* gesture : {"rotate_x", "rotate_y"}) {
     SynthParams p = MarkerScene(1);
     p.gesture = gesture;
-    const int grown = FramesWithTheirFingers(p, 43, pale);
-    const int box = FramesWithTheirFingers(p, 43, SkinParams{});
+    const int grown = FramesWithTheirFingers(p, 43, pale, 8, 10);
+    const int box = FramesWithTheirFingers(p, 43, SkinParams{}, 8, 10);
     std::printf("%s, skin type 1: %d/8 frames with their fingers, %d/8 with the box alone\n",
                 gesture, grown, box);
     // Reached: 6/8 and 8/8 grown, 0/8 and 0/8 with the box alone.
