@@ -195,9 +195,8 @@ bool SkinSegmenter::GrowPaleHand(const cv::Mat& bgr, const cv::Mat& region, cv::
     for (int x = 0; x < reach.width; ++x, in += 3) {
       const int cb = ChromaCb(in[0], in[1], in[2]), cr = ChromaCr(in[0], in[1], in[2]);
       const bool chroma = cb >= box_.cb_min && cb <= box_.cb_max && cr <= box_.cr_max;
-      out[x] = chroma && (cr >= box_.cr_min || (cr >= cr_low && Luma(in[0], in[1], in[2]) >= min_luma))
-                   ? 255
-                   : 0;
+      const bool lit_below = cr >= cr_low && Luma(in[0], in[1], in[2]) >= min_luma;
+      out[x] = chroma && (cr >= box_.cr_min || lit_below) ? 255 : 0;
     }
   }
   CleanUp(bgr.rows, &grown, &scratch);

@@ -126,7 +126,7 @@ class SkinSegmenter {
   Box box_{};
   cv::Mat scratch_;
   cv::Mat pale_storage_, pale_scratch_storage_, pale_near_storage_;  // views for pale hands
-  std::vector<int> flood_;                       // pixel stack of the pale hand's fill
+  std::vector<int> flood_;  // pixel stack of the pale hand's fill
   cv::Mat open_kernel_, close_kernel_;
   int kernel_rows_ = -1;  // frame height the kernels were built for
   bool learned_ = false;

@@ -489,8 +489,8 @@ TEST(SkinSegmenter, APaleHandGrowsOnlyWithinItsReach) {
   segmenter.Process(scene.frame, &mask);
   const cv::Mat region = mask.clone();
   // The reach starts 60 rows below the finger's top: its lit side's upper 60 rows stay out.
-  ASSERT_TRUE(segmenter.GrowPaleHand(scene.frame, region, {0, 0}, {250, 250},
-                                     {150, 160, 300, 200}, PaleScene::kNear, &mask));
+  ASSERT_TRUE(segmenter.GrowPaleHand(scene.frame, region, {0, 0}, {250, 250}, {150, 160, 300, 200},
+                                     PaleScene::kNear, &mask));
   EXPECT_EQ(cv::countNonZero(mask(PaleScene::kLitSide)), 40 * PaleScene::kLitSide.width);
 }
 
