@@ -93,13 +93,12 @@ class SkinSegmenter {
 
   // Pale skin: when at least pale_fraction of the pixels under `region` (CV_8UC1, the
   // hand's filled region, an ROI of `bgr` at `offset`) lie in the lowest pale_band Cr
-  // levels of the box, the
-  // pixels of `bgr` within `reach` that pass the box lowered by pale_extension (those
-  // below the box only when at least pale_min_luma times as bright as the region's
-  // mean), cleaned up as Process() cleans, within `near` px of the region (square
-  // distance) and connected to it through each other are added
-  // to `mask` (Process()'s output for `bgr`). `seed` is a pixel of the region (frame
-  // coordinates). Returns whether `mask` gained pixels.
+  // levels of the box, the pixels of `bgr` within `reach` that pass the box lowered by
+  // pale_extension (those below the box only when at least pale_min_luma times as bright
+  // as the region's mean), cleaned up as Process() cleans, within `near` px of the
+  // region (square distance) and connected to it through each other are added to `mask`
+  // (Process()'s output for `bgr`). `seed` is a pixel of the region (frame coordinates).
+  // Returns whether `mask` gained pixels.
   bool GrowPaleHand(const cv::Mat& bgr, const cv::Mat& region, cv::Point offset, cv::Point seed,
                     cv::Rect reach, int near, cv::Mat* mask);
 
