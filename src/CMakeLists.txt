@@ -40,6 +40,7 @@ add_library(handar_vision STATIC
   vision/camera_calibration.cc
   vision/hand_model.cc
   vision/hand_pose.cc
+  vision/planar_pose.cc
   vision/pose_filter.cc
   vision/hand_calibration.cc
   vision/square_morphology.cc

@@ -28,6 +28,7 @@ add_executable(handar_tests
   vision/camera_calibration_test.cc
   vision/hand_model_test.cc
   vision/hand_pose_test.cc
+  vision/planar_pose_test.cc
   vision/pose_filter_test.cc
   vision/hand_calibration_test.cc
   io/thermal_sequence_test.cc

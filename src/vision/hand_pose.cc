@@ -4,20 +4,12 @@
 #include <bit>
 #include <cmath>
 #include <opencv2/calib3d.hpp>
-#include <opencv2/core/eigen.hpp>
 
 #include "core/errors.h"
+#include "vision/planar_pose.h"
 
 namespace handar {
 namespace {
-
-Eigen::Matrix3d RotationFromRvec(const cv::Vec3d& rvec) {
-  cv::Matx33d r;
-  cv::Rodrigues(rvec, r);
-  Eigen::Matrix3d out;
-  cv::cv2eigen(r, out);
-  return out;
-}
 
 // Rotation vector (OpenCV's rvec) of a rotation, without OpenCV's allocating Rodrigues.
 cv::Vec3d RvecFromRotation(const Eigen::Matrix3d& rotation) {
@@ -235,34 +227,26 @@ bool HandPoseEstimator::SolveSubset(const std::array<bool, kPosePoints>& use, Ca
   Eigen::Matrix3d to_plane;
   const Eigen::Vector3d e1 = eigen.eigenvectors().col(2), e2 = eigen.eigenvectors().col(1);
   to_plane << e1.transpose(), e2.transpose(), e1.cross(e2).transpose();
-  // IPPE (solvePnPGeneric) allocates on every call anyway.
-  std::vector<cv::Point3d> object_buffer_;
-  std::vector<cv::Point2d> image_buffer_;
+  std::array<Eigen::Vector2d, kPosePoints> on_plane, seen;
+  int m = 0;
   for (int i = 0; i < kPosePoints; ++i) {
     if (!use[i]) continue;
-    const Eigen::Vector3d q = to_plane * (model_points_[i] - centroid);
-    object_buffer_.emplace_back(q.x(), q.y(), 0.0);
-    image_buffer_.emplace_back(normalized_[i].x(), normalized_[i].y());
+    on_plane[m] = (to_plane * (model_points_[i] - centroid)).head<2>();
+    seen[m++] = normalized_[i];
   }
-  std::vector<cv::Mat> rvecs, tvecs;
-  const cv::Matx33d identity = cv::Matx33d::eye();
-  const int solutions = cv::solvePnPGeneric(object_buffer_, image_buffer_, identity, cv::noArray(),
-                                            rvecs, tvecs, false, cv::SOLVEPNP_IPPE);
+  std::array<PlanarPose, 2> planar;
+  const int solutions = SolvePlanarPose(on_plane.data(), seen.data(), m, &planar);
   // LM on the true (not flattened) model points.
   std::array<Eigen::Vector3d, kPosePoints> object;
-  std::array<Eigen::Vector2d, kPosePoints> image;
-  int m = 0;
+  m = 0;
   for (int i = 0; i < kPosePoints; ++i)
-    if (use[i]) object[m] = model_points_[i], image[m++] = normalized_[i];
+    if (use[i]) object[m++] = model_points_[i];
   bool any = false;
   for (int s = 0; s < solutions; ++s) {
-    const Eigen::Matrix3d r_plane = RotationFromRvec(cv::Vec3d(rvecs[s]));
-    Eigen::Vector3d t_plane;
-    cv::cv2eigen(cv::Vec3d(tvecs[s]), t_plane);
     Candidate c;
-    c.rotation = r_plane * to_plane;
-    c.translation = t_plane - c.rotation * centroid;
-    RefinePoseLM(object.data(), image.data(), m, 20, &c.rotation, &c.translation);
+    c.rotation = planar[s].rotation * to_plane;
+    c.translation = planar[s].translation - c.rotation * centroid;
+    RefinePoseLM(object.data(), seen.data(), m, 20, &c.rotation, &c.translation);
     Score(&c);
     if (!any || Better(c, *best)) *best = c;
     any = true;

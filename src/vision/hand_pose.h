@@ -1,7 +1,7 @@
 // Pose of the hand frame from the fingertips (004 section 3.3, eq. 6-7: P = K[R|t] from
 // the tracked fingertips and the hand model). The five tips and the palm centre lie
 // nearly in one plane, so each candidate pose starts from both planar solutions on the
-// model's best-fit plane (vision/planar_pose.h: homography and its mirror); each is
+// model's best-fit plane (vision/planar_pose.h: IPPE, the plane and its mirror); each is
 // refined by Levenberg-Marquardt on the true 3D model. Candidates are scored by MSAC (squared
 // reprojection errors, each capped at the inlier threshold); two that score alike are told apart by
 // closeness to the previous pose. A wrong fingertip is found by leaving points out (at most two,
