@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/calib3d.hpp>
 
 namespace handar {
 namespace {
@@ -13,6 +12,19 @@ constexpr double kPi = 3.14159265358979323846;
 int AxisAt(const std::string& name, size_t at) {
   if (name.size() <= at) return -1;
   return name[at] == 'x' ? 0 : name[at] == 'y' ? 1 : name[at] == 'z' ? 2 : -1;
+}
+
+// A turn by `angle` (radians, right-handed) about the principal axis `axis` (0 x, 1 y, 2 z),
+// without cv::Rodrigues, which allocates on every call.
+cv::Matx33d AxisRotation(int axis, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+  cv::Matx33d r = cv::Matx33d::eye();
+  r(i, i) = c;
+  r(i, j) = -s;
+  r(j, i) = s;
+  r(j, j) = c;
+  return r;
 }
 
 }  // namespace
@@ -52,10 +64,8 @@ void CommandMapper::Process(const std::optional<std::string>& command, double t)
     const double factor = std::pow(params_.zoom_per_s, name == "zoom_in" ? dt : -dt);
     transform_.scale = std::clamp(transform_.scale * factor, params_.min_scale, params_.max_scale);
   } else if (name.rfind("rotate_", 0) == 0 && IsCommand(name)) {
-    cv::Vec3d axis_angle(0, 0, 0);
-    axis_angle[AxisAt(name, 7)] = params_.rotate_deg_per_s * kPi / 180 * dt;
-    cv::Matx33d step;
-    cv::Rodrigues(axis_angle, step);
+    const cv::Matx33d step =
+        AxisRotation(AxisAt(name, 7), params_.rotate_deg_per_s * kPi / 180 * dt);
     // About the model's own (already turned) axes, as a user sees it turn.
     transform_.rotation = transform_.rotation * step;
   } else if (name.rfind("translate_", 0) == 0 && IsCommand(name)) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <opencv2/imgproc.hpp>
 
 namespace handar {
@@ -39,7 +41,88 @@ int Reflect101(int i, int n) {
   return i;
 }
 
+// Sets to zero every pixel of a continuous image (Mat::setTo allocates for its scalar).
+void Clear(cv::Mat* image) {
+  CV_Assert(image->isContinuous());
+  std::memset(image->data, 0, image->total() * image->elemSize());
+}
+
 }  // namespace
+
+void FillPolygon(const std::vector<cv::Point>& outline, int shift, cv::Mat* mask,
+                 std::vector<double>* crossings) {
+  CV_Assert(mask->type() == CV_8UC1);
+  const int n = static_cast<int>(outline.size());
+  if (n == 0) return;
+  const double unit = 1.0 / (1 << shift);
+  // As cv::fillPoly: a vertex's row is rounded to a whole pixel, its column stays sub-pixel.
+  const auto x_of = [&](int i) { return outline[i].x * unit; };
+  const auto y_of = [&](int i) { return std::floor(outline[i].y * unit + 0.5); };
+  double top = y_of(0), bottom = y_of(0);
+  for (int i = 1; i < n; ++i) top = std::min(top, y_of(i)), bottom = std::max(bottom, y_of(i));
+  const int row0 = std::max(0, static_cast<int>(top));
+  const int row1 = std::min(mask->rows - 1, static_cast<int>(bottom));
+  for (int y = row0; y <= row1; ++y) {
+    // Where the edges cross the row (each edge half-open at its lower end, so a vertex on
+    // the row counts once), and the pixels between each pair of crossings.
+    crossings->clear();
+    for (int i = 0; i < n; ++i) {
+      const int j = i + 1 < n ? i + 1 : 0;
+      const double ya = y_of(i), yb = y_of(j);
+      if ((ya <= y) == (yb <= y)) continue;
+      crossings->push_back(x_of(i) + (y - ya) * (x_of(j) - x_of(i)) / (yb - ya));
+    }
+    std::sort(crossings->begin(), crossings->end());
+    for (size_t k = 0; k + 1 < crossings->size(); k += 2) {
+      const int x0 = std::max(0, static_cast<int>(std::ceil((*crossings)[k])));
+      const int x1 = std::min(mask->cols - 1, static_cast<int>(std::floor((*crossings)[k + 1])));
+      if (x0 <= x1) std::memset(mask->ptr<uint8_t>(y) + x0, 255, x1 - x0 + 1);
+    }
+  }
+  // The outline itself, as 8-connected lines.
+  for (int i = 0; i < n; ++i) {
+    const int j = i + 1 < n ? i + 1 : 0;
+    const double dx = x_of(j) - x_of(i), dy = y_of(j) - y_of(i);
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil(std::max(std::abs(dx), std::abs(dy)))));
+    for (int k = 0; k <= steps; ++k) {
+      const int x = static_cast<int>(std::lround(x_of(i) + dx * k / steps));
+      const int y = static_cast<int>(std::lround(y_of(i) + dy * k / steps));
+      if (x >= 0 && y >= 0 && x < mask->cols && y < mask->rows) mask->ptr<uint8_t>(y)[x] = 255;
+    }
+  }
+}
+
+double ConvexHullArea(const std::vector<cv::Point>& points, std::vector<cv::Point>* sorted,
+                      std::vector<cv::Point>* hull) {
+  sorted->assign(points.begin(), points.end());
+  std::sort(sorted->begin(), sorted->end(), [](const cv::Point& a, const cv::Point& b) {
+    return a.x < b.x || (a.x == b.x && a.y < b.y);
+  });
+  sorted->erase(std::unique(sorted->begin(), sorted->end()), sorted->end());
+  const int n = static_cast<int>(sorted->size());
+  if (n < 3) return 0;
+  const auto cross = [](const cv::Point& o, const cv::Point& a, const cv::Point& b) {
+    return static_cast<int64_t>(a.x - o.x) * (b.y - o.y) -
+           static_cast<int64_t>(a.y - o.y) * (b.x - o.x);
+  };
+  // Lower hull left to right, then upper hull right to left, each turning one way only.
+  hull->resize(2 * n);
+  int k = 0;
+  for (int i = 0; i < n; ++i) {
+    while (k >= 2 && cross((*hull)[k - 2], (*hull)[k - 1], (*sorted)[i]) <= 0) --k;
+    (*hull)[k++] = (*sorted)[i];
+  }
+  for (int i = n - 2, lower = k + 1; i >= 0; --i) {
+    while (k >= lower && cross((*hull)[k - 2], (*hull)[k - 1], (*sorted)[i]) <= 0) --k;
+    (*hull)[k++] = (*sorted)[i];
+  }
+  int64_t twice_area = 0;  // the last point repeats the first
+  for (int i = 0; i + 1 < k; ++i)
+    twice_area += static_cast<int64_t>((*hull)[i].x) * (*hull)[i + 1].y -
+                  static_cast<int64_t>((*hull)[i + 1].x) * (*hull)[i].y;
+  return std::abs(twice_area) / 2.0;
+}
 
 void SeparableBlur(const cv::Mat& kernel, cv::Mat* image, cv::Mat* rows_buffer) {
   CV_Assert(image->type() == CV_32F && kernel.type() == CV_32F && image->isContinuous());
@@ -85,16 +168,14 @@ void HandNormalizer::Process(const Hand& hand, const cv::Mat& bgr, cv::Mat* norm
   outline.resize(hand.contour.size());
   for (size_t i = 0; i < outline.size(); ++i) {
     const cv::Point2d p = hand.contour[i];
-    // 4 fractional bits for fillPoly: the outline keeps its sub-pixel shape.
+    // 4 fractional bits: the outline keeps its sub-pixel shape.
     outline[i] =
         cv::Point(cvRound(16 * (to_window(0, 0) * p.x + to_window(0, 1) * p.y + to_window(0, 2))),
                   cvRound(16 * (to_window(1, 0) * p.x + to_window(1, 1) * p.y + to_window(1, 2))));
   }
   mask_.create(size, size, CV_8UC1);
-  mask_.setTo(0);
-  const cv::Point* points = outline.data();
-  const int count = static_cast<int>(outline.size());
-  cv::fillPoly(mask_, &points, &count, 1, 255, cv::LINE_8, 4);
+  Clear(&mask_);
+  FillPolygon(outline, 4, &mask_, &crossings_);
   mask_.convertTo(*normalized, CV_32F, 1.0 / 255);
   if (params_.grey_levels) {
     // Luminance in the same window, stretched to 0..1 over the hand, inside the mask.
@@ -110,7 +191,7 @@ void HandNormalizer::Process(const Hand& hand, const cv::Mat& bgr, cv::Mat* norm
     // The fingers tell the gestures apart, the palm mostly does not: a disc at every
     // extended fingertip weighs them up.
     tips_.create(size, size, CV_32F);
-    tips_.setTo(0);
+    Clear(&tips_);
     const double radius = params_.tip_radius * r * scale;
     for (const Fingertip& tip : hand.fingertips) {
       const cv::Point2d p = tip.position;
@@ -126,16 +207,16 @@ void HandNormalizer::Process(const Hand& hand, const cv::Mat& bgr, cv::Mat* norm
 
 double HandNormalizer::Solidity(const Hand& hand) {
   if (hand.contour.size() < 3) return -1;
-  cv::convexHull(hand.contour, hull_);
-  const double hull_area = cv::contourArea(hull_);
+  const double hull_area = ConvexHullArea(hand.contour, &sorted_, &hull_);
   return hull_area > 0 ? std::min(1.0, cv::contourArea(hand.contour) / hull_area) : -1;
 }
 
 bool PearsonForm(const cv::Mat& image, cv::Mat* form) {
   CV_Assert(image.type() == CV_32F);
   image.reshape(1, 1).copyTo(*form);
-  const cv::Scalar mean = cv::mean(*form);
-  cv::subtract(*form, mean, *form);
+  const float mean = static_cast<float>(cv::mean(*form)[0]);
+  float* x = form->ptr<float>();  // (cv::subtract allocates for its scalar)
+  for (size_t i = 0; i < form->total(); ++i) x[i] -= mean;
   const double norm = cv::norm(*form);
   if (norm < 1e-9) return false;
   form->convertTo(*form, CV_32F, 1.0 / norm);

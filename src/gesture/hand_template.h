@@ -54,7 +54,8 @@ class HandNormalizer {
 
  private:
   HandTemplateParams params_;
-  std::vector<cv::Point> outline_, hull_;
+  std::vector<cv::Point> outline_, sorted_, hull_;
+  std::vector<double> crossings_;  // FillPolygon's per-row buffer
   cv::Mat mask_, grey_, warped_, tips_;
   cv::Mat blur_kernel_, blur_rows_;  // the Gaussian's taps; the image blurred along x
 };
@@ -62,6 +63,20 @@ class HandNormalizer {
 // The zero-mean, unit-norm form of an image, as one row: Pearson's r of eq. 8 between
 // two images is then the dot product of their forms. Returns false for a flat image.
 bool PearsonForm(const cv::Mat& image, cv::Mat* form);
+
+// Sets to 255 the pixels of `mask` (CV_8UC1) that the closed polygon `outline` covers
+// (coordinates with `shift` fractional bits, as cv::fillPoly takes them): on each row the
+// pixels between pairs of edge crossings (even-odd rule) and the pixels of the outline as
+// 8-connected lines, vertex rows rounded to whole pixels. It differs from cv::fillPoly on
+// about 0.1 % of the pixels of hand-like shapes, all on the boundary (tests/gesture).
+// `crossings` is a buffer kept between calls (cv::fillPoly allocates its edges every call).
+void FillPolygon(const std::vector<cv::Point>& outline, int shift, cv::Mat* mask,
+                 std::vector<double>* crossings);
+
+// Area of the convex hull of `points` (Andrew's monotone chain), with buffers kept between
+// calls (cv::convexHull allocates on every call); 0 for fewer than three points.
+double ConvexHullArea(const std::vector<cv::Point>& points, std::vector<cv::Point>* sorted,
+                      std::vector<cv::Point>* hull);
 
 // Gaussian smoothing of a CV_32F image in place, as cv::GaussianBlur with `kernel`
 // (cv::getGaussianKernel, CV_32F) along both axes and BORDER_REFLECT_101, into buffers

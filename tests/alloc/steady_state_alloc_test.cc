@@ -46,16 +46,6 @@ struct Budget {
 };
 // cv::resize's internal buffers when a small image is upsampled (one call per frame).
 constexpr Budget kHandFeaturesSmall = {40, "cv::resize(INTER_LINEAR) of the small frame"};
-// cv::solvePnPGeneric (IPPE) allocates its matrices on every call; the named tips that
-// fit poorly are tried in the other orderings too, so more solves per frame than before.
-constexpr Budget kHandPose = {16460, "cv::solvePnPGeneric"};
-// The outline's fillPoly in HandNormalizer (blur and fingertip discs are its own now):
-// 80 measured, 5 a frame.
-constexpr Budget kGesture = {100, "HandNormalizer's fillPoly"};
-// The live pipeline (app/ar_pipeline: skin, hands, pose, gesture, commands, thermal frames,
-// widget hit tests) and its event lines: 51155 measured over 2 x 64 frames, ~400 a frame,
-// which is the pose stage's cv::solvePnP (kHandPose: ~415 a frame) plus the other stages'.
-constexpr Budget kLivePipeline = {64000, "the stages' (solvePnP the most; see above)"};
 
 void ExpectWithin(int64_t allocations, const Budget& budget) {
   EXPECT_LE(allocations, budget.allocations)
@@ -191,9 +181,9 @@ TEST_F(SteadyStateAllocations, HandPose) {
   const int n = static_cast<int>(observations.size());
   HandPoseEstimator estimator(HandPoseParams{}, model, camera);
   HandPose pose;
-  ExpectWithin(
+  EXPECT_EQ(
       CountSteadyState(n, [&](int i) { estimator.Process(i / 30.0, observations[i % n], &pose); }),
-      kHandPose);
+      0);
 }
 
 TEST_F(SteadyStateAllocations, GestureClassifier) {
@@ -205,16 +195,15 @@ TEST_F(SteadyStateAllocations, GestureClassifier) {
   for (int i = 0; i < 8; ++i) extractor.Process(Frames()[i], &detected[i]);
   cv::Mat normalized;
   GestureScores scores;
-  ExpectWithin(CountSteadyState(8,
-                                [&](int i) {
-                                  const Hand* hand = GestureHand(detected[i % 8]);
-                                  ASSERT_NE(hand, nullptr);
-                                  normalizer.Process(*hand, Frames()[i % 8], &normalized);
-                                  classifier.Classify(normalized,
-                                                      static_cast<int>(hand->fingertips.size()),
-                                                      &scores);
-                                }),
-               kGesture);
+  EXPECT_EQ(CountSteadyState(8,
+                             [&](int i) {
+                               const Hand* hand = GestureHand(detected[i % 8]);
+                               ASSERT_NE(hand, nullptr);
+                               normalizer.Process(*hand, Frames()[i % 8], &normalized);
+                               classifier.Classify(
+                                   normalized, static_cast<int>(hand->fingertips.size()), &scores);
+                             }),
+            0);
 }
 
 // 120 simulated thermal frames of one touch on paper (the first simulated user), and
@@ -318,11 +307,11 @@ TEST_F(SteadyStateAllocations, LivePipelineWithThermalAndEvents) {
     WriteFrameEvents(*pipeline, frame, &sink);
     tracked += pipeline->pose().tracked;
   });
-  // The run did the work the budget is about: poses and their event lines. (These 120
+  // The run did the work counted: poses and their event lines. (These 120
   // thermal frames, cycled, complete no touch here, so presses are not exercised.)
   EXPECT_GT(tracked, 2 * n);
   EXPECT_GT(sink.lines, tracked);
-  ExpectWithin(allocations, kLivePipeline);
+  EXPECT_EQ(allocations, 0);
 }
 
 }  // namespace

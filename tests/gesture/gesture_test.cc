@@ -53,6 +53,93 @@ TEST(SeparableBlur, MatchesOpenCvsGaussianBlur) {
   }
 }
 
+// The outline of a blob of discs and strokes (as a hand is), turned, scaled and moved into
+// an 80x80 image with 4 fractional bits, as the normaliser draws a hand's outline; some
+// reach past the image's edges.
+std::vector<cv::Point> RandomOutline(cv::RNG* rng) {
+  cv::Mat blob = cv::Mat::zeros(200, 200, CV_8UC1);
+  for (int i = 0; i < 6; ++i)
+    cv::circle(blob, {rng->uniform(60, 140), rng->uniform(60, 140)}, rng->uniform(5, 40), 255,
+               cv::FILLED);
+  for (int i = 0; i < 4; ++i)
+    cv::line(blob, {100, 100}, {rng->uniform(0, 200), rng->uniform(0, 200)}, 255,
+             rng->uniform(2, 12));
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(blob, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  const double scale = rng->uniform(0.3, 1.2), angle = rng->uniform(0.0, 2 * CV_PI);
+  const cv::Point2d at(rng->uniform(20.0, 60.0), rng->uniform(20.0, 60.0));
+  const double c = scale * std::cos(angle), s = scale * std::sin(angle);
+  std::vector<cv::Point> outline;
+  for (const cv::Point& p : contours[0]) {
+    const double x = p.x - 100, y = p.y - 100;
+    outline.emplace_back(cvRound(16 * (at.x + c * x - s * y)),
+                         cvRound(16 * (at.y + s * x + c * y)));
+  }
+  return outline;
+}
+
+TEST(FillPolygon, CoversWhatFillPolyCoversUpToBoundaryPixels) {
+  cv::RNG rng(5);
+  std::vector<double> crossings;
+  int64_t filled = 0, differing = 0, deep = 0;
+  for (int i = 0; i < 500; ++i) {
+    const std::vector<cv::Point> outline = RandomOutline(&rng);
+    cv::Mat ours = cv::Mat::zeros(80, 80, CV_8UC1), expected = ours.clone();
+    FillPolygon(outline, 4, &ours, &crossings);
+    const cv::Point* points = outline.data();
+    const int count = static_cast<int>(outline.size());
+    cv::fillPoly(expected, &points, &count, 1, 255, cv::LINE_8, 4);
+    // The pixels on which the two differ lie on the boundary of OpenCV's fill (all but
+    // single pixels at the tips of thin spikes, which the two round differently).
+    cv::Mat inner, outer;
+    cv::erode(expected, inner, cv::Mat(), cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+    cv::dilate(expected, outer, cv::Mat());
+    const cv::Mat diff = ours != expected;
+    deep += cv::countNonZero(diff & (inner | ~outer));
+    filled += cv::countNonZero(expected);
+    differing += cv::countNonZero(diff);
+  }
+  std::printf("  %lld of %lld filled pixels differ, %lld off the boundary\n",
+              static_cast<long long>(differing), static_cast<long long>(filled),
+              static_cast<long long>(deep));
+  EXPECT_LT(differing, filled / 500);  // 0.2 %
+  EXPECT_LT(deep, filled / 100000);
+  // Edge cases: a point, a horizontal line, a polygon wholly outside the image.
+  cv::Mat mask = cv::Mat::zeros(10, 10, CV_8UC1);
+  FillPolygon({{16 * 4, 16 * 5}}, 4, &mask, &crossings);
+  EXPECT_EQ(mask.at<uint8_t>(5, 4), 255);
+  EXPECT_EQ(cv::countNonZero(mask), 1);
+  mask.setTo(0);
+  FillPolygon({{16, 48}, {16 * 8, 48}}, 4, &mask, &crossings);
+  EXPECT_EQ(cv::countNonZero(mask.row(3)), 8);
+  EXPECT_EQ(cv::countNonZero(mask), 8);
+  mask.setTo(0);
+  FillPolygon({{-500, -500}, {-100, -500}, {-100, -100}}, 4, &mask, &crossings);
+  EXPECT_EQ(cv::countNonZero(mask), 0);
+}
+
+TEST(ConvexHullArea, MatchesOpenCvsHull) {
+  cv::RNG rng(6);
+  std::vector<cv::Point> sorted, hull, expected;
+  for (int i = 0; i < 500; ++i) {
+    std::vector<cv::Point> points(rng.uniform(1, 200));
+    for (cv::Point& p : points) p = {rng.uniform(-50, 50), rng.uniform(-30, 30)};
+    if (i % 5 == 0) points.insert(points.end(), points.begin(), points.end());  // repeats
+    const double area = ConvexHullArea(points, &sorted, &hull);
+    if (points.size() < 3) {
+      EXPECT_EQ(area, 0);
+      continue;
+    }
+    cv::convexHull(points, expected);
+    EXPECT_DOUBLE_EQ(area, cv::contourArea(expected)) << i;
+  }
+  // Collinear points have no area; an L's hull (as in the Solidity test) is hand-computed.
+  EXPECT_EQ(ConvexHullArea({{0, 0}, {5, 5}, {10, 10}}, &sorted, &hull), 0);
+  EXPECT_EQ(
+      ConvexHullArea({{0, 0}, {0, 40}, {40, 40}, {40, 20}, {20, 20}, {20, 0}}, &sorted, &hull),
+      1400);
+}
+
 class Store : public ::testing::Test {
  protected:
   void SetUp() override {
