@@ -2,6 +2,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -62,24 +63,28 @@ void HandFeatures(benchmark::State& state, cv::Size size, const HandFeatureParam
 }
 
 // The gesture stage of one frame: normalise the hand found in it (unless `scores_only`)
-// and score it against 50 templates (the default store's 25, each also shifted a pixel).
+// and score it against 50 templates (the default store's, topped up to 50 with copies
+// shifted a pixel, or its first 50).
 void Gesture(benchmark::State& state, cv::Size size, const HandFeatureParams& params,
              bool scores_only) {
+  constexpr size_t kTemplates = 50;
   const cv::Mat frame = BenchFrame(size);
   HandFeatureExtractor extractor(params);
   std::vector<Hand> hands;
   extractor.Process(frame, &hands);
   const TemplateStore store = TemplateStore::Load(DataPath("templates"));
-  std::vector<GestureTemplate> templates = store.templates();
-  for (const GestureTemplate& t : store.templates()) {
-    GestureTemplate shifted = t;
-    const cv::Matx23d one_right(1, 0, 1, 0, 1, 0);
-    cv::warpAffine(t.image, shifted.image, one_right, t.image.size());
-    templates.push_back(shifted);
-  }
-  if (hands.empty() || templates.size() != 50) {
-    state.SkipWithError("no hand in the bench frame, or the default store is not 25 templates");
+  const std::vector<GestureTemplate>& stored = store.templates();
+  if (hands.empty() || stored.empty()) {
+    state.SkipWithError("no hand in the bench frame, or no template in the default store");
     return;
+  }
+  std::vector<GestureTemplate> templates(stored.begin(),
+                                         stored.begin() + std::min(kTemplates, stored.size()));
+  for (size_t i = 0; templates.size() < kTemplates; ++i) {
+    GestureTemplate shifted = stored[i % stored.size()];
+    const cv::Matx23d one_right(1, 0, 1, 0, 1, 0);
+    cv::warpAffine(stored[i % stored.size()].image, shifted.image, one_right, shifted.image.size());
+    templates.push_back(shifted);
   }
   HandNormalizer normalizer(store.params());
   GestureClassifier classifier(GestureClassifierParams{}, templates);

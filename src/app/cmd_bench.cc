@@ -24,19 +24,27 @@ struct BenchOptions {
   std::string filter = ".";
 };
 
-// Keeps the median aggregate of every benchmark, in milliseconds.
+// Keeps the median aggregate of every benchmark, in milliseconds (with one repetition,
+// which has no aggregates, the run itself).
 class MedianCollector : public benchmark::BenchmarkReporter {
  public:
+  explicit MedianCollector(bool single_run) : single_run_(single_run) {}
   bool ReportContext(const Context&) override { return true; }
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& run : runs) {
       if (run.error_occurred) errors.push_back(run.benchmark_name() + ": " + run.error_message);
-      if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median")
+      const bool median = single_run_
+                              ? run.run_type == Run::RT_Iteration
+                              : run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
+      if (median && !run.error_occurred)
         medians.emplace_back(run.run_name.function_name, run.GetAdjustedRealTime());
     }
   }
   std::vector<std::pair<std::string, double>> medians;  // in the benchmark's unit (ms)
   std::vector<std::string> errors;
+
+ private:
+  bool single_run_;
 };
 
 int RunBench(const BenchOptions& options, const Config& config) {
@@ -49,7 +57,7 @@ int RunBench(const BenchOptions& options, const Config& config) {
   RegisterCaptureBenchmarks(options.repetitions);
   RegisterPoseBenchmarks(config.pose, options.repetitions);
   RegisterThermalBenchmarks(config.touch, options.repetitions);
-  MedianCollector collector;
+  MedianCollector collector(options.repetitions == 1);
   benchmark::RunSpecifiedBenchmarks(&collector);
   benchmark::ClearRegisteredBenchmarks();
   for (const std::string& e : collector.errors) PrintError("bench: " + e);

@@ -50,34 +50,41 @@ void Clear(cv::Mat* image) {
 }  // namespace
 
 void FillPolygon(const std::vector<cv::Point>& outline, int shift, cv::Mat* mask,
-                 std::vector<double>* crossings) {
+                 std::vector<cv::Point2d>* crossings) {
   CV_Assert(mask->type() == CV_8UC1);
   const int n = static_cast<int>(outline.size());
   if (n == 0) return;
   const double unit = 1.0 / (1 << shift);
   // As cv::fillPoly: a vertex's row is rounded to a whole pixel, its column stays sub-pixel.
   const auto x_of = [&](int i) { return outline[i].x * unit; };
-  const auto y_of = [&](int i) { return std::floor(outline[i].y * unit + 0.5); };
-  double top = y_of(0), bottom = y_of(0);
-  for (int i = 1; i < n; ++i) top = std::min(top, y_of(i)), bottom = std::max(bottom, y_of(i));
-  const int row0 = std::max(0, static_cast<int>(top));
-  const int row1 = std::min(mask->rows - 1, static_cast<int>(bottom));
-  for (int y = row0; y <= row1; ++y) {
-    // Where the edges cross the row (each edge half-open at its lower end, so a vertex on
-    // the row counts once), and the pixels between each pair of crossings.
-    crossings->clear();
-    for (int i = 0; i < n; ++i) {
-      const int j = i + 1 < n ? i + 1 : 0;
-      const double ya = y_of(i), yb = y_of(j);
-      if ((ya <= y) == (yb <= y)) continue;
-      crossings->push_back(x_of(i) + (y - ya) * (x_of(j) - x_of(i)) / (yb - ya));
+  const auto y_of = [&](int i) { return static_cast<int>(std::floor(outline[i].y * unit + 0.5)); };
+  // Where each edge crosses the rows it spans, half-open at its lower end (a vertex on a
+  // row counts once); then, row by row, the pixels between each pair of crossings.
+  crossings->clear();
+  for (int i = 0; i < n; ++i) {
+    const int j = i + 1 < n ? i + 1 : 0;
+    const int ya = y_of(i), yb = y_of(j);
+    if (ya == yb) continue;
+    const int first = std::max(0, std::min(ya, yb));
+    const int last = std::min(mask->rows - 1, std::max(ya, yb) - 1);
+    const double slope = (x_of(j) - x_of(i)) / (yb - ya);
+    for (int y = first; y <= last; ++y) crossings->emplace_back(x_of(i) + (y - ya) * slope, y);
+  }
+  std::sort(crossings->begin(), crossings->end(), [](const cv::Point2d& a, const cv::Point2d& b) {
+    return a.y < b.y || (a.y == b.y && a.x < b.x);
+  });
+  // A row's crossings come in pairs (rows are never cut short); a pair never spans rows.
+  for (size_t k = 0; k + 1 < crossings->size();) {
+    const cv::Point2d& from = (*crossings)[k];
+    const cv::Point2d& to = (*crossings)[k + 1];
+    if (from.y != to.y) {
+      ++k;
+      continue;
     }
-    std::sort(crossings->begin(), crossings->end());
-    for (size_t k = 0; k + 1 < crossings->size(); k += 2) {
-      const int x0 = std::max(0, static_cast<int>(std::ceil((*crossings)[k])));
-      const int x1 = std::min(mask->cols - 1, static_cast<int>(std::floor((*crossings)[k + 1])));
-      if (x0 <= x1) std::memset(mask->ptr<uint8_t>(y) + x0, 255, x1 - x0 + 1);
-    }
+    const int x0 = std::max(0, static_cast<int>(std::ceil(from.x)));
+    const int x1 = std::min(mask->cols - 1, static_cast<int>(std::floor(to.x)));
+    if (x0 <= x1) std::memset(mask->ptr<uint8_t>(static_cast<int>(from.y)) + x0, 255, x1 - x0 + 1);
+    k += 2;
   }
   // The outline itself, as 8-connected lines.
   for (int i = 0; i < n; ++i) {

@@ -55,7 +55,7 @@ class HandNormalizer {
  private:
   HandTemplateParams params_;
   std::vector<cv::Point> outline_, sorted_, hull_;
-  std::vector<double> crossings_;  // FillPolygon's per-row buffer
+  std::vector<cv::Point2d> crossings_;  // FillPolygon's buffer
   cv::Mat mask_, grey_, warped_, tips_;
   cv::Mat blur_kernel_, blur_rows_;  // the Gaussian's taps; the image blurred along x
 };
@@ -71,7 +71,7 @@ bool PearsonForm(const cv::Mat& image, cv::Mat* form);
 // about 0.1 % of the pixels of hand-like shapes, all on the boundary (tests/gesture).
 // `crossings` is a buffer kept between calls (cv::fillPoly allocates its edges every call).
 void FillPolygon(const std::vector<cv::Point>& outline, int shift, cv::Mat* mask,
-                 std::vector<double>* crossings);
+                 std::vector<cv::Point2d>* crossings);
 
 // Area of the convex hull of `points` (Andrew's monotone chain), with buffers kept between
 // calls (cv::convexHull allocates on every call); 0 for fewer than three points.

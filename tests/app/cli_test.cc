@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -153,6 +154,28 @@ TEST_F(Cli, EverySubcommandHasHelp) {
   const RunResult detect = Handar("detect --help");
   EXPECT_NE(detect.out.find("--json"), std::string::npos);
   EXPECT_EQ(Handar("--help").exit_code, 0);
+}
+
+// The benchmarks that check what they run on (the bench frame's hand found with five
+// fingers, the shipped store classifying it zoom_in, poses and touches found) run once each
+// without an error, and one repetition reports each run's time.
+TEST_F(Cli, BenchRunsOnTheShippedDataWithoutError) {
+  const RunResult run = Handar("bench --filter " + Quote("hand_features|gesture|pose|touch") +
+                               " --repetitions 1 --json");
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_TRUE(run.err.empty()) << Describe(run);
+  ASSERT_EQ(run.out_lines.size(), 1u) << Describe(run);
+  const nlohmann::json out = nlohmann::json::parse(run.out_lines[0]);
+  std::vector<std::string> names;
+  for (const auto& b : out.at("benchmarks")) {
+    names.push_back(b.at("name"));
+    EXPECT_GT(b.at("median_ms").get<double>(), 0) << names.back();
+    EXPECT_EQ(b.at("repetitions"), 1);
+  }
+  for (const std::string name : {"hand_features/640x480", "gesture_scores_50_templates/640x480",
+                                 "gesture_stage_50_templates/640x480", "pose/clean",
+                                 "pose/one_outlier", "touch_detector/160x120"})
+    EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
 }
 
 TEST_F(Cli, UnknownSubcommandIsAUsageError) {

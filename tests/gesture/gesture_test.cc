@@ -80,7 +80,7 @@ std::vector<cv::Point> RandomOutline(cv::RNG* rng) {
 
 TEST(FillPolygon, CoversWhatFillPolyCoversUpToBoundaryPixels) {
   cv::RNG rng(5);
-  std::vector<double> crossings;
+  std::vector<cv::Point2d> crossings;
   int64_t filled = 0, differing = 0, deep = 0;
   for (int i = 0; i < 500; ++i) {
     const std::vector<cv::Point> outline = RandomOutline(&rng);
