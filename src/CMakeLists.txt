@@ -45,7 +45,8 @@ add_library(handar_vision STATIC
   vision/hand_calibration.cc
   vision/square_morphology.cc
   vision/outer_contours.cc
-  vision/chamfer_distance.cc)
+  vision/chamfer_distance.cc
+  vision/upsample.cc)
 target_link_libraries(handar_vision PUBLIC handar_core Eigen3::Eigen ${OpenCV_LIBS} opencv_calib3d)
 
 add_library(handar_gesture STATIC

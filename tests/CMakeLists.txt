@@ -47,6 +47,7 @@ add_executable(handar_tests
   app/widget_view_test.cc
   vision/outer_contours_test.cc
   vision/chamfer_distance_test.cc
+  vision/upsample_test.cc
   vision/hand_extractor_test.cc
   vision/file_storage_test.cc)
 target_link_libraries(handar_tests PRIVATE handar_app handar_synth handar_cli_test_support

@@ -86,15 +86,16 @@ void FillPolygon(const std::vector<cv::Point>& outline, int shift, cv::Mat* mask
     if (x0 <= x1) std::memset(mask->ptr<uint8_t>(static_cast<int>(from.y)) + x0, 255, x1 - x0 + 1);
     k += 2;
   }
-  // The outline itself, as 8-connected lines.
+  // The outline itself, as 8-connected lines (each edge's end is the next one's start).
+  const auto round = [](double v) { return static_cast<int>(std::floor(v + 0.5)); };
   for (int i = 0; i < n; ++i) {
     const int j = i + 1 < n ? i + 1 : 0;
     const double dx = x_of(j) - x_of(i), dy = y_of(j) - y_of(i);
     const int steps =
         std::max(1, static_cast<int>(std::ceil(std::max(std::abs(dx), std::abs(dy)))));
-    for (int k = 0; k <= steps; ++k) {
-      const int x = static_cast<int>(std::lround(x_of(i) + dx * k / steps));
-      const int y = static_cast<int>(std::lround(y_of(i) + dy * k / steps));
+    const double step_x = dx / steps, step_y = dy / steps;
+    for (int k = 0; k < steps; ++k) {
+      const int x = round(x_of(i) + step_x * k), y = round(y_of(i) + step_y * k);
       if (x >= 0 && y >= 0 && x < mask->cols && y < mask->rows) mask->ptr<uint8_t>(y)[x] = 255;
     }
   }

@@ -17,8 +17,9 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands)
   const cv::Mat* input = &bgr;
   scale_ = 1;
   if (bgr.rows < params_.min_working_rows) {
-    scale_ = std::ceil(static_cast<double>(params_.min_working_rows) / bgr.rows);
-    cv::resize(bgr, working_, cv::Size(), scale_, scale_, cv::INTER_LINEAR);
+    const int factor = (params_.min_working_rows + bgr.rows - 1) / bgr.rows;
+    scale_ = factor;
+    upsampler_.Process(bgr, factor, &working_);
     input = &working_;
   }
   segmenter_.Process(*input, &mask_);

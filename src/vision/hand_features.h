@@ -11,6 +11,7 @@
 #include "vision/fingertips.h"
 #include "vision/hand_extractor.h"
 #include "vision/skin_segmenter.h"
+#include "vision/upsample.h"
 
 namespace handar {
 
@@ -52,6 +53,7 @@ class HandFeatureExtractor {
   HandExtractor extractor_;
   FingertipDetector fingertips_;
   FingerIdentifier identifier_;
+  LinearUpsampler upsampler_;
   cv::Mat working_, mask_, core_;
   double scale_ = 1;
 };

@@ -35,25 +35,8 @@ namespace {
 constexpr int kWarmupCycles = 2;
 constexpr int kCountedCycles = 2;
 
-// Stages that still allocate per frame: the allocations of the counted cycles as measured
-// (README "Hardening"), with a quarter of headroom for OpenCV's thread pool, and where they
-// come from. A stage that allocates more fails; lower a budget when its stage is fixed
-// (the goal is 0 everywhere; the stages without a budget are held to exactly 0). Run the
-// test with HANDAR_ALLOC_TRACE=1 for the call stack of every counted allocation.
-struct Budget {
-  int64_t allocations;
-  const char* source;
-};
-// cv::resize's internal buffers when a small image is upsampled (one call per frame).
-constexpr Budget kHandFeaturesSmall = {40, "cv::resize(INTER_LINEAR) of the small frame"};
-
-void ExpectWithin(int64_t allocations, const Budget& budget) {
-  EXPECT_LE(allocations, budget.allocations)
-      << "more allocations than measured (" << budget.source << ")";
-  std::printf("  %lld allocations in %d counted cycles (budget %lld: %s)\n",
-              static_cast<long long>(allocations), kCountedCycles,
-              static_cast<long long>(budget.allocations), budget.source);
-}
+// Every stage is held to exactly 0 allocations in the counted cycles. Run the test with
+// HANDAR_ALLOC_TRACE=1 for the call stack of every counted allocation.
 
 // Runs `frame(i)` for i over `frames` frames, kWarmupCycles times uncounted and then
 // kCountedCycles times counted; returns the allocations counted.
@@ -141,8 +124,7 @@ TEST_F(SteadyStateAllocations, HandFeaturesOnASmallImage) {
   for (int i = 0; i < 8; ++i) cv::resize(Frames()[i], small[i], {160, 120}, 0, 0, cv::INTER_AREA);
   HandFeatureExtractor extractor(HandFeatureParams{});
   std::vector<Hand> hands;
-  ExpectWithin(CountSteadyState(8, [&](int i) { extractor.Process(small[i % 8], &hands); }),
-               kHandFeaturesSmall);
+  EXPECT_EQ(CountSteadyState(8, [&](int i) { extractor.Process(small[i % 8], &hands); }), 0);
 }
 
 TEST_F(SteadyStateAllocations, HandTracker) {
