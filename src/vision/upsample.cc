@@ -6,8 +6,8 @@
 namespace handar {
 namespace {
 
-// The source sample left of (or at) output position `i` of `n` output positions over `size`
-// source ones, and the weight of the next sample; both clamped at the edges.
+// The source sample left of (or at) the centre of output pixel `i`, enlarged `factor` times
+// from `size` source pixels, and the weight of the next sample; both clamped at the edges.
 void Tap(int i, int factor, int size, int* left, float* weight) {
   const double at = (i + 0.5) / factor - 0.5;
   int l = static_cast<int>(std::floor(at));
