@@ -26,7 +26,8 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands)
   FindHands(*input, hands);
   // A pale hand grows into the Cr levels below the box, and the hands are found again.
   bool grown = false;
-  for (int i = 0; i < static_cast<int>(hands->size()); ++i) {
+  const int growable = segmenter_.params().pale_extension > 0 ? static_cast<int>(hands->size()) : 0;
+  for (int i = 0; i < growable; ++i) {
     const Hand& hand = (*hands)[i];
     const int margin =
         static_cast<int>(std::ceil(segmenter_.params().pale_reach * hand.palm_radius));

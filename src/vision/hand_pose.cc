@@ -227,20 +227,18 @@ bool HandPoseEstimator::SolveSubset(const std::array<bool, kPosePoints>& use, Ca
   Eigen::Matrix3d to_plane;
   const Eigen::Vector3d e1 = eigen.eigenvectors().col(2), e2 = eigen.eigenvectors().col(1);
   to_plane << e1.transpose(), e2.transpose(), e1.cross(e2).transpose();
+  // The points used, flattened onto that plane (IPPE's starts) and as they are (LM's fit).
   std::array<Eigen::Vector2d, kPosePoints> on_plane, seen;
+  std::array<Eigen::Vector3d, kPosePoints> object;
   int m = 0;
   for (int i = 0; i < kPosePoints; ++i) {
     if (!use[i]) continue;
     on_plane[m] = (to_plane * (model_points_[i] - centroid)).head<2>();
+    object[m] = model_points_[i];
     seen[m++] = normalized_[i];
   }
   std::array<PlanarPose, 2> planar;
   const int solutions = SolvePlanarPose(on_plane.data(), seen.data(), m, &planar);
-  // LM on the true (not flattened) model points.
-  std::array<Eigen::Vector3d, kPosePoints> object;
-  m = 0;
-  for (int i = 0; i < kPosePoints; ++i)
-    if (use[i]) object[m++] = model_points_[i];
   bool any = false;
   for (int s = 0; s < solutions; ++s) {
     Candidate c;
