@@ -76,6 +76,7 @@ void FingertipDetector::Process(const cv::Mat& region, const cv::Size& frame, Ha
     FindFusedNeighbours(region, *hand, step);
   }
   Merge(*hand);
+  DropCurled(region, *hand);
   hand->fingertips = tips_;
 }
 
@@ -303,6 +304,36 @@ void FingertipDetector::SplitTouching(const Hand& hand, int step) {
     }
   }
   tips_.swap(out);
+}
+
+bool FingertipDetector::StandsFree(const cv::Mat& region, const Hand& hand,
+                                   const Fingertip& tip) const {
+  // Walking down the finger's axis from half a finger width below the tip, every
+  // cross-section stays inside the hand and at most one finger (split_ratio finger
+  // widths) wide. A curled finger's bump is wider (two phalanges side by side) and
+  // short: the section meets the palm or the next finger within a few pixels.
+  const float expected = static_cast<float>(params_.finger_width) * hand.palm_radius;
+  const float widest = static_cast<float>(params_.split_ratio) * expected;
+  const float length = static_cast<float>(params_.min_free_length) * hand.palm_radius;
+  const cv::Point2f across(-tip.direction.y, tip.direction.x);
+  for (float depth = 0.5f * expected; depth <= length; depth += 1.0f) {
+    const cv::Point2f axis = tip.position - tip.direction * depth;
+    if (!Inside(region, hand, axis)) return false;
+    const float left = Extent(region, hand, axis, -across, widest, 0.5f);
+    if (left + Extent(region, hand, axis, across, widest - left, 0.5f) >= widest) return false;
+  }
+  return true;
+}
+
+void FingertipDetector::DropCurled(const cv::Mat& region, const Hand& hand) {
+  // Beyond free_distance only a finger reaches; nearer, a tip must stand free.
+  const float near = static_cast<float>(params_.free_distance) * hand.palm_radius;
+  tips_.erase(std::remove_if(tips_.begin(), tips_.end(),
+                             [&](const Fingertip& tip) {
+                               return Length(tip.position - hand.palm_center) < near &&
+                                      !StandsFree(region, hand, tip);
+                             }),
+              tips_.end());
 }
 
 void FingertipDetector::Merge(const Hand& hand) {

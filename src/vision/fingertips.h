@@ -6,7 +6,9 @@
 // (non-maximum suppression), points on the image border (a cut arm) and points toward
 // the wrist are rejected (Katz 5.1), near ones merged, and each tip is refined to
 // sub-pixel as the extreme contour point along the finger axis. A peak as wide as
-// several fingers (fingers held together) is split by its width.
+// several fingers (fingers held together) is split by its width. A tip near the palm
+// must stand free: a curled finger (the closed O seen from the side) makes a short,
+// thick bump beyond the palm circle, an extended one a finger-wide stalk.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -32,6 +34,8 @@ struct FingertipParams {
   double neighbour_jump = 0.5;          // a side step this many finger widths is a fused finger
   double neighbour_max_depth = 1.4;     // ... when at most this far below the tip, palm radii
   double neighbour_min_distance = 2.6;  // ... and this far from the palm centre, palm radii
+  double free_distance = 2.0;           // tips nearer than this (palm radii) must stand free:
+  double min_free_length = 0.6;         // ... one finger wide this far below the tip, palm radii
 
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
@@ -53,6 +57,10 @@ struct FingertipParams {
       "deepest such step below the tip, palm radii");
     v("neighbour_min_distance", self.neighbour_min_distance, RealRange{0, 10},
       "least distance of a fused neighbour's tip from the palm centre, palm radii");
+    v("free_distance", self.free_distance, RealRange{0, 10},
+      "tips nearer the palm centre than this (palm radii) must stand free as one finger");
+    v("min_free_length", self.min_free_length, RealRange{0, 5},
+      "length below such a tip that is at most split_ratio finger widths wide, palm radii");
   }
 };
 
@@ -79,6 +87,8 @@ class FingertipDetector {
   void SplitTouching(const Hand& hand, int step);
   void FindFusedNeighbours(const cv::Mat& region, const Hand& hand, int step);
   void Merge(const Hand& hand);
+  bool StandsFree(const cv::Mat& region, const Hand& hand, const Fingertip& tip) const;
+  void DropCurled(const cv::Mat& region, const Hand& hand);
 
   FingertipParams params_;
   std::vector<float> curvature_;
