@@ -24,7 +24,7 @@ inline constexpr const char* kNoGestureName = "none";
 
 struct GestureClassifierParams {
   double min_score = 0.55;        // Pearson r below this: no command
-  int debounce_frames = 3;        // frames a label must hold before its command starts
+  int debounce_frames = 5;        // frames a label must hold before its command starts
   int release_frames = 1;         // frames without a label before the active command ends
   double finger_penalty = 0.1;    // taken off r per finger a template's count differs by
   double thumb_penalty = 0.1;     // taken off r when the thumb is out in one of template/frame

@@ -17,6 +17,7 @@
 #include <set>
 #include <sstream>
 
+#include "gesture/gesture_classifier.h"
 #include "support/cli_test.h"
 
 namespace handar {
@@ -91,12 +92,13 @@ TEST_F(LiveCli, DemoHeadlessMatchesTheBundledGroundTruth) {
       << tracked.size() << " of " << in_view;
 
   // Each gesture shown is the active command over most of the frames that show it (from
-  // the debounce delay on).
+  // the debounce delay on: the command starts on the delay's last frame).
+  const size_t delay = GestureClassifierParams{}.debounce_frames - 1;
   std::map<std::string, std::pair<int, int>> shown;  // gesture -> frames shown, active
   for (size_t f = 0; f < truth.size(); ++f) {
     if (truth[f]["gesture"].is_null()) continue;
     const std::string g = truth[f]["gesture"];
-    if (f >= 3 && !truth[f - 3]["gesture"].is_null() && truth[f - 3]["gesture"] == g) {
+    if (f >= delay && !truth[f - delay]["gesture"].is_null() && truth[f - delay]["gesture"] == g) {
       ++shown[g].first;
       shown[g].second += active[f] == g;
     }
