@@ -59,7 +59,8 @@ SkinSegmenter::SkinSegmenter(const SkinParams& params) : params_(params) {
 }
 
 void SkinSegmenter::SetBoxModel() {
-  box_ = {params_.cb_min, params_.cb_max, params_.cr_min, params_.cr_max};
+  box_ = {params_.cb_min, params_.cb_max, params_.cr_min, params_.cr_max,
+          params_.cr_min - params_.bright_extension, params_.bright_luma};
 }
 
 void SkinSegmenter::SetAdaptiveModel() {
@@ -71,7 +72,9 @@ void SkinSegmenter::SetAdaptiveModel() {
   box_ = {bound(std::max(mean_[0] - cb_half, params_.cb_min - m)),
           bound(std::min(mean_[0] + cb_half, params_.cb_max + m)),
           bound(std::max(mean_[1] - cr_half, params_.cr_min - m)),
-          bound(std::min(mean_[1] + cr_half, params_.cr_max + m))};
+          bound(std::min(mean_[1] + cr_half, params_.cr_max + m)), 0, 0};
+  box_.bright_cr_min = box_.cr_min - params_.bright_extension;
+  box_.bright_luma = params_.bright_luma;
 }
 
 void SkinSegmenter::Classify(const cv::Mat& bgr, const Box& box, cv::Mat* mask) {
@@ -80,12 +83,15 @@ void SkinSegmenter::Classify(const cv::Mat& bgr, const Box& box, cv::Mat* mask) 
   for (int y = 0; y < rows; ++y) {
     const uint8_t* in = bgr.ptr<uint8_t>(y);
     uint8_t* out = mask->ptr<uint8_t>(y);
-    const int done = ClassifyRowSimd(in, cols, box, out);
+    const int done = box.bright_cr_min < box.cr_min ? 0 : ClassifyRowSimd(in, cols, box, out);
     for (int x = done; x < cols; ++x) {
       const int cb = ChromaCb(in[3 * x], in[3 * x + 1], in[3 * x + 2]);
       const int cr = ChromaCr(in[3 * x], in[3 * x + 1], in[3 * x + 2]);
-      out[x] =
-          (cb >= box.cb_min && cb <= box.cb_max && cr >= box.cr_min && cr <= box.cr_max) ? 255 : 0;
+      const int lo = box.bright_cr_min < box.cr_min &&
+                             Luma(in[3 * x], in[3 * x + 1], in[3 * x + 2]) >= box.bright_luma
+                         ? box.bright_cr_min
+                         : box.cr_min;
+      out[x] = (cb >= box.cb_min && cb <= box.cb_max && cr >= lo && cr <= box.cr_max) ? 255 : 0;
     }
   }
 }

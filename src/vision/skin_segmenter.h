@@ -9,7 +9,9 @@
 // skin: a hand whose chrominance presses against the box's lowest Cr (fair skin under
 // white light, most on the lit side of the fingers) is grown into the few Cr levels
 // below it, near the hand and connected to it only, so the box stays as tight as before
-// for every other pixel of the frame.
+// for every other pixel of the frame. Optionally, the lowest Cr falls by a few levels for
+// bright pixels only (skin's chrominance moves toward white's as it nears full
+// brightness); this one is per pixel, without the vector path.
 #pragma once
 
 #include <array>
@@ -44,6 +46,10 @@ struct SkinParams {
   double pale_reach = 1.0;      // how far beyond its box it grows, palm radii
   double pale_min_luma = 1.0;   // below the box only as bright as this times the hand's mean
   double pale_near = 0.25;      // and this close to the hand's box pixels, palm radii
+  // Bright skin (beyond the paper): where the luminance is at least bright_luma, Cr
+  // down to cr_min - bright_extension is skin too (0: off).
+  int bright_extension = 0;
+  int bright_luma = 210;
 
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
@@ -73,6 +79,10 @@ struct SkinParams {
       "luminance the pixels below the box need, times the hand's mean luminance");
     v("pale_near", self.pale_near, RealRange{0, 10},
       "how far from the hand's box pixels a pale hand grows, palm radii");
+    v("bright_extension", self.bright_extension, IntRange{0, 64},
+      "Cr levels below cr_min that are skin where the luminance is at least bright_luma (0: off)");
+    v("bright_luma", self.bright_luma, IntRange{0, 255},
+      "least luminance (Y) at which Cr below cr_min counts as skin");
   }
   void CheckConsistency(const std::string& section) const;
 };
@@ -113,6 +123,7 @@ class SkinSegmenter {
   void SetAdaptiveModel();
   struct Box {
     int cb_min, cb_max, cr_min, cr_max;
+    int bright_cr_min, bright_luma;  // Cr from bright_cr_min where Y >= bright_luma
   };
   static void Classify(const cv::Mat& bgr, const Box& box, cv::Mat* mask);
   // The vectorised part of a row; returns how many pixels it classified.

@@ -99,6 +99,30 @@ TEST(SkinSegmenter, EdgeColoursByRoundedEquation1) {
   CheckKnownColours(std::begin(kEdgeColours), std::end(kEdgeColours));
 }
 
+// Bright skin: Cr a few levels below the box counts only where the pixel is bright.
+// (210, 222, 228): Cb 128 - 38.473 - 73.540 + 105 = 120.99, Cr 128 + 114 - 92.949 - 17.076
+// = 131.98, Y 68.17 + 130.31 + 23.94 = 222.4; 100 levels darker, the same chrominance
+// (every coefficient set sums to 0) at Y 122.4. (214, 222, 224): Cr 129.65, Y 221.4.
+TEST(SkinSegmenter, BrightPixelsTakeTheLowerCrOnlyWhenOn) {
+  const cv::Vec3b bright(210, 222, 228), dark(110, 122, 128), paler(214, 222, 224);
+  ASSERT_NEAR(Eq1(bright).cr, 131.98, 0.01);
+  ASSERT_NEAR(Eq1(dark).cr, 131.98, 0.01);
+  ASSERT_NEAR(Eq1(paler).cr, 129.65, 0.01);
+  SkinSegmenter off{NoMorphology()};
+  EXPECT_EQ(SkinFraction(&off, bright), 0.0);  // below cr_min 134
+  SkinParams params = NoMorphology();
+  params.bright_extension = 3;  // Cr from 131 where Y >= 210
+  SkinSegmenter on{params};
+  EXPECT_EQ(SkinFraction(&on, bright), 1.0);
+  EXPECT_EQ(SkinFraction(&on, dark), 0.0);   // too dark for the lower bound
+  EXPECT_EQ(SkinFraction(&on, paler), 0.0);  // Cr 130 is below even the lowered bound
+  params.bright_luma = 223;                  // Y 222.4 rounds to 222
+  SkinSegmenter higher{params};
+  EXPECT_EQ(SkinFraction(&higher, bright), 0.0);
+  // Box colours are skin at every luminance, with or without it.
+  EXPECT_EQ(SkinFraction(&on, cv::Vec3b(105, 140, 196)), 1.0);
+}
+
 // 40000 colours, one per pixel: half uniform, half near skin so that both sides of
 // every box edge are well sampled.
 cv::Mat RandomColours() {
