@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <initializer_list>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -105,9 +106,10 @@ std::string DescribeTips(const Hand& hand) {
   return out.str();
 }
 
-std::vector<Hand> DetectOnMask(const cv::Mat& mask) {
+std::vector<Hand> DetectOnMask(const cv::Mat& mask,
+                               const FingertipParams& params = FingertipParams{}) {
   HandExtractor extractor{HandExtractorParams{}};
-  FingertipDetector detector{FingertipParams{}};
+  FingertipDetector detector{params};
   std::vector<Hand> hands;
   extractor.Process(mask, &hands);
   for (size_t i = 0; i < hands.size(); ++i)
@@ -401,6 +403,46 @@ TEST(Fingertips, TwoFistsAreSidedByImagePosition) {
   EXPECT_TRUE(hands[1 - l].fingertips.empty());
   EXPECT_EQ(hands[l].side, HandSide::kLeft);
   EXPECT_EQ(hands[1 - l].side, HandSide::kRight);
+}
+
+// A palm of radius R with the arm down to the border, a finger standing 1.2 R beyond the
+// palm circle (its tip 2.2 R from the centre) and a stub standing 0.7 R beyond it (tip
+// 1.7 R), both 0.38 R wide (finger_width). With tips nearer than free_distance 2.5 R
+// required to stay one finger wide for min_free_length 0.9 R below them, the stub (whose
+// section meets the palm 0.7 R below its tip) is no fingertip and the finger is; with the
+// test off (free_distance 0) both are.
+TEST(Fingertips, AStubNearThePalmIsNoFingertipWhereAFreeFingerIs) {
+  const cv::Point2f centre(320, 300);
+  const float radius = 60, width = 0.38f * radius;
+  cv::Mat mask(480, 640, CV_8UC1, cv::Scalar(0));
+  cv::circle(mask, centre, static_cast<int>(radius), cv::Scalar(255), cv::FILLED, cv::LINE_8);
+  cv::rectangle(mask, cv::Point(280, 300), cv::Point(360, 479), cv::Scalar(255), cv::FILLED);
+  // A rounded bar from the palm centre along `angle` (degrees from image up, clockwise)
+  // whose far end lies `reach` palm radii from the centre.
+  auto bar = [&](double angle, double reach) {
+    const double a = angle * M_PI / 180;
+    const cv::Point2f dir(static_cast<float>(std::sin(a)), static_cast<float>(-std::cos(a)));
+    const cv::Point2f end = centre + dir * static_cast<float>(reach * radius - width / 2);
+    cv::line(mask, centre, end, cv::Scalar(255), static_cast<int>(width), cv::LINE_8);
+    cv::circle(mask, end, static_cast<int>(width / 2), cv::Scalar(255), cv::FILLED, cv::LINE_8);
+    return centre + dir * static_cast<float>(reach * radius);
+  };
+  const cv::Point2f finger = bar(-30, 2.2), stub = bar(40, 1.7);
+
+  FingertipParams params;
+  params.free_distance = 0;
+  const std::vector<Hand> without = DetectOnMask(mask, params);
+  ASSERT_EQ(without.size(), 1u);
+  ASSERT_EQ(without[0].fingertips.size(), 2u) << DescribeTips(without[0]);
+  EXPECT_LT(NearestTip(without[0], finger), 4.0) << DescribeTips(without[0]);
+  EXPECT_LT(NearestTip(without[0], stub), 4.0) << DescribeTips(without[0]);
+
+  params.free_distance = 2.5;
+  params.min_free_length = 0.9;
+  const std::vector<Hand> with = DetectOnMask(mask, params);
+  ASSERT_EQ(with.size(), 1u);
+  ASSERT_EQ(with[0].fingertips.size(), 1u) << DescribeTips(with[0]);
+  EXPECT_LT(NearestTip(with[0], finger), 4.0) << DescribeTips(with[0]);
 }
 
 TEST(Fingertips, CurvatureIsOnePerContourPoint) {
