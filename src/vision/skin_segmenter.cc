@@ -59,8 +59,12 @@ SkinSegmenter::SkinSegmenter(const SkinParams& params) : params_(params) {
 }
 
 void SkinSegmenter::SetBoxModel() {
-  box_ = {params_.cb_min, params_.cb_max, params_.cr_min, params_.cr_max,
-          params_.cr_min - params_.bright_extension, params_.bright_luma};
+  box_ = {params_.cb_min,
+          params_.cb_max,
+          params_.cr_min,
+          params_.cr_max,
+          params_.cr_min - params_.bright_extension,
+          params_.bright_luma};
 }
 
 void SkinSegmenter::SetAdaptiveModel() {
@@ -69,26 +73,28 @@ void SkinSegmenter::SetAdaptiveModel() {
   const double m = params_.adaptive_margin, k = params_.adaptive_sigma;
   const double cb_half = k * std::sqrt(variance_[0]), cr_half = k * std::sqrt(variance_[1]);
   auto bound = [](double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 255.0))); };
+  const int cr_min = bound(std::max(mean_[1] - cr_half, params_.cr_min - m));
   box_ = {bound(std::max(mean_[0] - cb_half, params_.cb_min - m)),
           bound(std::min(mean_[0] + cb_half, params_.cb_max + m)),
-          bound(std::max(mean_[1] - cr_half, params_.cr_min - m)),
-          bound(std::min(mean_[1] + cr_half, params_.cr_max + m)), 0, 0};
-  box_.bright_cr_min = box_.cr_min - params_.bright_extension;
-  box_.bright_luma = params_.bright_luma;
+          cr_min,
+          bound(std::min(mean_[1] + cr_half, params_.cr_max + m)),
+          cr_min - params_.bright_extension,
+          params_.bright_luma};
 }
 
 void SkinSegmenter::Classify(const cv::Mat& bgr, const Box& box, cv::Mat* mask) {
   mask->create(bgr.size(), CV_8UC1);
   const int rows = bgr.rows, cols = bgr.cols;
+  // The bright-skin bound needs the luminance too: the scalar path only.
+  const bool bright = box.bright_cr_min < box.cr_min;
   for (int y = 0; y < rows; ++y) {
     const uint8_t* in = bgr.ptr<uint8_t>(y);
     uint8_t* out = mask->ptr<uint8_t>(y);
-    const int done = box.bright_cr_min < box.cr_min ? 0 : ClassifyRowSimd(in, cols, box, out);
+    const int done = bright ? 0 : ClassifyRowSimd(in, cols, box, out);
     for (int x = done; x < cols; ++x) {
       const int cb = ChromaCb(in[3 * x], in[3 * x + 1], in[3 * x + 2]);
       const int cr = ChromaCr(in[3 * x], in[3 * x + 1], in[3 * x + 2]);
-      const int lo = box.bright_cr_min < box.cr_min &&
-                             Luma(in[3 * x], in[3 * x + 1], in[3 * x + 2]) >= box.bright_luma
+      const int lo = bright && Luma(in[3 * x], in[3 * x + 1], in[3 * x + 2]) >= box.bright_luma
                          ? box.bright_cr_min
                          : box.cr_min;
       out[x] = (cb >= box.cb_min && cb <= box.cb_max && cr >= lo && cr <= box.cr_max) ? 255 : 0;
