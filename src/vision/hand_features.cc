@@ -39,6 +39,15 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands)
                                      seed, reach, near, &mask_);
   }
   if (grown) FindHands(*input, hands);
+  // The bright bound, when it waits for a pale hand: the frame again with it when the
+  // largest hand is pale (both hands share a skin tone; a smaller region may be a patch
+  // of background at the box's edge).
+  if (segmenter_.bright_gated() && !hands->empty() &&
+      segmenter_.PaleShare(*input, extractor_.region(0), hands->front().bbox.tl() - cv::Point(1, 1)) >=
+          segmenter_.params().bright_pale_fraction) {
+    segmenter_.ProcessBright(*input, &mask_);
+    FindHands(*input, hands);
+  }
   if (segmenter_.params().adaptive && !hands->empty()) {
     // The confident core: well inside the palm, away from edges and shadows.
     extractor_.CoreMask(0, 0.5, hands->front().palm_radius, &core_);

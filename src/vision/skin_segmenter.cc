@@ -166,18 +166,24 @@ void SkinSegmenter::CleanUp(int frame_rows, cv::Mat* mask, cv::Mat* scratch) {
 
 void SkinSegmenter::Process(const cv::Mat& bgr, cv::Mat* mask) {
   CV_Assert(bgr.type() == CV_8UC3);
+  Box box = box_;
+  if (bright_gated()) box.bright_cr_min = box.cr_min;  // until a pale hand is seen
+  Classify(bgr, box, mask);
+  CleanUp(bgr.rows, mask, &scratch_);
+}
+
+void SkinSegmenter::ProcessBright(const cv::Mat& bgr, cv::Mat* mask) {
+  CV_Assert(bgr.type() == CV_8UC3);
   Classify(bgr, box_, mask);
   CleanUp(bgr.rows, mask, &scratch_);
 }
 
-bool SkinSegmenter::GrowPaleHand(const cv::Mat& bgr, const cv::Mat& region, cv::Point offset,
-                                 cv::Point seed, cv::Rect reach, int near, cv::Mat* mask) {
-  CV_Assert(bgr.type() == CV_8UC3 && region.type() == CV_8UC1 && mask->size() == bgr.size());
-  if (params_.pale_extension == 0 || box_.cr_min == 0) return false;
+SkinSegmenter::RegionChroma SkinSegmenter::MeasureRegion(const cv::Mat& bgr, const cv::Mat& region,
+                                                         cv::Point offset) const {
+  CV_Assert(bgr.type() == CV_8UC3 && region.type() == CV_8UC1);
   // How much of the hand sits at the box's lower Cr edge.
   const int edge = box_.cr_min + params_.pale_band;
-  long at_edge = 0, total = 0;
-  double luma_sum = 0;
+  RegionChroma measured{0, 0, 0};
   // The region's margin may lie outside the frame; its pixels are all 0.
   for (int y = std::max(0, -offset.y); y < std::min(region.rows, bgr.rows - offset.y); ++y) {
     const uint8_t* r = region.ptr<uint8_t>(y);
@@ -185,12 +191,25 @@ bool SkinSegmenter::GrowPaleHand(const cv::Mat& bgr, const cv::Mat& region, cv::
     for (int x = std::max(0, -offset.x); x < std::min(region.cols, bgr.cols - offset.x); ++x) {
       if (!r[x]) continue;
       const uint8_t* in = row + 3 * (x + offset.x);
-      ++total;
-      at_edge += ChromaCr(in[0], in[1], in[2]) < edge;
-      luma_sum += Luma(in[0], in[1], in[2]);
+      ++measured.pixels;
+      measured.at_edge += ChromaCr(in[0], in[1], in[2]) < edge;
+      measured.luma_sum += Luma(in[0], in[1], in[2]);
     }
   }
-  if (total == 0 || at_edge < params_.pale_fraction * total) return false;
+  return measured;
+}
+
+double SkinSegmenter::PaleShare(const cv::Mat& bgr, const cv::Mat& region, cv::Point offset) const {
+  const RegionChroma measured = MeasureRegion(bgr, region, offset);
+  return measured.pixels == 0 ? 0.0 : static_cast<double>(measured.at_edge) / measured.pixels;
+}
+
+bool SkinSegmenter::GrowPaleHand(const cv::Mat& bgr, const cv::Mat& region, cv::Point offset,
+                                 cv::Point seed, cv::Rect reach, int near, cv::Mat* mask) {
+  CV_Assert(bgr.type() == CV_8UC3 && region.type() == CV_8UC1 && mask->size() == bgr.size());
+  if (params_.pale_extension == 0 || box_.cr_min == 0) return false;
+  const RegionChroma hand = MeasureRegion(bgr, region, offset);
+  if (hand.pixels == 0 || hand.at_edge < params_.pale_fraction * hand.pixels) return false;
 
   // The lowered box near the hand, cleaned up as the whole frame was.
   reach &= cv::Rect(0, 0, bgr.cols, bgr.rows);
@@ -198,7 +217,7 @@ bool SkinSegmenter::GrowPaleHand(const cv::Mat& bgr, const cv::Mat& region, cv::
   // Below the box only where lit: pale skin loses its chrominance toward the light's white
   // where it is bright, while the shadows between fingers held together are dark.
   const int cr_low = std::max(0, box_.cr_min - params_.pale_extension);
-  const double min_luma = params_.pale_min_luma * luma_sum / total;
+  const double min_luma = params_.pale_min_luma * hand.luma_sum / hand.pixels;
   cv::Mat grown = GrowView(&pale_storage_, reach.height, reach.width, CV_8UC1);
   cv::Mat scratch = GrowView(&pale_scratch_storage_, reach.height, reach.width, CV_8UC1);
   for (int y = 0; y < reach.height; ++y) {

@@ -9,9 +9,10 @@
 // skin: a hand whose chrominance presses against the box's lowest Cr (fair skin under
 // white light, most on the lit side of the fingers) is grown into the few Cr levels
 // below it, near the hand and connected to it only, so the box stays as tight as before
-// for every other pixel of the frame. Optionally, the lowest Cr falls by a few levels for
-// bright pixels only (skin's chrominance moves toward white's as it nears full
-// brightness); this one is per pixel, without the vector path.
+// for every other pixel of the frame. In frames with a pale hand, the lowest Cr falls by a
+// few levels for bright pixels only (skin's chrominance moves toward white's as it nears
+// full brightness): the frame is segmented again with that bound, per pixel, without the
+// vector path.
 #pragma once
 
 #include <array>
@@ -47,9 +48,12 @@ struct SkinParams {
   double pale_min_luma = 1.0;   // below the box only as bright as this times the hand's mean
   double pale_near = 0.25;      // and this close to the hand's box pixels, palm radii
   // Bright skin (beyond the paper): where the luminance is at least bright_luma, Cr
-  // down to cr_min - bright_extension is skin too (0: off).
-  int bright_extension = 0;
+  // down to cr_min - bright_extension is skin too (0: off). When bright_pale_fraction is
+  // above 0, only in frames with a pale hand: one with at least that share of its pixels
+  // in the lowest pale_band Cr levels of the box.
+  int bright_extension = 3;
   int bright_luma = 210;
+  double bright_pale_fraction = 0.12;
 
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
@@ -83,6 +87,8 @@ struct SkinParams {
       "Cr levels below cr_min that are skin where the luminance is at least bright_luma (0: off)");
     v("bright_luma", self.bright_luma, IntRange{0, 255},
       "least luminance (Y) at which Cr below cr_min counts as skin");
+    v("bright_pale_fraction", self.bright_pale_fraction, RealRange{0, 1},
+      "share of a hand's pixels in the pale band that turns the bright bound on (0: always on)");
   }
   void CheckConsistency(const std::string& section) const;
 };
@@ -94,8 +100,18 @@ class SkinSegmenter {
  public:
   explicit SkinSegmenter(const SkinParams& params);
 
-  // bgr: CV_8UC3. mask: CV_8UC1, 255 on skin, cleaned by opening and closing.
+  // bgr: CV_8UC3. mask: CV_8UC1, 255 on skin, cleaned by opening and closing. With
+  // bright_pale_fraction above 0, without the bright bound (see ProcessBright).
   void Process(const cv::Mat& bgr, cv::Mat* mask);
+  // Process() with the bright bound, for frames in which PaleShare() finds a pale hand.
+  void ProcessBright(const cv::Mat& bgr, cv::Mat* mask);
+  // Whether the bright bound waits for a pale hand.
+  bool bright_gated() const {
+    return params_.bright_extension > 0 && params_.bright_pale_fraction > 0;
+  }
+  // Share of the pixels of `bgr` under `region` (CV_8UC1, an ROI of `bgr` at `offset`,
+  // which may reach beyond the frame) whose Cr lies below cr_min + pale_band.
+  double PaleShare(const cv::Mat& bgr, const cv::Mat& region, cv::Point offset) const;
 
   // Adaptive model: learns from the pixels of `bgr` under `core` (CV_8UC1, same size
   // or an ROI of it at `offset`). No-op when adaptive is off.
@@ -121,6 +137,11 @@ class SkinSegmenter {
  private:
   void SetBoxModel();
   void SetAdaptiveModel();
+  struct RegionChroma {
+    long pixels, at_edge;  // under the region; of them below cr_min + pale_band
+    double luma_sum;
+  };
+  RegionChroma MeasureRegion(const cv::Mat& bgr, const cv::Mat& region, cv::Point offset) const;
   struct Box {
     int cb_min, cb_max, cr_min, cr_max;
     int bright_cr_min, bright_luma;  // Cr from bright_cr_min where Y >= bright_luma

@@ -118,20 +118,27 @@ TEST(FoundationOnSynth, GestureShapesShowTheirFingerCounts) {
 TEST(FoundationOnSynth, APaleHandKeepsItsFingers) {
   // Fitzpatrick type 1 under white light: much of the lit side of the fingers falls a few
   // levels below the box's cr_min, so the box alone leaves them ragged and the detector
-  // finds tips along them; grown into those levels (skin.pale_extension) they are whole.
-  // (The growth is off by default: README "Pale skin" says why.)
-  SkinParams pale;
-  pale.pale_extension = 3;
+  // finds tips along them. By default the frame is segmented again with the bright bound
+  // (skin.bright_extension, as the hand is pale); grown into those levels instead
+  // (skin.pale_extension, off by default: README "Pale skin" says why) they are whole too.
+  SkinParams box;
+  box.bright_extension = 0;
+  SkinParams grow = box;
+  grow.pale_extension = 3;
   for (const char* gesture : {"rotate_x", "rotate_y"}) {
     SynthParams p = MarkerScene(1);
     p.gesture = gesture;
-    const int grown = FramesWithTheirFingers(p, 43, pale, 8, 10);
-    const int box = FramesWithTheirFingers(p, 43, SkinParams{}, 8, 10);
-    std::printf("%s, skin type 1: %d/8 frames with their fingers, %d/8 with the box alone\n",
-                gesture, grown, box);
-    // Reached: 6/8 and 8/8 grown, 0/8 and 0/8 with the box alone.
+    const int bright = FramesWithTheirFingers(p, 43, SkinParams{}, 8, 10);
+    const int grown = FramesWithTheirFingers(p, 43, grow, 8, 10);
+    const int alone = FramesWithTheirFingers(p, 43, box, 8, 10);
+    std::printf(
+        "%s, skin type 1: %d/8 frames with their fingers by default, %d/8 grown, %d/8 with the "
+        "box alone\n",
+        gesture, bright, grown, alone);
+    // Reached: 7/8 and 8/8 by default and grown alike, 0/8 and 0/8 with the box alone.
+    EXPECT_GE(bright, 6) << gesture;
     EXPECT_GE(grown, 6) << gesture;
-    EXPECT_LE(box, 2) << gesture << ": the scene no longer tests a pale hand";
+    EXPECT_LE(alone, 2) << gesture << ": the scene no longer tests a pale hand";
   }
 }
 

@@ -108,9 +108,11 @@ TEST(SkinSegmenter, BrightPixelsTakeTheLowerCrOnlyWhenOn) {
   ASSERT_NEAR(Eq1(bright).cr, 131.98, 0.01);
   ASSERT_NEAR(Eq1(dark).cr, 131.98, 0.01);
   ASSERT_NEAR(Eq1(paler).cr, 129.65, 0.01);
-  SkinSegmenter off{NoMorphology()};
-  EXPECT_EQ(SkinFraction(&off, bright), 0.0);  // below cr_min 134
   SkinParams params = NoMorphology();
+  params.bright_pale_fraction = 0;  // in every frame, not only in those with a pale hand
+  params.bright_extension = 0;
+  SkinSegmenter off{params};
+  EXPECT_EQ(SkinFraction(&off, bright), 0.0);  // below cr_min 134
   params.bright_extension = 3;  // Cr from 131 where Y >= 210
   SkinSegmenter on{params};
   EXPECT_EQ(SkinFraction(&on, bright), 1.0);
@@ -526,6 +528,46 @@ TEST(SkinSegmenter, AHandWellInsideTheBoxOrTheExtensionOffDoesNotGrow) {
   SkinSegmenter no_growth{SkinParams{}};  // off by default
   EXPECT_FALSE(PaleScene(135).Grow(&no_growth, &mask));
   EXPECT_EQ(cv::countNonZero(mask), PaleScene::kPalm.area() + PaleScene::kFinger.area());
+}
+
+// The bright bound as it is by default (3 levels where Y >= 210, once a hand has 0.12 of
+// its pixels in the box's lowest 2 Cr levels): Process() leaves it out, ProcessBright()
+// applies it to the whole frame, and PaleShare() tells the frames that want it.
+TEST(SkinSegmenter, TheBrightBoundWaitsForAPaleHand) {
+  SkinSegmenter segmenter{SkinParams{}};
+  ASSERT_TRUE(segmenter.bright_gated());
+  const int hand = PaleScene::kPalm.area() + PaleScene::kFinger.area();
+  for (int palm_cr : {135, 140}) {
+    SCOPED_TRACE(palm_cr);
+    const PaleScene scene(palm_cr);
+    cv::Mat mask;
+    segmenter.Process(scene.frame, &mask);
+    ASSERT_EQ(cv::countNonZero(mask), hand) << "the box alone: the palm and finger";
+    // The hand with the shadow (Cr 132, in the band) beside it: 1200 of 13200 pixels in the
+    // band when the palm has Cr 140, all of them when it has Cr 135 (below 134 + 2).
+    cv::Mat region = mask.clone();
+    region(PaleScene::kShadow).setTo(255);
+    const double share = segmenter.PaleShare(scene.frame, region, {0, 0});
+    EXPECT_NEAR(share, palm_cr == 135 ? 1.0 : 1200.0 / 13200, 1e-12);
+    // A region whose margin reaches 100 px beyond the frame's left edge, all set there:
+    // only the pixels inside the frame count.
+    cv::Mat wider(480, 740, CV_8UC1, cv::Scalar(255));
+    region.copyTo(wider.colRange(100, 740));
+    EXPECT_EQ(segmenter.PaleShare(scene.frame, wider, {-100, 0}), share);
+    segmenter.ProcessBright(scene.frame, &mask);
+    // Bright (Y 220) at Cr 132 anywhere in the frame; not the darker shadow, nor Cr 129.
+    EXPECT_EQ(cv::countNonZero(mask(PaleScene::kLitSide)), PaleScene::kLitSide.area());
+    EXPECT_EQ(cv::countNonZero(mask(PaleScene::kLoose)), PaleScene::kLoose.area());
+    EXPECT_EQ(cv::countNonZero(mask(PaleScene::kSpur)), PaleScene::kSpur.area());
+    EXPECT_EQ(cv::countNonZero(mask(PaleScene::kShadow)), 0);
+    EXPECT_EQ(cv::countNonZero(mask(PaleScene::kTooLow)), 0);
+  }
+  SkinParams always;
+  always.bright_pale_fraction = 0;
+  EXPECT_FALSE(SkinSegmenter{always}.bright_gated()) << "on in every frame";
+  SkinParams off;
+  off.bright_extension = 0;
+  EXPECT_FALSE(SkinSegmenter{off}.bright_gated()) << "off";
 }
 
 }  // namespace
