@@ -3,6 +3,8 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <functional>
+#include <string>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -16,11 +18,13 @@ namespace handar {
 namespace {
 
 // A realistic frame: an open right hand (palm radius ~1/9 of the height) in skin tone
-// with sensor noise over a real room photo.
-cv::Mat BenchFrame(cv::Size size) {
-  const cv::Mat background = cv::imread(DataPath("assets/backgrounds/building.jpg"));
-  if (background.empty())
-    throw std::runtime_error("bench: assets/backgrounds/building.jpg missing");
+// with sensor noise over a real room photo. A pale hand (Cr 137, Y 219), over the circuit
+// board photo, is segmented twice, the second time with the bright-skin bound (over the
+// room photo that bound would join the room's bright walls to the thumb).
+cv::Mat BenchFrame(cv::Size size, bool pale = false) {
+  const std::string photo = pale ? "assets/backgrounds/board.jpg" : "assets/backgrounds/building.jpg";
+  const cv::Mat background = cv::imread(DataPath(photo));
+  if (background.empty()) throw std::runtime_error("bench: " + photo + " missing");
   SilhouetteSpec spec;
   spec.size = size;
   spec.palm_radius = size.height / 9.0;
@@ -28,7 +32,8 @@ cv::Mat BenchFrame(cv::Size size) {
   spec.rotation_deg = 12;
   cv::Mat mask;
   DrawHandSilhouette(spec, &mask);
-  return PaintSkin(mask, background, cv::Scalar(105, 140, 196), 4.0, 7);
+  const cv::Scalar skin = pale ? cv::Scalar(200, 216, 232) : cv::Scalar(105, 140, 196);
+  return PaintSkin(mask, background, skin, 4.0, 7);
 }
 
 void Reference(benchmark::State& state, cv::Size size, const HandFeatureParams&) {
@@ -50,8 +55,9 @@ void Segmentation(benchmark::State& state, cv::Size size, const HandFeatureParam
   }
 }
 
-void HandFeatures(benchmark::State& state, cv::Size size, const HandFeatureParams& params) {
-  const cv::Mat frame = BenchFrame(size);
+void HandFeatures(benchmark::State& state, cv::Size size, const HandFeatureParams& params,
+                  bool pale) {
+  const cv::Mat frame = BenchFrame(size, pale);
   HandFeatureExtractor extractor(params);
   std::vector<Hand> hands;
   for (auto _ : state) {
@@ -113,11 +119,16 @@ void RegisterVisionBenchmarks(const HandFeatureParams& params, int repetitions) 
                                                     {"1280x720", {1280, 720}}};
   for (const auto& [name, size] : sizes) {
     const cv::Size s = size;
-    for (auto [stage, fn] : {std::pair{"reference_cvtcolor", &Reference},
-                             std::pair{"skin_segmentation", &Segmentation},
-                             std::pair{"hand_features", &HandFeatures}}) {
-      benchmark::RegisterBenchmark((std::string(stage) + "/" + name).c_str(),
-                                   [fn, s, params](benchmark::State& st) { fn(st, s, params); })
+    using Stage = std::function<void(benchmark::State&)>;
+    const std::pair<const char*, Stage> stages[] = {
+        {"reference_cvtcolor", [s, params](benchmark::State& st) { Reference(st, s, params); }},
+        {"skin_segmentation", [s, params](benchmark::State& st) { Segmentation(st, s, params); }},
+        {"hand_features",
+         [s, params](benchmark::State& st) { HandFeatures(st, s, params, false); }},
+        {"hand_features_pale",
+         [s, params](benchmark::State& st) { HandFeatures(st, s, params, true); }}};
+    for (const auto& [stage, fn] : stages) {
+      benchmark::RegisterBenchmark((std::string(stage) + "/" + name).c_str(), fn)
           ->Unit(benchmark::kMillisecond)
           ->Repetitions(repetitions)
           ->ReportAggregatesOnly(true)

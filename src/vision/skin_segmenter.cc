@@ -183,7 +183,7 @@ SkinSegmenter::RegionChroma SkinSegmenter::MeasureRegion(const cv::Mat& bgr, con
   CV_Assert(bgr.type() == CV_8UC3 && region.type() == CV_8UC1);
   // How much of the hand sits at the box's lower Cr edge.
   const int edge = box_.cr_min + params_.pale_band;
-  RegionChroma measured{0, 0, 0};
+  RegionChroma measured{0, 0, 0, 0};
   // The region's margin may lie outside the frame; its pixels are all 0.
   for (int y = std::max(0, -offset.y); y < std::min(region.rows, bgr.rows - offset.y); ++y) {
     const uint8_t* r = region.ptr<uint8_t>(y);
@@ -191,17 +191,21 @@ SkinSegmenter::RegionChroma SkinSegmenter::MeasureRegion(const cv::Mat& bgr, con
     for (int x = std::max(0, -offset.x); x < std::min(region.cols, bgr.cols - offset.x); ++x) {
       if (!r[x]) continue;
       const uint8_t* in = row + 3 * (x + offset.x);
+      const bool at_edge = ChromaCr(in[0], in[1], in[2]) < edge;
+      const int luma = Luma(in[0], in[1], in[2]);
       ++measured.pixels;
-      measured.at_edge += ChromaCr(in[0], in[1], in[2]) < edge;
-      measured.luma_sum += Luma(in[0], in[1], in[2]);
+      measured.at_edge += at_edge;
+      measured.bright_at_edge += at_edge && luma >= box_.bright_luma;
+      measured.luma_sum += luma;
     }
   }
   return measured;
 }
 
-double SkinSegmenter::PaleShare(const cv::Mat& bgr, const cv::Mat& region, cv::Point offset) const {
+double SkinSegmenter::BrightEdgeShare(const cv::Mat& bgr, const cv::Mat& region, cv::Point offset) const {
   const RegionChroma measured = MeasureRegion(bgr, region, offset);
-  return measured.pixels == 0 ? 0.0 : static_cast<double>(measured.at_edge) / measured.pixels;
+  return measured.pixels == 0 ? 0.0
+                              : static_cast<double>(measured.bright_at_edge) / measured.pixels;
 }
 
 bool SkinSegmenter::GrowPaleHand(const cv::Mat& bgr, const cv::Mat& region, cv::Point offset,

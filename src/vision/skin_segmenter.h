@@ -49,11 +49,11 @@ struct SkinParams {
   double pale_near = 0.25;      // and this close to the hand's box pixels, palm radii
   // Bright skin (beyond the paper): where the luminance is at least bright_luma, Cr
   // down to cr_min - bright_extension is skin too (0: off). When bright_pale_fraction is
-  // above 0, only in frames with a pale hand: one with at least that share of its pixels
-  // in the lowest pale_band Cr levels of the box.
+  // above 0, only in frames with a pale hand: the largest hand has at least that share of
+  // its pixels bright and in the lowest pale_band Cr levels of the box.
   int bright_extension = 3;
   int bright_luma = 210;
-  double bright_pale_fraction = 0.12;
+  double bright_pale_fraction = 0.1;
 
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
@@ -88,7 +88,8 @@ struct SkinParams {
     v("bright_luma", self.bright_luma, IntRange{0, 255},
       "least luminance (Y) at which Cr below cr_min counts as skin");
     v("bright_pale_fraction", self.bright_pale_fraction, RealRange{0, 1},
-      "share of a hand's pixels in the pale band that turns the bright bound on (0: always on)");
+      "share of the largest hand's pixels bright and in the pale band that turns the bright bound "
+      "on (0: always on)");
   }
   void CheckConsistency(const std::string& section) const;
 };
@@ -103,15 +104,17 @@ class SkinSegmenter {
   // bgr: CV_8UC3. mask: CV_8UC1, 255 on skin, cleaned by opening and closing. With
   // bright_pale_fraction above 0, without the bright bound (see ProcessBright).
   void Process(const cv::Mat& bgr, cv::Mat* mask);
-  // Process() with the bright bound, for frames in which PaleShare() finds a pale hand.
+  // Process() with the bright bound, for frames in which BrightEdgeShare() finds a pale hand.
   void ProcessBright(const cv::Mat& bgr, cv::Mat* mask);
   // Whether the bright bound waits for a pale hand.
   bool bright_gated() const {
     return params_.bright_extension > 0 && params_.bright_pale_fraction > 0;
   }
   // Share of the pixels of `bgr` under `region` (CV_8UC1, an ROI of `bgr` at `offset`,
-  // which may reach beyond the frame) whose Cr lies below cr_min + pale_band.
-  double PaleShare(const cv::Mat& bgr, const cv::Mat& region, cv::Point offset) const;
+  // which may reach beyond the frame) that are bright (Y >= bright_luma) with Cr below
+  // cr_min + pale_band: pale skin's lit side sliding out of the box. A skin-coloured
+  // background joined to a hand sits at that edge too, but darker.
+  double BrightEdgeShare(const cv::Mat& bgr, const cv::Mat& region, cv::Point offset) const;
 
   // Adaptive model: learns from the pixels of `bgr` under `core` (CV_8UC1, same size
   // or an ROI of it at `offset`). No-op when adaptive is off.
@@ -139,6 +142,7 @@ class SkinSegmenter {
   void SetAdaptiveModel();
   struct RegionChroma {
     long pixels, at_edge;  // under the region; of them below cr_min + pale_band
+    long bright_at_edge;   // of those, at least bright_luma bright
     double luma_sum;
   };
   RegionChroma MeasureRegion(const cv::Mat& bgr, const cv::Mat& region, cv::Point offset) const;

@@ -530,9 +530,10 @@ TEST(SkinSegmenter, AHandWellInsideTheBoxOrTheExtensionOffDoesNotGrow) {
   EXPECT_EQ(cv::countNonZero(mask), PaleScene::kPalm.area() + PaleScene::kFinger.area());
 }
 
-// The bright bound as it is by default (3 levels where Y >= 210, once a hand has 0.12 of
-// its pixels in the box's lowest 2 Cr levels): Process() leaves it out, ProcessBright()
-// applies it to the whole frame, and PaleShare() tells the frames that want it.
+// The bright bound as it is by default (3 levels where Y >= 210, once the largest hand has
+// 0.1 of its pixels bright in the box's lowest 2 Cr levels): Process() leaves it out,
+// ProcessBright() applies it to the whole frame, and BrightEdgeShare() tells the frames
+// that want it.
 TEST(SkinSegmenter, TheBrightBoundWaitsForAPaleHand) {
   SkinSegmenter segmenter{SkinParams{}};
   ASSERT_TRUE(segmenter.bright_gated());
@@ -543,17 +544,23 @@ TEST(SkinSegmenter, TheBrightBoundWaitsForAPaleHand) {
     cv::Mat mask;
     segmenter.Process(scene.frame, &mask);
     ASSERT_EQ(cv::countNonZero(mask), hand) << "the box alone: the palm and finger";
-    // The hand with the shadow (Cr 132, in the band) beside it: 1200 of 13200 pixels in the
-    // band when the palm has Cr 140, all of them when it has Cr 135 (below 134 + 2).
+    // The hand with its lit side (Cr 132, Y 220) and the shadow (Cr 132, Y 150): only the
+    // lit side's 800 of 14000 pixels are bright at the box's edge, whether the palm (Y 200)
+    // has Cr 135 (in the band) or 140.
     cv::Mat region = mask.clone();
+    region(PaleScene::kLitSide).setTo(255);
     region(PaleScene::kShadow).setTo(255);
-    const double share = segmenter.PaleShare(scene.frame, region, {0, 0});
-    EXPECT_NEAR(share, palm_cr == 135 ? 1.0 : 1200.0 / 13200, 1e-12);
+    const double share = segmenter.BrightEdgeShare(scene.frame, region, {0, 0});
+    EXPECT_NEAR(share, 800.0 / 14000, 1e-12);
     // A region whose margin reaches 100 px beyond the frame's left edge, all set there:
     // only the pixels inside the frame count.
     cv::Mat wider(480, 740, CV_8UC1, cv::Scalar(255));
     region.copyTo(wider.colRange(100, 740));
-    EXPECT_EQ(segmenter.PaleShare(scene.frame, wider, {-100, 0}), share);
+    EXPECT_EQ(segmenter.BrightEdgeShare(scene.frame, wider, {-100, 0}), share);
+    // Of the lit side alone, all.
+    EXPECT_EQ(segmenter.BrightEdgeShare(scene.frame, region(PaleScene::kLitSide),
+                                        PaleScene::kLitSide.tl()),
+              1.0);
     segmenter.ProcessBright(scene.frame, &mask);
     // Bright (Y 220) at Cr 132 anywhere in the frame; not the darker shadow, nor Cr 129.
     EXPECT_EQ(cv::countNonZero(mask(PaleScene::kLitSide)), PaleScene::kLitSide.area());
