@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <functional>
-#include <string>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <string>
 
 #include "core/paths.h"
 #include "gesture/gesture_classifier.h"
@@ -22,7 +22,8 @@ namespace {
 // board photo, is segmented twice, the second time with the bright-skin bound (over the
 // room photo that bound would join the room's bright walls to the thumb).
 cv::Mat BenchFrame(cv::Size size, bool pale = false) {
-  const std::string photo = pale ? "assets/backgrounds/board.jpg" : "assets/backgrounds/building.jpg";
+  const std::string photo =
+      pale ? "assets/backgrounds/board.jpg" : "assets/backgrounds/building.jpg";
   const cv::Mat background = cv::imread(DataPath(photo));
   if (background.empty()) throw std::runtime_error("bench: " + photo + " missing");
   SilhouetteSpec spec;

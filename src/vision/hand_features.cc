@@ -43,7 +43,8 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands)
   // largest hand is pale (both hands share a skin tone; a smaller region may be a patch
   // of background at the box's edge).
   if (segmenter_.bright_gated() && !hands->empty() &&
-      segmenter_.BrightEdgeShare(*input, extractor_.region(0), hands->front().bbox.tl() - cv::Point(1, 1)) >=
+      segmenter_.BrightEdgeShare(*input, extractor_.region(0),
+                                 hands->front().bbox.tl() - cv::Point(1, 1)) >=
           segmenter_.params().bright_pale_fraction) {
     segmenter_.ProcessBright(*input, &mask_);
     FindHands(*input, hands);

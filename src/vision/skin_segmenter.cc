@@ -202,7 +202,8 @@ SkinSegmenter::RegionChroma SkinSegmenter::MeasureRegion(const cv::Mat& bgr, con
   return measured;
 }
 
-double SkinSegmenter::BrightEdgeShare(const cv::Mat& bgr, const cv::Mat& region, cv::Point offset) const {
+double SkinSegmenter::BrightEdgeShare(const cv::Mat& bgr, const cv::Mat& region,
+                                      cv::Point offset) const {
   const RegionChroma measured = MeasureRegion(bgr, region, offset);
   return measured.pixels == 0 ? 0.0
                               : static_cast<double>(measured.bright_at_edge) / measured.pixels;

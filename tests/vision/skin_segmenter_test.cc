@@ -113,7 +113,7 @@ TEST(SkinSegmenter, BrightPixelsTakeTheLowerCrOnlyWhenOn) {
   params.bright_extension = 0;
   SkinSegmenter off{params};
   EXPECT_EQ(SkinFraction(&off, bright), 0.0);  // below cr_min 134
-  params.bright_extension = 3;  // Cr from 131 where Y >= 210
+  params.bright_extension = 3;                 // Cr from 131 where Y >= 210
   SkinSegmenter on{params};
   EXPECT_EQ(SkinFraction(&on, bright), 1.0);
   EXPECT_EQ(SkinFraction(&on, dark), 0.0);   // too dark for the lower bound
