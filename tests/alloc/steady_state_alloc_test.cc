@@ -50,8 +50,8 @@ int64_t CountSteadyState(int frames, const std::function<void(int)>& frame) {
 }
 
 // A right hand moving and turning over a grey background, some fingers folding: eight
-// 640x480 frames, one hand each (a second, left hand in half of them).
-std::vector<cv::Mat> HandFrames() {
+// 640x480 frames, one hand each (a second, left hand in half of them), in `skin`.
+std::vector<cv::Mat> HandFrames(const cv::Scalar& skin = cv::Scalar(105, 140, 196)) {
   std::vector<cv::Mat> frames;
   const cv::Mat background(480, 640, CV_8UC3, cv::Scalar(120, 128, 124));
   for (int i = 0; i < 8; ++i) {
@@ -70,7 +70,7 @@ std::vector<cv::Mat> HandFrames() {
       left.extended = {true, true, true, true, true};
       DrawHandSilhouette(left, &mask);
     }
-    frames.push_back(PaintSkin(mask, background, cv::Scalar(105, 140, 196), 2.0, 40 + i));
+    frames.push_back(PaintSkin(mask, background, skin, 2.0, 40 + i));
   }
   return frames;
 }
@@ -116,6 +116,24 @@ TEST_F(SteadyStateAllocations, HandFeatures) {
   HandFeatureExtractor extractor(HandFeatureParams{});
   std::vector<Hand> hands;
   EXPECT_EQ(CountSteadyState(8, [&](int i) { extractor.Process(Frames()[i % 8], &hands); }), 0);
+}
+
+TEST_F(SteadyStateAllocations, HandFeaturesOfAPaleHand) {
+  // Pale skin (Cr 135.7, Y 221): every frame is segmented a second time with the bright-skin
+  // bound, which must find more skin than the box alone (else the path is not taken).
+  const std::vector<cv::Mat> pale = HandFrames(cv::Scalar(204, 219, 232));
+  HandFeatureExtractor extractor(HandFeatureParams{});
+  std::vector<Hand> hands;
+  SkinParams box_only;
+  box_only.bright_extension = 0;
+  SkinSegmenter box(box_only);
+  cv::Mat mask;
+  for (const cv::Mat& frame : pale) {
+    extractor.Process(frame, &hands);
+    box.Process(frame, &mask);
+    ASSERT_GT(cv::countNonZero(extractor.mask()), cv::countNonZero(mask));
+  }
+  EXPECT_EQ(CountSteadyState(8, [&](int i) { extractor.Process(pale[i % 8], &hands); }), 0);
 }
 
 TEST_F(SteadyStateAllocations, HandFeaturesOnASmallImage) {
