@@ -64,7 +64,9 @@ SilhouetteTruth DrawHandSilhouette(const SilhouetteSpec& spec, cv::Mat* mask) {
   }
   cv::fillPoly(*mask, std::vector<std::vector<cv::Point>>{palm}, 255, cv::LINE_8, kShift);
   if (spec.forearm) {
-    const double reach = 2.0 * std::hypot(spec.size.width, spec.size.height) / r;
+    const double reach = spec.forearm_length > 0
+                             ? spec.forearm_length
+                             : 2.0 * std::hypot(spec.size.width, spec.size.height) / r;
     capsule({0, -0.6}, {0, -0.6 - reach}, 1.55);
   }
   for (int f = 0; f < 5; ++f) {

@@ -21,6 +21,7 @@ struct SilhouetteSpec {
   std::array<bool, 5> extended = {true, true, true, true, true};  // thumb→little
   std::array<double, 5> spread_deg = {0, 0, 0, 0, 0};  // extra angle per finger, toward the thumb
   bool forearm = true;
+  double forearm_length = 0;  // palm radii below the wrist; 0: past the frame (a sleeve ends it)
 };
 
 struct SilhouetteTruth {

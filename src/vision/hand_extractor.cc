@@ -10,6 +10,12 @@
 namespace handar {
 namespace {
 
+// A hand wholly inside the frame: its arm is found where the contour leaves a circle of
+// kArmCircle palm radii around the palm centre, in a branch at least kArmWidth wide.
+constexpr float kArmCircle = 2.0f, kArmWidth = 0.7f;
+
+float Length(cv::Point2f v) { return std::hypot(v.x, v.y); }
+
 cv::Point2f Normalized(cv::Point2f v) {
   const float n = std::hypot(v.x, v.y);
   return n > 1e-6f ? v / n : cv::Point2f(0, 1);
@@ -207,13 +213,48 @@ void HandExtractor::FindWrist(const cv::Size& frame, Hand* hand) const {
     hand->wrist_direction = Normalized(border_sum / border_count - hand->palm_center);
     return;
   }
-  // A hand wholly inside the frame: the wrist lies opposite the mass of the far contour
-  // (fingers reach further from the palm than the wrist does).
+  // A hand wholly inside the frame (a sleeve ends the arm in view). Where the contour
+  // leaves a circle of kArmCircle palm radii it does so in branches: each finger under
+  // about 0.4 palm radii wide, the forearm over kArmWidth. The arm is the branch that
+  // wide reaching furthest from the palm (fingers held together are that wide too, but
+  // end within about three palm radii).
+  const std::vector<cv::Point>& c = hand->contour;
+  const int n = static_cast<int>(c.size());
+  const float circle = kArmCircle * hand->palm_radius;
+  auto beyond = [&](int i) {
+    const cv::Point2f d = cv::Point2f(c[i % n]) - hand->palm_center;
+    return d.x * d.x + d.y * d.y > circle * circle;
+  };
+  int start = 0;
+  while (start < n && beyond(start)) ++start;
+  float best_reach = 0;
+  cv::Point2f arm(0, 0);
+  for (int i = start; start < n && i < start + n;) {
+    if (!beyond(i)) {
+      ++i;
+      continue;
+    }
+    const int first = i;
+    float reach = 0;
+    for (; i < start + n && beyond(i); ++i)
+      reach = std::max(reach, Length(cv::Point2f(c[i % n]) - hand->palm_center));
+    const cv::Point2f a(c[first % n]), b(c[(i - 1) % n]);
+    if (Length(a - b) >= kArmWidth * hand->palm_radius && reach > best_reach) {
+      best_reach = reach;
+      arm = 0.5f * (a + b) - hand->palm_center;
+    }
+  }
+  if (best_reach > 0) {
+    hand->wrist_direction = Normalized(arm);
+    return;
+  }
+  // No branch that wide (the arm ends within the circle): the wrist lies opposite the
+  // mass of the far contour (fingers reach further from the palm than the wrist does).
   cv::Point2f far_sum(0, 0);
   const float reach = 1.5f * hand->palm_radius;
-  for (const cv::Point& p : hand->contour) {
+  for (const cv::Point& p : c) {
     const cv::Point2f d = cv::Point2f(p) - hand->palm_center;
-    if (std::hypot(d.x, d.y) > reach) far_sum += d;
+    if (Length(d) > reach) far_sum += d;
   }
   hand->wrist_direction = Normalized(-far_sum);
 }
