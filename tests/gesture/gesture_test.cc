@@ -357,7 +357,7 @@ TEST(DefaultGestures, TheShippedStoreKnowsEveryCommand) {
     classifier.Classify(s.input, &scores);
     correct += scores.label && *scores.label == DefaultGestures()[s.command].command;
   }
-  // These photos made the store (measured 152/156, also with the "none" templates), so
+  // These photos made the store (measured 150/156, also with the "none" templates), so
   // this checks the store, not the method.
   EXPECT_GE(correct, 150);
 }
