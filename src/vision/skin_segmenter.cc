@@ -164,19 +164,19 @@ void SkinSegmenter::CleanUp(int frame_rows, cv::Mat* mask, cv::Mat* scratch) {
   SquareClose(close_kernel_.rows / 2, mask, scratch);
 }
 
-void SkinSegmenter::Process(const cv::Mat& bgr, cv::Mat* mask) {
+void SkinSegmenter::Segment(const cv::Mat& bgr, const Box& box, cv::Mat* mask) {
   CV_Assert(bgr.type() == CV_8UC3);
-  Box box = box_;
-  if (bright_gated()) box.bright_cr_min = box.cr_min;  // until a pale hand is seen
   Classify(bgr, box, mask);
   CleanUp(bgr.rows, mask, &scratch_);
 }
 
-void SkinSegmenter::ProcessBright(const cv::Mat& bgr, cv::Mat* mask) {
-  CV_Assert(bgr.type() == CV_8UC3);
-  Classify(bgr, box_, mask);
-  CleanUp(bgr.rows, mask, &scratch_);
+void SkinSegmenter::Process(const cv::Mat& bgr, cv::Mat* mask) {
+  Box box = box_;
+  if (bright_gated()) box.bright_cr_min = box.cr_min;  // until a pale hand is seen
+  Segment(bgr, box, mask);
 }
+
+void SkinSegmenter::ProcessBright(const cv::Mat& bgr, cv::Mat* mask) { Segment(bgr, box_, mask); }
 
 SkinSegmenter::RegionChroma SkinSegmenter::MeasureRegion(const cv::Mat& bgr, const cv::Mat& region,
                                                          cv::Point offset) const {

@@ -151,6 +151,8 @@ class SkinSegmenter {
     int bright_cr_min, bright_luma;  // Cr from bright_cr_min where Y >= bright_luma
   };
   static void Classify(const cv::Mat& bgr, const Box& box, cv::Mat* mask);
+  // Classify() with `box`, then CleanUp(): Process() and ProcessBright() differ in the box.
+  void Segment(const cv::Mat& bgr, const Box& box, cv::Mat* mask);
   // The vectorised part of a row; returns how many pixels it classified.
   static int ClassifyRowSimd(const uint8_t* bgr, int cols, const Box& box, uint8_t* mask);
   // Opening and closing with the kernels of a frame of `frame_rows` lines; `scratch`
