@@ -11,8 +11,9 @@ namespace handar {
 namespace {
 
 // A hand wholly inside the frame: its arm is found where the contour leaves a circle of
-// kArmCircle palm radii around the palm centre, in a branch at least kArmWidth wide.
-constexpr float kArmCircle = 2.0f, kArmWidth = 0.7f;
+// kArmCircle palm radii around the palm centre, in a branch at least kArmWidth wide that
+// reaches kArmReach (further than any finger) or is the only branch.
+constexpr float kArmCircle = 2.0f, kArmWidth = 0.7f, kArmReach = 3.5f;
 
 float Length(cv::Point2f v) { return std::hypot(v.x, v.y); }
 
@@ -216,8 +217,9 @@ void HandExtractor::FindWrist(const cv::Size& frame, Hand* hand) const {
   // A hand wholly inside the frame (a sleeve ends the arm in view). Where the contour
   // leaves a circle of kArmCircle palm radii it does so in branches: each finger under
   // about 0.4 palm radii wide, the forearm over kArmWidth. The arm is the branch that
-  // wide reaching furthest from the palm (fingers held together are that wide too, but
-  // end within about three palm radii).
+  // wide reaching furthest from the palm, when it reaches further than a finger does or
+  // nothing else leaves the circle (a fist): fingers held together are that wide too,
+  // and end within about three palm radii.
   const std::vector<cv::Point>& c = hand->contour;
   const int n = static_cast<int>(c.size());
   const float circle = kArmCircle * hand->palm_radius;
@@ -228,6 +230,7 @@ void HandExtractor::FindWrist(const cv::Size& frame, Hand* hand) const {
   int start = 0;
   while (start < n && beyond(start)) ++start;
   float best_reach = 0;
+  int branches = 0;
   cv::Point2f arm(0, 0);
   for (int i = start; start < n && i < start + n;) {
     if (!beyond(i)) {
@@ -235,6 +238,7 @@ void HandExtractor::FindWrist(const cv::Size& frame, Hand* hand) const {
       continue;
     }
     const int first = i;
+    ++branches;
     float reach = 0;
     for (; i < start + n && beyond(i); ++i)
       reach = std::max(reach, Length(cv::Point2f(c[i % n]) - hand->palm_center));
@@ -244,12 +248,12 @@ void HandExtractor::FindWrist(const cv::Size& frame, Hand* hand) const {
       arm = 0.5f * (a + b) - hand->palm_center;
     }
   }
-  if (best_reach > 0) {
+  if (best_reach > 0 && (best_reach >= kArmReach * hand->palm_radius || branches == 1)) {
     hand->wrist_direction = Normalized(arm);
     return;
   }
-  // No branch that wide (the arm ends within the circle): the wrist lies opposite the
-  // mass of the far contour (fingers reach further from the palm than the wrist does).
+  // Otherwise (the arm ends near the wrist): the wrist lies opposite the mass of the far
+  // contour (fingers reach further from the palm than the wrist does).
   cv::Point2f far_sum(0, 0);
   const float reach = 1.5f * hand->palm_radius;
   for (const cv::Point& p : c) {

@@ -388,6 +388,21 @@ TEST(Fingertips, ArmEndingInsideTheFrame) {
       EXPECT_GT(cosine, std::cos(15 * M_PI / 180));
       ExpectDetected(hands[0], truth, spec.palm_radius);
     }
+  // A cuff at the wrist: no arm branch reaches beyond the circle, and the wrist lies
+  // opposite the fingers' mass.
+  for (double rotation = 0; rotation < 360; rotation += 45) {
+    SilhouetteSpec spec = Spec({{640, 480}, 30}, rotation, HandSide::kRight);
+    spec.palm_center = {320, 240};
+    spec.forearm_length = 0.3;
+    SCOPED_TRACE(Describe(spec, Chain::kMask) + ", short arm");
+    cv::Mat mask;
+    const SilhouetteTruth truth = DrawHandSilhouette(spec, &mask);
+    const std::vector<Hand> hands = DetectOnMask(mask);
+    ASSERT_EQ(hands.size(), 1u);
+    const double cosine = hands[0].wrist_direction.dot(cv::Point2f(truth.wrist_direction));
+    EXPECT_GT(cosine, std::cos(15 * M_PI / 180));
+    ExpectDetected(hands[0], truth, spec.palm_radius);
+  }
 }
 
 TEST(Fingertips, TwoHandsOneWithoutThumb) {
