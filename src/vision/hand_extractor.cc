@@ -15,8 +15,6 @@ namespace {
 // reaches kArmReach (further than any finger) or is the only branch.
 constexpr float kArmCircle = 2.0f, kArmWidth = 0.7f, kArmReach = 3.5f;
 
-float Length(cv::Point2f v) { return std::hypot(v.x, v.y); }
-
 cv::Point2f Normalized(cv::Point2f v) {
   const float n = std::hypot(v.x, v.y);
   return n > 1e-6f ? v / n : cv::Point2f(0, 1);
@@ -241,9 +239,10 @@ void HandExtractor::FindWrist(const cv::Size& frame, Hand* hand) const {
     ++branches;
     float reach = 0;
     for (; i < start + n && beyond(i); ++i)
-      reach = std::max(reach, Length(cv::Point2f(c[i % n]) - hand->palm_center));
+      reach =
+          std::max(reach, static_cast<float>(cv::norm(cv::Point2f(c[i % n]) - hand->palm_center)));
     const cv::Point2f a(c[first % n]), b(c[(i - 1) % n]);
-    if (Length(a - b) >= kArmWidth * hand->palm_radius && reach > best_reach) {
+    if (cv::norm(a - b) >= kArmWidth * hand->palm_radius && reach > best_reach) {
       best_reach = reach;
       arm = 0.5f * (a + b) - hand->palm_center;
     }
@@ -258,7 +257,7 @@ void HandExtractor::FindWrist(const cv::Size& frame, Hand* hand) const {
   const float reach = 1.5f * hand->palm_radius;
   for (const cv::Point& p : c) {
     const cv::Point2f d = cv::Point2f(p) - hand->palm_center;
-    if (Length(d) > reach) far_sum += d;
+    if (std::hypot(d.x, d.y) > reach) far_sum += d;
   }
   hand->wrist_direction = Normalized(-far_sum);
 }

@@ -370,39 +370,29 @@ TEST(Fingertips, ArmLeavingThroughACorner) {
 }
 
 TEST(Fingertips, ArmEndingInsideTheFrame) {
-  // A sleeve ends the arm in view: the region touches no border, and a forearm longer
-  // than the fingers (more contour far from the palm than they have) still lies toward
-  // the wrist. Open hands, three fingers and fists, turned all the way round.
-  for (const Extended& extended : {kOpen, Extended{false, true, true, true, false}, Extended{}})
-    for (double rotation = 0; rotation < 360; rotation += 30) {
-      SilhouetteSpec spec = Spec({{640, 480}, 30}, rotation, HandSide::kRight, extended);
-      spec.palm_center = {320, 240};
-      spec.forearm_length = 4.5;
-      SCOPED_TRACE(Describe(spec, Chain::kMask));
-      cv::Mat mask;
-      const SilhouetteTruth truth = DrawHandSilhouette(spec, &mask);
-      const std::vector<Hand> hands = DetectOnMask(mask);
-      ASSERT_EQ(hands.size(), 1u);
-      ASSERT_TRUE((hands[0].bbox & cv::Rect(1, 1, 638, 478)) == hands[0].bbox);
-      const double cosine = hands[0].wrist_direction.dot(cv::Point2f(truth.wrist_direction));
-      EXPECT_GT(cosine, std::cos(15 * M_PI / 180));
-      ExpectDetected(hands[0], truth, spec.palm_radius);
-    }
-  // A cuff at the wrist: no arm branch reaches beyond the circle, and the wrist lies
-  // opposite the fingers' mass.
-  for (double rotation = 0; rotation < 360; rotation += 45) {
-    SilhouetteSpec spec = Spec({{640, 480}, 30}, rotation, HandSide::kRight);
+  // A sleeve ends the arm in view: the region touches no border. The hand at the frame's
+  // centre, its forearm `length` palm radii long: the wrist within 15 deg, every tip found.
+  auto check = [](double rotation, const Extended& extended, double length) {
+    SilhouetteSpec spec = Spec({{640, 480}, 30}, rotation, HandSide::kRight, extended);
     spec.palm_center = {320, 240};
-    spec.forearm_length = 0.3;
-    SCOPED_TRACE(Describe(spec, Chain::kMask) + ", short arm");
+    spec.forearm_length = length;
+    SCOPED_TRACE(Describe(spec, Chain::kMask) + ", forearm " + std::to_string(length));
     cv::Mat mask;
     const SilhouetteTruth truth = DrawHandSilhouette(spec, &mask);
     const std::vector<Hand> hands = DetectOnMask(mask);
     ASSERT_EQ(hands.size(), 1u);
+    ASSERT_TRUE((hands[0].bbox & cv::Rect(1, 1, 638, 478)) == hands[0].bbox);
     const double cosine = hands[0].wrist_direction.dot(cv::Point2f(truth.wrist_direction));
     EXPECT_GT(cosine, std::cos(15 * M_PI / 180));
     ExpectDetected(hands[0], truth, spec.palm_radius);
-  }
+  };
+  // A forearm longer than the fingers (more contour far from the palm than they have):
+  // open hands, three fingers and fists, turned all the way round.
+  for (const Extended& extended : {kOpen, Extended{false, true, true, true, false}, Extended{}})
+    for (double rotation = 0; rotation < 360; rotation += 30) check(rotation, extended, 4.5);
+  // A cuff at the wrist: no arm branch reaches beyond the fingers, and the wrist lies
+  // opposite the fingers' mass (two fingers touching are no arm).
+  for (double rotation = 0; rotation < 360; rotation += 45) check(rotation, kOpen, 0.3);
 }
 
 TEST(Fingertips, TwoHandsOneWithoutThumb) {
