@@ -199,17 +199,41 @@ void HandExtractor::CoreMask(int index, double fraction, float palm_radius, cv::
 }
 
 void HandExtractor::FindWrist(const cv::Size& frame, Hand* hand) const {
-  // Where the arm leaves the image: the mean of the contour points on the border.
+  // Where the arm leaves the image: the mean of the contour points on the border. The
+  // contour meets the border in runs, the arm's and one for each finger the frame cuts
+  // off; a run narrower than kArmWidth palm radii is a finger (about 0.4 wide) and is
+  // left out when a wider one exists.
+  const std::vector<cv::Point>& c = hand->contour;
+  const int n = static_cast<int>(c.size());
   const float m = static_cast<float>(params_.border_margin);
-  cv::Point2f border_sum(0, 0);
-  int border_count = 0;
-  for (const cv::Point& p : hand->contour)
-    if (p.x < m || p.y < m || p.x >= frame.width - m || p.y >= frame.height - m) {
-      border_sum += cv::Point2f(p);
-      ++border_count;
+  auto on_border = [&](int i) {
+    const cv::Point& p = c[i % n];
+    return p.x < m || p.y < m || p.x >= frame.width - m || p.y >= frame.height - m;
+  };
+  int start = 0;  // a point off the border, so that no run wraps past it
+  while (start < n && on_border(start)) ++start;
+  cv::Point2f wide_sum(0, 0), narrow_sum(0, 0);
+  int wide_count = 0, narrow_count = 0;
+  for (int i = start; start < n && i < start + n;) {
+    if (!on_border(i)) {
+      ++i;
+      continue;
     }
-  if (border_count > 0) {
-    hand->wrist_direction = Normalized(border_sum / border_count - hand->palm_center);
+    const int first = i;
+    cv::Point2f sum(0, 0);
+    for (; i < start + n && on_border(i); ++i) sum += cv::Point2f(c[i % n]);
+    const bool wide =
+        cv::norm(cv::Point2f(c[first % n] - c[(i - 1) % n])) >= kArmWidth * hand->palm_radius;
+    (wide ? wide_sum : narrow_sum) += sum;
+    (wide ? wide_count : narrow_count) += i - first;
+  }
+  if (start == n && n > 0) {  // the whole contour on the border
+    for (const cv::Point& p : c) wide_sum += cv::Point2f(p);
+    wide_count = n;
+  }
+  if (wide_count + narrow_count > 0) {
+    const cv::Point2f mean = wide_count > 0 ? wide_sum / wide_count : narrow_sum / narrow_count;
+    hand->wrist_direction = Normalized(mean - hand->palm_center);
     return;
   }
   // A hand wholly inside the frame (a sleeve ends the arm in view). Where the contour
@@ -218,14 +242,12 @@ void HandExtractor::FindWrist(const cv::Size& frame, Hand* hand) const {
   // wide reaching furthest from the palm, when it reaches further than a finger does or
   // nothing else leaves the circle (a fist): fingers held together are that wide too,
   // and end within about three palm radii.
-  const std::vector<cv::Point>& c = hand->contour;
-  const int n = static_cast<int>(c.size());
   const float circle = kArmCircle * hand->palm_radius;
   auto beyond = [&](int i) {
     const cv::Point2f d = cv::Point2f(c[i % n]) - hand->palm_center;
     return d.x * d.x + d.y * d.y > circle * circle;
   };
-  int start = 0;
+  start = 0;
   while (start < n && beyond(start)) ++start;
   float best_reach = 0;
   int branches = 0;

@@ -395,6 +395,28 @@ TEST(Fingertips, ArmEndingInsideTheFrame) {
   for (double rotation = 0; rotation < 360; rotation += 45) check(rotation, kOpen, 0.3);
 }
 
+TEST(Fingertips, FingersCutOffByTheTopBorder) {
+  // A hand near the camera, its fingers cut off by the top border and its arm leaving
+  // through the bottom: the wrist points at the arm. The fingers' border runs (each about
+  // a finger wide) hold more contour points than the arm's and lie nearer the palm; with
+  // them in the mean the wrist was up to 20 deg off, without them it is within 0.3.
+  for (double y : {200.0, 230.0})
+    for (double rotation : {-20.0, -10.0, 0.0, 10.0, 20.0}) {
+      SilhouetteSpec spec = Spec({{640, 480}, 90}, rotation, HandSide::kRight);
+      spec.palm_center = {320, y};
+      SCOPED_TRACE(Describe(spec, Chain::kMask));
+      cv::Mat mask;
+      const SilhouetteTruth truth = DrawHandSilhouette(spec, &mask);
+      const auto cut = std::count_if(truth.fingertips.begin(), truth.fingertips.end(),
+                                     [](const cv::Point2d& tip) { return tip.y < 0; });
+      ASSERT_GE(cut, 2);  // the scene is the one described
+      const std::vector<Hand> hands = DetectOnMask(mask);
+      ASSERT_EQ(hands.size(), 1u);
+      const double cosine = hands[0].wrist_direction.dot(cv::Point2f(truth.wrist_direction));
+      EXPECT_GT(cosine, std::cos(5 * M_PI / 180));
+    }
+}
+
 TEST(Fingertips, TwoHandsOneWithoutThumb) {
   // The hand whose thumb is folded takes the side opposite the one that shows it.
   SilhouetteSpec left = Spec({{640, 480}, 40}, 0, HandSide::kLeft);
