@@ -157,7 +157,7 @@ TEST(HandPose, UnnamedTipsOfABackFacingHandGetTheTruePose) {
   const CameraModel camera = TestCamera();
   std::mt19937 rng(7);
   int close = 0;
-  for (int i = 0; i < 40; ++i) {
+  for (int i = 0; i < 200; ++i) {
     HandPoseEstimator estimator(Unsmoothed(), model, camera);
     cv::Vec3d rvec, tvec;
     const bool palm = i % 2 == 0;
@@ -177,7 +177,10 @@ TEST(HandPose, UnnamedTipsOfABackFacingHandGetTheTruePose) {
     // unsmoothed frame with 0.5 px noise on five near-coplanar points by up to ~7°.
     close += RotationErrorDeg(pose.rvec, rvec) < 10.0;
   }
-  EXPECT_GE(close, 38);  // single frames, no prior: the planar ambiguity may win rarely
+  // Single frames, no prior: the planar ambiguity may win rarely. Measured 197/200 (198
+  // with the bundled model before its refit to the border-run wrist; at 40 poses 37 and
+  // 38, one pose apart, so the floor of 95 % is held over 200).
+  EXPECT_GE(close, 190);
 }
 
 // A still hand: the filtered anchor moves far less than the raw one.
@@ -347,9 +350,9 @@ TEST(RefinePoseLM, ReachesTheSameMinimumAsOpenCVOnNoisyPoints) {
     Eigen::Vector3d t = translation;
     RefinePoseLM(object.data(), image.data(), kPosePoints, 50, &r, &t);
     cv::Vec3d rvec_cv = rvec, tvec_cv = tvec;
-    cv::solvePnPRefineLM(object_cv, image_cv, cv::Matx33d::eye(), cv::noArray(), rvec_cv, tvec_cv,
-                         cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 100,
-                                          1e-14));
+    cv::solvePnPRefineLM(
+        object_cv, image_cv, cv::Matx33d::eye(), cv::noArray(), rvec_cv, tvec_cv,
+        cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 100, 1e-14));
     EXPECT_LT(Eigen::Quaterniond(r).angularDistance(Eigen::Quaterniond(ToEigen(rvec_cv))), 1e-6)
         << i;
     EXPECT_LT((t - Eigen::Vector3d(tvec_cv[0], tvec_cv[1], tvec_cv[2])).norm(), 1e-4) << i;
