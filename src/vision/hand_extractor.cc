@@ -20,6 +20,26 @@ cv::Point2f Normalized(cv::Point2f v) {
   return n > 1e-6f ? v / n : cv::Point2f(0, 1);
 }
 
+// Calls run(first, end) for every maximal run of indices i (taken modulo n) on which
+// inside(i) holds, walking once round from an index where it does not, so that no run
+// wraps past the start. Returns false, reporting nothing, when no such index exists.
+template <class Inside, class Run>
+bool ForEachRun(int n, const Inside& inside, const Run& run) {
+  int start = 0;
+  while (start < n && inside(start)) ++start;
+  if (start == n) return false;
+  for (int i = start; i < start + n;) {
+    if (!inside(i)) {
+      ++i;
+      continue;
+    }
+    const int first = i;
+    while (i < start + n && inside(i)) ++i;
+    run(first, i);
+  }
+  return true;
+}
+
 }  // namespace
 
 HandExtractor::HandExtractor(const HandExtractorParams& params) : params_(params) {
@@ -210,24 +230,17 @@ void HandExtractor::FindWrist(const cv::Size& frame, Hand* hand) const {
     const cv::Point& p = c[i % n];
     return p.x < m || p.y < m || p.x >= frame.width - m || p.y >= frame.height - m;
   };
-  int start = 0;  // a point off the border, so that no run wraps past it
-  while (start < n && on_border(start)) ++start;
   cv::Point2f wide_sum(0, 0), narrow_sum(0, 0);
   int wide_count = 0, narrow_count = 0;
-  for (int i = start; start < n && i < start + n;) {
-    if (!on_border(i)) {
-      ++i;
-      continue;
-    }
-    const int first = i;
+  const bool off_border = ForEachRun(n, on_border, [&](int first, int end) {
     cv::Point2f sum(0, 0);
-    for (; i < start + n && on_border(i); ++i) sum += cv::Point2f(c[i % n]);
+    for (int i = first; i < end; ++i) sum += cv::Point2f(c[i % n]);
     const bool wide =
-        cv::norm(cv::Point2f(c[first % n] - c[(i - 1) % n])) >= kArmWidth * hand->palm_radius;
+        cv::norm(cv::Point2f(c[first % n] - c[(end - 1) % n])) >= kArmWidth * hand->palm_radius;
     (wide ? wide_sum : narrow_sum) += sum;
-    (wide ? wide_count : narrow_count) += i - first;
-  }
-  if (start == n && n > 0) {  // the whole contour on the border
+    (wide ? wide_count : narrow_count) += end - first;
+  });
+  if (!off_border && n > 0) {  // the whole contour on the border
     for (const cv::Point& p : c) wide_sum += cv::Point2f(p);
     wide_count = n;
   }
@@ -247,28 +260,21 @@ void HandExtractor::FindWrist(const cv::Size& frame, Hand* hand) const {
     const cv::Point2f d = cv::Point2f(c[i % n]) - hand->palm_center;
     return d.x * d.x + d.y * d.y > circle * circle;
   };
-  start = 0;
-  while (start < n && beyond(start)) ++start;
   float best_reach = 0;
   int branches = 0;
   cv::Point2f arm(0, 0);
-  for (int i = start; start < n && i < start + n;) {
-    if (!beyond(i)) {
-      ++i;
-      continue;
-    }
-    const int first = i;
+  ForEachRun(n, beyond, [&](int first, int end) {
     ++branches;
     float reach = 0;
-    for (; i < start + n && beyond(i); ++i)
+    for (int i = first; i < end; ++i)
       reach =
           std::max(reach, static_cast<float>(cv::norm(cv::Point2f(c[i % n]) - hand->palm_center)));
-    const cv::Point2f a(c[first % n]), b(c[(i - 1) % n]);
+    const cv::Point2f a(c[first % n]), b(c[(end - 1) % n]);
     if (cv::norm(a - b) >= kArmWidth * hand->palm_radius && reach > best_reach) {
       best_reach = reach;
       arm = 0.5f * (a + b) - hand->palm_center;
     }
-  }
+  });
   if (best_reach > 0 && (best_reach >= kArmReach * hand->palm_radius || branches == 1)) {
     hand->wrist_direction = Normalized(arm);
     return;
