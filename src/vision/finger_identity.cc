@@ -93,7 +93,9 @@ int FingerIdentifier::FindThumbEnd(const float* angle, const float* height, cons
   // Thumb: an end of the angular order, set apart from its neighbour by a gap, and
   // low: its tip rises above the palm centre by at most thumb_max_height of the
   // highest tip (a little more when far to the side). A little finger beside a gap
-  // (a folded ring finger) is higher. With five fingers one end must be the thumb.
+  // (a folded ring finger) is higher. With five fingers one end must be the thumb, and no
+  // finger is folded to open a gap beside the little finger: the height is left out
+  // there, as a hand tilted about its axis can hold the little fingertip lower.
   if (n == 1)
     return std::abs(angle[order[0]]) > params_.thumb_min_angle_deg ? (angle[order[0]] > 0 ? 0 : 1)
                                                                    : -1;
@@ -108,7 +110,7 @@ int FingerIdentifier::FindThumbEnd(const float* angle, const float* height, cons
     const bool low = relative <= params_.thumb_max_height ||
                      (relative <= params_.thumb_side_height && side >= params_.thumb_min_angle_deg);
     if (gap < params_.thumb_min_gap_deg || (n < 5 && !low)) continue;
-    const float score = gap + 0.5f * side + 60.0f * (1 - relative);
+    const float score = gap + 0.5f * side + (n < 5 ? 60.0f * (1 - relative) : 0.0f);
     if (score > best_score) best_score = score, thumb_end = end;
   }
   return thumb_end;

@@ -70,18 +70,17 @@ TEST(FoundationOnSynth, TrackerKeepsFingertipIds) {
   const SequenceScore s = Measure(MarkerScene(2), 31, 36, 1, true);
   std::printf("tracked: found %d/%d tips, error median %.2f px, %d id swaps\n", s.matched(),
               s.expected(), s.TipErrorPercentile(0.5), s.id_swaps());
-  // Reached: 180/180 tips, median 5.2 px (the One Euro filter's lag on a moving hand), and
-  // swaps only about the frames whose side is guessed as right (0 and 2; left in every
-  // other): HandTracker starts another hand there whose tips all get new ids (three frames
-  // with swaps, 12 swaps). The thumb reaches the top border in them; since a border run a
-  // finger wide is left out of the wrist (which now follows the arm), the thumb's end and
-  // the little finger's score within 3 of each other as the thumb's
-  // (FingerIdentifier::FindThumbEnd). Before, only frame 2 was guessed as right (two
-  // frames with swaps, 8 swaps).
+  // Reached: 180/180 tips, median 5.2 px (the One Euro filter's lag on a moving hand), no
+  // id swaps. The thumb reaches the top border in frames 0 and 2, where the hand's tilt
+  // holds the little fingertip lower than the thumb's; with five tips the thumb's end is
+  // chosen by gap and angle alone (FingerIdentifier::FindThumbEnd), so the hand is named
+  // left there too. When the height also counted, those two frames were guessed as right
+  // and HandTracker started another hand whose tips all got new ids (three frames with
+  // swaps, 12 swaps); the bounds below fail on that.
   EXPECT_GE(s.detection_rate(), 0.95);
   EXPECT_LE(s.TipErrorPercentile(0.5), 6.5);
-  EXPECT_LE(s.frames_with_swaps(), 3);
-  EXPECT_LE(s.id_swaps(), 12);
+  EXPECT_LE(s.frames_with_swaps(), 1);
+  EXPECT_LE(s.id_swaps(), 5);
 }
 
 // Frames of the scene (`frames` of them, `step` apart) in which the detector's tips are

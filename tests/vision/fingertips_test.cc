@@ -331,6 +331,37 @@ TEST(Fingertips, IdentifierOrdersShuffledTips) {
   }
 }
 
+TEST(Fingertips, FiveTipsNameTheThumbByItsGapNotItsHeight) {
+  // Five tips as the marker hand shows them when it tilts about its axis (measured on
+  // FoundationOnSynth.TrackerKeepsFingertipIds' frame 0): angles about the palm centre
+  // from the hand's up direction, positive to the image right, and heights above the
+  // palm centre. The thumb (at -49.4 deg, 34.6 deg from the index) rises higher than the
+  // little finger (at 52.2 deg, 24.2 deg from the ring finger); with all five out, no
+  // folded finger opens a gap, so the wider gap names the thumb: a left hand.
+  const std::array<std::pair<double, double>, 5> angle_height = {
+      {{52.2, 93}, {28.0, 145}, {3.2, 179}, {-14.8, 183}, {-49.4, 130}}};
+  Hand hand;
+  hand.palm_center = {320, 300};
+  hand.palm_radius = 60;
+  hand.wrist_direction = {0, 1};  // up is image-up, right is image-right
+  for (const auto& [deg, height] : angle_height) {
+    const double a = deg * M_PI / 180, reach = height / std::cos(a);
+    Fingertip tip;
+    tip.position = hand.palm_center + cv::Point2f(static_cast<float>(reach * std::sin(a)),
+                                                  static_cast<float>(-height));
+    hand.fingertips.push_back(tip);
+  }
+  std::vector<Hand> hands = {hand};
+  FingerIdentifier{FingerIdentityParams{}}.Process(&hands);
+  const std::vector<Fingertip>& tips = hands[0].fingertips;
+  ASSERT_EQ(tips.size(), 5u);
+  EXPECT_EQ(tips[0].finger, Finger::kThumb);
+  EXPECT_LT(tips[0].position.x, hand.palm_center.x - 100);  // the tip at -49.4 deg
+  EXPECT_EQ(tips[4].finger, Finger::kLittle);
+  EXPECT_GT(tips[4].position.x, hand.palm_center.x + 100);
+  EXPECT_EQ(hands[0].side, HandSide::kLeft);
+}
+
 void CheckTwoHands(std::initializer_list<double> rotations) {
   for (Chain chain : {Chain::kMask, Chain::kColour})
     for (double rotation : rotations) {
