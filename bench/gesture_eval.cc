@@ -103,7 +103,11 @@ void Score(const GestureSample& sample, GestureClassifier& classifier, Confusion
     std::ostringstream miss;
     miss << sample.path << ": " << DefaultGestures()[sample.command].command << " -> "
          << (predicted == none ? "none" : DefaultGestures()[predicted].command) << " (r "
-         << std::fixed << std::setprecision(3) << scores.score << ")";
+         << std::fixed << std::setprecision(3) << scores.score;
+    for (const auto& [name, r] : scores.by_command)  // the true command's score, and none's
+      if (name == DefaultGestures()[sample.command].command)
+        miss << "; " << name << " " << r << ", none " << scores.none_score;
+    miss << ")";
     confusion->misses.push_back(miss.str());
   }
 }

@@ -19,8 +19,6 @@ std::optional<std::string> PoorSegmentation(const Hand* hand, const cv::Size& fr
   if (hand->area > 0.6 * frame_area) return "skin covers most of the frame";
   if (hand->palm_radius < 0.03 * std::min(frame.width, frame.height))
     return "the hand is too small";
-  const cv::Rect inside(0, 0, frame.width, frame.height);
-  if ((hand->bbox & inside) == inside) return "the hand fills the whole frame";
   return std::nullopt;
 }
 

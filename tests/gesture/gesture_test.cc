@@ -6,12 +6,14 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "app/config.h"
 #include "bench/gesture_eval.h"
 #include "core/errors.h"
 #include "core/paths.h"
 #include "gesture/gesture_classifier.h"
+#include "gesture/gesture_hand.h"
 #include "gesture/hand_template.h"
 #include "gesture/template_store.h"
 
@@ -303,6 +305,23 @@ TEST(Solidity, AreaOverConvexHullOfTheOutline) {
   EXPECT_NEAR(normalizer.Solidity(hand), 1.0, 1e-9);
   hand.contour.resize(2);
   EXPECT_EQ(normalizer.Solidity(hand), -1);
+}
+
+TEST(PoorSegmentation, AHandReachingAcrossTheFrameIsUsable) {
+  const cv::Size frame(640, 480);
+  EXPECT_EQ(PoorSegmentation(nullptr, frame), "no hand found");
+  // An open hand seen from close by: arm in one corner, fingers over the other three
+  // borders, a third of the frame skin (seed 20000 of the synthetic zoom_in).
+  Hand hand;
+  hand.bbox = cv::Rect(0, 0, 640, 480);
+  hand.area = 100000;
+  hand.palm_radius = 100;
+  EXPECT_EQ(PoorSegmentation(&hand, frame), std::nullopt);
+  hand.area = 0.61 * frame.area();
+  EXPECT_EQ(PoorSegmentation(&hand, frame), "skin covers most of the frame");
+  hand.area = 2000;
+  hand.palm_radius = 0.029 * 480;
+  EXPECT_EQ(PoorSegmentation(&hand, frame), "the hand is too small");
 }
 
 TEST(TemplateAverager, MeanImageMedianCountAndMostFramesThumb) {
