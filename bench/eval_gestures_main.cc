@@ -114,9 +114,12 @@ int main(int argc, char** argv) {
                 << r.none_templates << " \"none\" templates (" << setup.none_template_runs
                 << " runs of no-command shapes); " << setup.test_runs << " other runs of "
                 << setup.test_frames << " frames per command classified\n"
-                << r.confusion.Table() << "other hand shapes (" << setup.none_test_runs
-                << " runs of " << setup.none_test_frames << " frames): " << r.none_labelled << "/"
-                << r.none_frames << " frames labelled, " << r.none_commanded << "/" << r.none_frames
+                << r.confusion.Table() << "templates (fingers, thumb):";
+      for (const auto& t : r.templates)
+        std::cout << " " << t.name << " " << t.fingers << "/" << t.thumb;
+      std::cout << "\nother hand shapes (" << setup.none_test_runs << " runs of "
+                << setup.none_test_frames << " frames): " << r.none_labelled << "/" << r.none_frames
+                << " frames labelled, " << r.none_commanded << "/" << r.none_frames
                 << " with a debounced command active (";
       for (size_t k = 0; k < r.none_by_shape.size(); ++k)
         std::cout << (k ? ", " : "") << r.none_by_shape[k].first << " "
