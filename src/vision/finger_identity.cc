@@ -100,6 +100,7 @@ int FingerIdentifier::FindThumbEnd(const float* angle, const float* height, cons
     return std::abs(angle[order[0]]) > params_.thumb_min_angle_deg ? (angle[order[0]] > 0 ? 0 : 1)
                                                                    : -1;
   const float top = std::max(1e-3f, *std::max_element(height, height + n));
+  const bool weigh_height = n < 5;  // fewer than five tips: a folded finger may open a gap
   int thumb_end = -1;
   float best_score = -1e30f;
   for (int end = 0; end < 2; ++end) {
@@ -109,8 +110,8 @@ int FingerIdentifier::FindThumbEnd(const float* angle, const float* height, cons
     const float relative = height[tip] / top, side = std::abs(angle[tip]);
     const bool low = relative <= params_.thumb_max_height ||
                      (relative <= params_.thumb_side_height && side >= params_.thumb_min_angle_deg);
-    if (gap < params_.thumb_min_gap_deg || (n < 5 && !low)) continue;
-    const float score = gap + 0.5f * side + (n < 5 ? 60.0f * (1 - relative) : 0.0f);
+    if (gap < params_.thumb_min_gap_deg || (weigh_height && !low)) continue;
+    const float score = gap + 0.5f * side + (weigh_height ? 60.0f * (1 - relative) : 0.0f);
     if (score > best_score) best_score = score, thumb_end = end;
   }
   return thumb_end;
