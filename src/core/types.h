@@ -38,6 +38,9 @@ struct Hand {
   float palm_radius = 0;              // distance-transform maximum (eq. 3)
   cv::Point2f wrist_direction;        // unit vector from the palm centre toward the wrist
   std::vector<Fingertip> fingertips;  // extended fingers, thumb→little once identified
+  // The extended fingers as a gesture counts them: found with the gesture hand's
+  // narrower wrist cone, which also admits a thumb held up beside the forearm.
+  std::vector<Fingertip> gesture_fingertips;
   HandSide side = HandSide::kUnknown;
   float side_confidence = 0;  // 0 = a guess, 1 = certain
 };

@@ -39,8 +39,8 @@ std::optional<std::string> MakeGestureInput(const std::vector<Hand>& hands, cons
 void GestureInputOf(const Hand& hand, const cv::Mat& bgr, HandNormalizer* normalizer,
                     GestureInput* input) {
   normalizer->Process(hand, bgr, &input->normalized);
-  input->fingers = static_cast<int>(hand.fingertips.size());
-  input->thumb = std::any_of(hand.fingertips.begin(), hand.fingertips.end(),
+  input->fingers = static_cast<int>(hand.gesture_fingertips.size());
+  input->thumb = std::any_of(hand.gesture_fingertips.begin(), hand.gesture_fingertips.end(),
                              [](const Fingertip& t) { return t.finger == Finger::kThumb; });
   input->solidity = normalizer->Solidity(hand);
 }

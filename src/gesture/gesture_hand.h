@@ -22,7 +22,7 @@ std::optional<std::string> PoorSegmentation(const Hand* hand, const cv::Size& fr
 // A frame's gesture hand as templates see it.
 struct GestureInput {
   cv::Mat normalized;    // HandNormalizer image; empty when there is no usable hand
-  int fingers = -1;      // extended fingers found, -1 unknown
+  int fingers = -1;      // extended fingers found (Hand::gesture_fingertips), -1 unknown
   int thumb = -1;        // 1: the thumb is among them (finger identity), 0: not, -1 unknown
   double solidity = -1;  // outline area over its convex hull's (HandNormalizer), -1 unknown
 };

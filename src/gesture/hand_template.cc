@@ -201,7 +201,7 @@ void HandNormalizer::Process(const Hand& hand, const cv::Mat& bgr, cv::Mat* norm
     tips_.create(size, size, CV_32F);
     Clear(&tips_);
     const double radius = params_.tip_radius * r * scale;
-    for (const Fingertip& tip : hand.fingertips) {
+    for (const Fingertip& tip : hand.gesture_fingertips) {
       const cv::Point2d p = tip.position;
       const cv::Point2d mark(to_window(0, 0) * p.x + to_window(0, 1) * p.y + to_window(0, 2),
                              to_window(1, 0) * p.x + to_window(1, 1) * p.y + to_window(1, 2));

@@ -1,8 +1,8 @@
 // The gesture image of a hand (004 section 4.1): its segmented region normalised to
 // 80x80. Beyond the paper, position and scale are normalised too (the window is centred
 // above the palm, sized by the palm radius), the in-plane rotation optionally (wrist
-// down), and a disc at every extended fingertip weighs up the fingers, which tell the
-// gestures apart while the palm dominates the bare silhouette.
+// down), and a disc at every extended fingertip (Hand::gesture_fingertips) weighs up the
+// fingers, which tell the gestures apart while the palm dominates the bare silhouette.
 #pragma once
 
 #include <opencv2/core.hpp>

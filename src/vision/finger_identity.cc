@@ -48,17 +48,17 @@ FingerIdentifier::FingerIdentifier(const FingerIdentityParams& params) : params_
   ValidateParams(params_, "identity");
 }
 
-float FingerIdentifier::IdentifyFingers(Hand* hand) const {
-  std::vector<Fingertip>& tips = hand->fingertips;
+float FingerIdentifier::IdentifyFingers(const Hand& hand, std::vector<Fingertip>* tip_list) const {
+  std::vector<Fingertip>& tips = *tip_list;
   const int n = std::min<int>(tips.size(), kMaxFingertips);
   tips.resize(n);
   if (n == 0) return 0;
-  const cv::Point2f up = -hand->wrist_direction;
+  const cv::Point2f up = -hand.wrist_direction;
   const cv::Point2f right(-up.y, up.x);  // image-right of the axis when "up" is screen-up
   // Sort by angle about the palm centre, most positive (image-right of the axis) first.
   std::array<float, kMaxFingertips> angle{}, height{};
   for (int i = 0; i < n; ++i) {
-    const cv::Point2f d = tips[i].position - hand->palm_center;
+    const cv::Point2f d = tips[i].position - hand.palm_center;
     height[i] = d.x * up.x + d.y * up.y;
     angle[i] = std::atan2(d.x * right.x + d.y * right.y, height[i]) * kRadToDeg;
   }
@@ -83,7 +83,7 @@ float FingerIdentifier::IdentifyFingers(Hand* hand) const {
   if (thumb_end < 0) return 0;
   tips[0].finger = Finger::kThumb;
   if (n <= 5) NameInOrder(toward_thumb.data() + 1, n - 1, tips.data() + 1);
-  const cv::Point2f d = tips[0].position - hand->palm_center;
+  const cv::Point2f d = tips[0].position - hand.palm_center;
   const float lateral = d.x * right.x + d.y * right.y;
   return lateral == 0 ? 1e-3f : lateral;
 }
@@ -128,7 +128,7 @@ HandSide FingerIdentifier::SideFromThumb(float thumb_lateral) const {
 
 void FingerIdentifier::Process(std::vector<Hand>* hands) const {
   for (Hand& hand : *hands) {
-    const float lateral = IdentifyFingers(&hand);
+    const float lateral = IdentifyFingers(hand, &hand.fingertips);
     hand.side = SideFromThumb(lateral);
     hand.side_confidence = lateral == 0 ? 0.0f : 1.0f;
   }

@@ -49,9 +49,10 @@ class FingerIdentifier {
   // and sets side and side_confidence on every hand.
   void Process(std::vector<Hand>* hands) const;
 
-  // One hand: order and name its fingertips; returns the signed lateral position of
-  // the thumb (>0 right of the hand axis in the image), 0 when no thumb is found.
-  float IdentifyFingers(Hand* hand) const;
+  // One hand: order and name `tips` (its fingertips, or its gesture fingertips); returns
+  // the signed lateral position of the thumb (>0 right of the hand axis in the image), 0
+  // when no thumb is found.
+  float IdentifyFingers(const Hand& hand, std::vector<Fingertip>* tips) const;
 
  private:
   // Which end of the angle-sorted tips is the thumb: 0 the first, 1 the last, -1 none.

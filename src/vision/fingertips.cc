@@ -49,10 +49,11 @@ FingertipDetector::FingertipDetector(const FingertipParams& params) : params_(pa
   ValidateParams(params_, "fingertips");
 }
 
-void FingertipDetector::Process(const cv::Mat& region, const cv::Size& frame, Hand* hand) {
-  hand->fingertips.clear();
-  const int n = static_cast<int>(hand->contour.size());
-  const int step = std::clamp(static_cast<int>(std::lround(params_.l_fraction * hand->palm_radius)),
+void FingertipDetector::Process(const cv::Mat& region, const cv::Size& frame, const Hand& hand,
+                                std::vector<Fingertip>* tips) {
+  tips->clear();
+  const int n = static_cast<int>(hand.contour.size());
+  const int step = std::clamp(static_cast<int>(std::lround(params_.l_fraction * hand.palm_radius)),
                               3, std::max(3, n / 8));
   if (n < 4 * step) return;
   tips_.clear();
@@ -62,22 +63,22 @@ void FingertipDetector::Process(const cv::Mat& region, const cv::Size& frame, Ha
   const int wide_step = static_cast<int>(std::lround(params_.wide_scale * step));
   for (int s : {wide_step, step}) {
     if (s > n / 6) continue;
-    FindPeaks(frame, *hand, s);
+    FindPeaks(frame, hand, s);
     for (int index : peaks_) {
-      Fingertip tip = Refine(*hand, index, s);
-      tip.position = PreciseTip(region, *hand, tip);
-      tip.width = MeasureWidth(region, *hand, tip);
+      Fingertip tip = Refine(hand, index, s);
+      tip.position = PreciseTip(region, hand, tip);
+      tip.width = MeasureWidth(region, hand, tip);
       tips_.push_back(tip);
     }
   }
-  Merge(*hand);
+  Merge(hand);
   if (params_.split_touching) {
-    SplitTouching(*hand, step);
-    FindFusedNeighbours(region, *hand, step);
+    SplitTouching(hand, step);
+    FindFusedNeighbours(region, hand, step);
   }
-  Merge(*hand);
-  DropCurled(region, *hand);
-  hand->fingertips = tips_;
+  Merge(hand);
+  DropCurled(region, hand);
+  *tips = tips_;
 }
 
 void FingertipDetector::FindPeaks(const cv::Size& frame, const Hand& hand, int step) {

@@ -68,10 +68,11 @@ class FingertipDetector {
  public:
   explicit FingertipDetector(const FingertipParams& params);
 
-  // Fills hand->fingertips (unordered) from hand->contour, palm and wrist.
+  // Fills `tips` (unordered) from hand.contour, palm and wrist.
   // `region` is the filled hand region in bbox coordinates with a 1 px margin
   // (HandExtractor::region), used to measure finger widths.
-  void Process(const cv::Mat& region, const cv::Size& frame, Hand* hand);
+  void Process(const cv::Mat& region, const cv::Size& frame, const Hand& hand,
+               std::vector<Fingertip>* tips);
 
   // The l-curvature cosine of the last hand, one per contour point (for overlays/tests).
   const std::vector<float>& curvature() const { return curvature_; }

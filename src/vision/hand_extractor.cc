@@ -46,7 +46,10 @@ HandExtractor::HandExtractor(const HandExtractorParams& params) : params_(params
   ValidateParams(params_, "hands");
   buffers_.resize(2);
   spare_.resize(2);
-  for (Hand& hand : spare_) hand.fingertips.reserve(kMaxFingertips);
+  for (Hand& hand : spare_) {
+    hand.fingertips.reserve(kMaxFingertips);
+    hand.gesture_fingertips.reserve(kMaxFingertips);
+  }
   by_area_.reserve(64);
 }
 
@@ -56,6 +59,7 @@ void HandExtractor::Process(const cv::Mat& mask, std::vector<Hand>* hands) {
   for (size_t k = 0; k < hands->size() && k < spare_.size(); ++k) {
     (*hands)[k].contour.swap(spare_[k].contour);
     (*hands)[k].fingertips.swap(spare_[k].fingertips);
+    (*hands)[k].gesture_fingertips.swap(spare_[k].gesture_fingertips);
   }
   hands->clear();
   contours_.Trace(mask);
@@ -76,7 +80,9 @@ void HandExtractor::Process(const cv::Mat& mask, std::vector<Hand>* hands) {
     Hand& hand = (*hands)[k];
     hand.contour.swap(spare_[k].contour);
     hand.fingertips.swap(spare_[k].fingertips);
+    hand.gesture_fingertips.swap(spare_[k].gesture_fingertips);
     hand.fingertips.clear();
+    hand.gesture_fingertips.clear();
     const std::vector<cv::Point>& contour = contours_.contour(by_area[k].second);
     hand.contour.assign(contour.begin(), contour.end());
     // findContours gives outer contours clockwise on screen (y down); keep one order.

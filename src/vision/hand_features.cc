@@ -4,12 +4,22 @@
 #include <opencv2/imgproc.hpp>
 
 namespace handar {
+namespace {
+
+FingertipParams GestureFingertipParams(const HandFeatureParams& params) {
+  FingertipParams gesture = params.fingertips;
+  gesture.wrist_exclusion_deg = params.gesture_wrist_exclusion_deg;
+  return gesture;
+}
+
+}  // namespace
 
 HandFeatureExtractor::HandFeatureExtractor(const HandFeatureParams& params)
     : params_(params),
       segmenter_(params.skin),
       extractor_(params.hands),
       fingertips_(params.fingertips),
+      gesture_fingertips_(GestureFingertipParams(params)),
       identifier_(params.identity) {}
 
 void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands) {
@@ -59,9 +69,13 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands)
 
 void HandFeatureExtractor::FindHands(const cv::Mat& input, std::vector<Hand>* hands) {
   extractor_.Process(mask_, hands);
-  for (int i = 0; i < static_cast<int>(hands->size()); ++i)
-    fingertips_.Process(extractor_.region(i), input.size(), &(*hands)[i]);
+  for (int i = 0; i < static_cast<int>(hands->size()); ++i) {
+    Hand& hand = (*hands)[i];
+    fingertips_.Process(extractor_.region(i), input.size(), hand, &hand.fingertips);
+    gesture_fingertips_.Process(extractor_.region(i), input.size(), hand, &hand.gesture_fingertips);
+  }
   identifier_.Process(hands);
+  for (Hand& hand : *hands) identifier_.IdentifyFingers(hand, &hand.gesture_fingertips);
 }
 
 void HandFeatureExtractor::ToInputCoordinates(Hand* hand) const {
@@ -79,9 +93,11 @@ void HandFeatureExtractor::ToInputCoordinates(Hand* hand) const {
   hand->area *= s * s;
   hand->palm_center = map(hand->palm_center);
   hand->palm_radius *= s;
-  for (Fingertip& tip : hand->fingertips) {
-    tip.position = map(tip.position);
-    tip.width *= s;
+  for (auto* tips : {&hand->fingertips, &hand->gesture_fingertips}) {
+    for (Fingertip& tip : *tips) {
+      tip.position = map(tip.position);
+      tip.width *= s;
+    }
   }
 }
 

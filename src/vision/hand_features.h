@@ -1,6 +1,9 @@
 // Hand features of one image: skin mask → hand regions with palm centre → fingertips →
 // finger names and handedness. The single-image chain of 004 sections 3.1-3.2, shared
-// by `handar detect`, the benchmarks and the live pipeline (which adds tracking).
+// by `handar detect`, the benchmarks and the live pipeline (which adds tracking). Each
+// hand's fingertips are found twice: with the wrist cone of the marker hand, whose
+// fingers never point back toward the forearm, and with the narrower cone of a gesture,
+// where a thumb held up beside the rising forearm may.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -23,12 +26,17 @@ struct HandFeatureParams {
   // Images with fewer lines than this are upsampled first: a 100x100 photo has
   // fingers a few pixels wide, too thin for contour curvature.
   int min_working_rows = 240;
+  // Hand::gesture_fingertips: the fingertips' wrist cone narrowed to this angle. A thumb
+  // up seen beside the forearm points about 50 degrees from the wrist direction.
+  double gesture_wrist_exclusion_deg = 45;
 
   // The chain's own field; the stages' Params are sections of their own.
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
     v("min_working_rows", self.min_working_rows, IntRange{1, 4096},
       "smaller images are upsampled to at least this many lines");
+    v("gesture_wrist_exclusion_deg", self.gesture_wrist_exclusion_deg, RealRange{0, 180},
+      "cone around the wrist direction without fingers when a gesture's fingers are counted");
   }
 };
 
@@ -51,7 +59,7 @@ class HandFeatureExtractor {
   HandFeatureParams params_;
   SkinSegmenter segmenter_;
   HandExtractor extractor_;
-  FingertipDetector fingertips_;
+  FingertipDetector fingertips_, gesture_fingertips_;
   FingerIdentifier identifier_;
   LinearUpsampler upsampler_;
   cv::Mat working_, mask_, core_;

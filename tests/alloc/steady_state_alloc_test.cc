@@ -201,7 +201,8 @@ TEST_F(SteadyStateAllocations, GestureClassifier) {
                                ASSERT_NE(hand, nullptr);
                                normalizer.Process(*hand, Frames()[i % 8], &normalized);
                                classifier.Classify(
-                                   normalized, static_cast<int>(hand->fingertips.size()), &scores);
+                                   normalized, static_cast<int>(hand->gesture_fingertips.size()),
+                                   &scores);
                              }),
             0);
 }

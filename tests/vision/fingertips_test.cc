@@ -113,7 +113,8 @@ std::vector<Hand> DetectOnMask(const cv::Mat& mask,
   std::vector<Hand> hands;
   extractor.Process(mask, &hands);
   for (size_t i = 0; i < hands.size(); ++i)
-    detector.Process(extractor.region(static_cast<int>(i)), mask.size(), &hands[i]);
+    detector.Process(extractor.region(static_cast<int>(i)), mask.size(), hands[i],
+                     &hands[i].fingertips);
   FingerIdentifier{FingerIdentityParams{}}.Process(&hands);
   return hands;
 }
@@ -219,7 +220,7 @@ TEST(Fingertips, OpenHandSilhouette) {
   extractor.Process(mask, &hands);
   ASSERT_EQ(hands.size(), 1u);
   FingertipDetector detector{FingertipParams{}};
-  detector.Process(extractor.region(0), mask.size(), &hands[0]);
+  detector.Process(extractor.region(0), mask.size(), hands[0], &hands[0].fingertips);
   EXPECT_EQ(hands[0].fingertips.size(), 5u);
   ExpectDetected(hands[0], truth, spec.palm_radius);
   // The wrist is where the arm leaves the image: straight down.
@@ -524,6 +525,33 @@ TEST(Fingertips, AStubNearThePalmIsNoFingertipWhereAFreeFingerIs) {
   EXPECT_LT(NearestTip(with[0], finger), 4.0) << DescribeTips(with[0]);
 }
 
+// A fist on a forearm that leaves through the bottom border, its thumb held out 50 degrees
+// from the wrist direction (as a thumb up beside the rising forearm is seen): inside the
+// marker hand's 75-degree cone, so no fingertip there, but outside the gesture's 45.
+TEST(Fingertips, AThumbBesideTheForearmIsOnlyAGestureFingertip) {
+  const cv::Point2f centre(320, 300);
+  const float radius = 60, width = 0.38f * radius;
+  cv::Mat mask(480, 640, CV_8UC1, cv::Scalar(0));
+  cv::circle(mask, centre, static_cast<int>(radius), cv::Scalar(255), cv::FILLED, cv::LINE_8);
+  cv::rectangle(mask, cv::Point(280, 300), cv::Point(360, 479), cv::Scalar(255), cv::FILLED);
+  const double angle = (180 - 50) * M_PI / 180;  // from image up, clockwise; the wrist at 180
+  const cv::Point2f dir(static_cast<float>(std::sin(angle)), static_cast<float>(-std::cos(angle)));
+  const cv::Point2f end = centre + dir * (2.2f * radius - width / 2);
+  cv::line(mask, centre, end, cv::Scalar(255), static_cast<int>(width), cv::LINE_8);
+  cv::circle(mask, end, static_cast<int>(width / 2), cv::Scalar(255), cv::FILLED, cv::LINE_8);
+  const cv::Point2f thumb = centre + dir * (2.2f * radius);
+
+  const std::vector<Hand> hands = DetectOnFrame(mask, 1);
+  ASSERT_EQ(hands.size(), 1u);
+  const Hand& hand = hands[0];
+  EXPECT_GT(hand.wrist_direction.y, 0.95f);
+  EXPECT_TRUE(hand.fingertips.empty()) << DescribeTips(hand);
+  ASSERT_EQ(hand.gesture_fingertips.size(), 1u);
+  const Fingertip& tip = hand.gesture_fingertips[0];
+  EXPECT_LT(Distance(tip.position, thumb), 4.0) << tip.position;
+  EXPECT_EQ(tip.finger, Finger::kThumb);
+}
+
 TEST(Fingertips, CurvatureIsOnePerContourPoint) {
   cv::Mat mask;
   DrawHandSilhouette(Spec(kReferenceScale, 0, HandSide::kRight), &mask);
@@ -532,7 +560,7 @@ TEST(Fingertips, CurvatureIsOnePerContourPoint) {
   extractor.Process(mask, &hands);
   ASSERT_EQ(hands.size(), 1u);
   FingertipDetector detector{FingertipParams{}};
-  detector.Process(extractor.region(0), mask.size(), &hands[0]);
+  detector.Process(extractor.region(0), mask.size(), hands[0], &hands[0].fingertips);
   ASSERT_EQ(detector.curvature().size(), hands[0].contour.size());
   // At a fingertip the contour turns sharply: the angle there is below max_angle_deg.
   ASSERT_FALSE(hands[0].fingertips.empty());
