@@ -52,6 +52,7 @@ FingertipDetector::FingertipDetector(const FingertipParams& params) : params_(pa
 void FingertipDetector::Process(const cv::Mat& region, const cv::Size& frame, const Hand& hand,
                                 std::vector<Fingertip>* tips) {
   tips->clear();
+  widest_hidden_ = 0;
   const int n = static_cast<int>(hand.contour.size());
   const int step = std::clamp(static_cast<int>(std::lround(params_.l_fraction * hand.palm_radius)),
                               3, std::max(3, n / 8));
@@ -103,8 +104,14 @@ void FingertipDetector::FindPeaks(const cv::Size& frame, const Hand& hand, int s
     const float distance = Length(from_palm);
     const bool on_border =
         p.x < margin || p.y < margin || p.x >= frame.width - margin || p.y >= frame.height - margin;
-    candidate[i] = cosine > cos_peak && convex && distance > min_distance && !on_border &&
-                   Dot(from_palm, hand.wrist_direction) < cos_wrist * distance;
+    const float toward_wrist = Dot(from_palm, hand.wrist_direction);
+    const bool peak = cosine > cos_peak && convex && distance > min_distance && !on_border;
+    candidate[i] = peak && toward_wrist < cos_wrist * distance;
+    if (peak && !candidate[i])
+      widest_hidden_ =
+          std::max(widest_hidden_,
+                   static_cast<float>(std::acos(std::clamp(toward_wrist / distance, -1.0f, 1.0f)) /
+                                      kDegToRad));
   }
   // One peak per run of candidates: the point farthest from the palm centre.
   peaks_.clear();

@@ -76,6 +76,10 @@ class FingertipDetector {
 
   // The l-curvature cosine of the last hand, one per contour point (for overlays/tests).
   const std::vector<float>& curvature() const { return curvature_; }
+  // The widest angle from the wrist direction (degrees) of a contour point of the last
+  // hand that the wrist cone alone kept from being a candidate, 0 when there was none: a
+  // narrower cone finds the same tips unless it is narrower than this.
+  float widest_hidden_deg() const { return widest_hidden_; }
 
  private:
   void FindPeaks(const cv::Size& frame, const Hand& hand, int step);
@@ -98,6 +102,7 @@ class FingertipDetector {
   std::vector<Fingertip> scratch_;
   std::vector<float> profile_;
   std::vector<Fingertip> tips_;
+  float widest_hidden_ = 0;
 };
 
 }  // namespace handar

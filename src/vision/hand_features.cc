@@ -72,7 +72,16 @@ void HandFeatureExtractor::FindHands(const cv::Mat& input, std::vector<Hand>* ha
   for (int i = 0; i < static_cast<int>(hands->size()); ++i) {
     Hand& hand = (*hands)[i];
     fingertips_.Process(extractor_.region(i), input.size(), hand, &hand.fingertips);
-    gesture_fingertips_.Process(extractor_.region(i), input.size(), hand, &hand.gesture_fingertips);
+    // A narrower gesture cone admits more contour points only where the wider one hid
+    // some beyond it (half a degree spared for rounding); else its tips are the same.
+    const bool same_tips =
+        params_.gesture_wrist_exclusion_deg <= params_.fingertips.wrist_exclusion_deg &&
+        fingertips_.widest_hidden_deg() < params_.gesture_wrist_exclusion_deg - 0.5;
+    if (same_tips)
+      hand.gesture_fingertips = hand.fingertips;
+    else
+      gesture_fingertips_.Process(extractor_.region(i), input.size(), hand,
+                                  &hand.gesture_fingertips);
   }
   identifier_.Process(hands);
   for (Hand& hand : *hands) identifier_.IdentifyFingers(hand, &hand.gesture_fingertips);

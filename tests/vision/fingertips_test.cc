@@ -485,6 +485,32 @@ TEST(Fingertips, TwoFistsAreSidedByImagePosition) {
   EXPECT_EQ(hands[1 - l].side, HandSide::kRight);
 }
 
+// A round palm of radius 60 px at (320, 300) on a forearm 80 px wide that leaves through
+// the bottom border (the wrist straight down), with rounded bars for fingers.
+class PalmOnForearm {
+ public:
+  static constexpr float kRadius = 60, kWidth = 0.38f * kRadius;  // finger_width
+  PalmOnForearm() : mask_(480, 640, CV_8UC1, cv::Scalar(0)) {
+    cv::circle(mask_, centre_, static_cast<int>(kRadius), cv::Scalar(255), cv::FILLED, cv::LINE_8);
+    cv::rectangle(mask_, cv::Point(280, 300), cv::Point(360, 479), cv::Scalar(255), cv::FILLED);
+  }
+  // A bar from the palm centre along `angle` (degrees from image up, clockwise) whose far
+  // end lies `reach` palm radii from the centre; returns that end.
+  cv::Point2f Bar(double angle, double reach) {
+    const double a = angle * M_PI / 180;
+    const cv::Point2f dir(static_cast<float>(std::sin(a)), static_cast<float>(-std::cos(a)));
+    const cv::Point2f end = centre_ + dir * static_cast<float>(reach * kRadius - kWidth / 2);
+    cv::line(mask_, centre_, end, cv::Scalar(255), static_cast<int>(kWidth), cv::LINE_8);
+    cv::circle(mask_, end, static_cast<int>(kWidth / 2), cv::Scalar(255), cv::FILLED, cv::LINE_8);
+    return centre_ + dir * static_cast<float>(reach * kRadius);
+  }
+  const cv::Mat& mask() const { return mask_; }
+
+ private:
+  const cv::Point2f centre_{320, 300};
+  cv::Mat mask_;
+};
+
 // A palm of radius R with the arm down to the border, a finger standing 1.2 R beyond the
 // palm circle (its tip 2.2 R from the centre) and a stub standing 0.7 R beyond it (tip
 // 1.7 R), both 0.38 R wide (finger_width). With tips nearer than free_distance 2.5 R
@@ -492,26 +518,12 @@ TEST(Fingertips, TwoFistsAreSidedByImagePosition) {
 // section meets the palm 0.7 R below its tip) is no fingertip and the finger is; with the
 // test off (free_distance 0) both are.
 TEST(Fingertips, AStubNearThePalmIsNoFingertipWhereAFreeFingerIs) {
-  const cv::Point2f centre(320, 300);
-  const float radius = 60, width = 0.38f * radius;
-  cv::Mat mask(480, 640, CV_8UC1, cv::Scalar(0));
-  cv::circle(mask, centre, static_cast<int>(radius), cv::Scalar(255), cv::FILLED, cv::LINE_8);
-  cv::rectangle(mask, cv::Point(280, 300), cv::Point(360, 479), cv::Scalar(255), cv::FILLED);
-  // A rounded bar from the palm centre along `angle` (degrees from image up, clockwise)
-  // whose far end lies `reach` palm radii from the centre.
-  auto bar = [&](double angle, double reach) {
-    const double a = angle * M_PI / 180;
-    const cv::Point2f dir(static_cast<float>(std::sin(a)), static_cast<float>(-std::cos(a)));
-    const cv::Point2f end = centre + dir * static_cast<float>(reach * radius - width / 2);
-    cv::line(mask, centre, end, cv::Scalar(255), static_cast<int>(width), cv::LINE_8);
-    cv::circle(mask, end, static_cast<int>(width / 2), cv::Scalar(255), cv::FILLED, cv::LINE_8);
-    return centre + dir * static_cast<float>(reach * radius);
-  };
-  const cv::Point2f finger = bar(-30, 2.2), stub = bar(40, 1.7);
+  PalmOnForearm hand;
+  const cv::Point2f finger = hand.Bar(-30, 2.2), stub = hand.Bar(40, 1.7);
 
   FingertipParams params;
   params.free_distance = 0;
-  const std::vector<Hand> without = DetectOnMask(mask, params);
+  const std::vector<Hand> without = DetectOnMask(hand.mask(), params);
   ASSERT_EQ(without.size(), 1u);
   ASSERT_EQ(without[0].fingertips.size(), 2u) << DescribeTips(without[0]);
   EXPECT_LT(NearestTip(without[0], finger), 4.0) << DescribeTips(without[0]);
@@ -519,29 +531,20 @@ TEST(Fingertips, AStubNearThePalmIsNoFingertipWhereAFreeFingerIs) {
 
   params.free_distance = 2.5;
   params.min_free_length = 0.9;
-  const std::vector<Hand> with = DetectOnMask(mask, params);
+  const std::vector<Hand> with = DetectOnMask(hand.mask(), params);
   ASSERT_EQ(with.size(), 1u);
   ASSERT_EQ(with[0].fingertips.size(), 1u) << DescribeTips(with[0]);
   EXPECT_LT(NearestTip(with[0], finger), 4.0) << DescribeTips(with[0]);
 }
 
-// A fist on a forearm that leaves through the bottom border, its thumb held out 50 degrees
-// from the wrist direction (as a thumb up beside the rising forearm is seen): inside the
-// marker hand's 75-degree cone, so no fingertip there, but outside the gesture's 45.
+// A fist whose thumb is held out 50 degrees from the wrist direction (as a thumb up beside
+// the rising forearm is seen): inside the marker hand's 75-degree cone, so no fingertip
+// there, but outside the gesture's 45.
 TEST(Fingertips, AThumbBesideTheForearmIsOnlyAGestureFingertip) {
-  const cv::Point2f centre(320, 300);
-  const float radius = 60, width = 0.38f * radius;
-  cv::Mat mask(480, 640, CV_8UC1, cv::Scalar(0));
-  cv::circle(mask, centre, static_cast<int>(radius), cv::Scalar(255), cv::FILLED, cv::LINE_8);
-  cv::rectangle(mask, cv::Point(280, 300), cv::Point(360, 479), cv::Scalar(255), cv::FILLED);
-  const double angle = (180 - 50) * M_PI / 180;  // from image up, clockwise; the wrist at 180
-  const cv::Point2f dir(static_cast<float>(std::sin(angle)), static_cast<float>(-std::cos(angle)));
-  const cv::Point2f end = centre + dir * (2.2f * radius - width / 2);
-  cv::line(mask, centre, end, cv::Scalar(255), static_cast<int>(width), cv::LINE_8);
-  cv::circle(mask, end, static_cast<int>(width / 2), cv::Scalar(255), cv::FILLED, cv::LINE_8);
-  const cv::Point2f thumb = centre + dir * (2.2f * radius);
+  PalmOnForearm fist;
+  const cv::Point2f thumb = fist.Bar(180 - 50, 2.2);  // the wrist at 180
 
-  const std::vector<Hand> hands = DetectOnFrame(mask, 1);
+  const std::vector<Hand> hands = DetectOnFrame(fist.mask(), 1);
   ASSERT_EQ(hands.size(), 1u);
   const Hand& hand = hands[0];
   EXPECT_GT(hand.wrist_direction.y, 0.95f);
