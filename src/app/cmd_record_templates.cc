@@ -1,6 +1,8 @@
 // `handar record-templates`: a gesture template averaged from photos of a hand or from
 // frames of a camera, video file or image folder (the same OpenFrameSource path), added
-// to a template store. Frames whose segmentation is poor are skipped with the reason.
+// to a template store; with --per-template K, one template for every K usable frames
+// (views of the gesture the hand turns through). Frames whose segmentation is poor are
+// skipped with the reason.
 #include <cmath>
 #include <iostream>
 
@@ -17,13 +19,49 @@ struct RecordOptions {
   std::string name, out, camera;
   std::vector<std::string> images;
   int frames = 0;
+  int per_template = 0;  // usable frames per template; 0: all of them in one
   double countdown_s = 3;
   bool window = true;
 };
 
+// Usable frames into templates: all in one, or one for every `per_template` of them; a
+// last short group is kept when it holds at least half as many.
+class TemplateGroups {
+ public:
+  TemplateGroups(const std::string& name, int per_template)
+      : name_(name), per_template_(per_template) {}
+  void Add(const GestureInput& input) {
+    averager_.Add(input);
+    ++frames_;
+    if (per_template_ > 0 && averager_.frames() == per_template_) Close();
+  }
+  // Closes the last group; says so when it is too short to keep.
+  void Finish() {
+    const int left = averager_.frames();
+    if (left == 0) return;
+    if (per_template_ == 0 || 2 * left >= per_template_) return Close();
+    std::cerr << "handar: dropping the last " << left << " frame(s): fewer than half of "
+              << per_template_ << " per template\n";
+    averager_ = TemplateAverager();
+  }
+  int frames() const { return frames_; }  // usable frames added
+  const std::vector<GestureTemplate>& made() const { return made_; }
+
+ private:
+  void Close() {
+    made_.push_back(averager_.Make(name_));
+    averager_ = TemplateAverager();
+  }
+  std::string name_;
+  int per_template_;
+  TemplateAverager averager_;
+  int frames_ = 0;
+  std::vector<GestureTemplate> made_;
+};
+
 // Photos: each checked and averaged.
 void RecordImages(const RecordOptions& options, HandFeatureExtractor* extractor,
-                  HandNormalizer* normalizer, TemplateAverager* averager) {
+                  HandNormalizer* normalizer, TemplateGroups* groups) {
   std::vector<Hand> hands;
   GestureInput input;
   for (const std::string& path : options.images) {
@@ -33,7 +71,7 @@ void RecordImages(const RecordOptions& options, HandFeatureExtractor* extractor,
       std::cerr << "handar: skipping " << path << ": " << *why << "\n";
       continue;
     }
-    averager->Add(input);
+    groups->Add(input);
   }
 }
 
@@ -41,7 +79,7 @@ void RecordImages(const RecordOptions& options, HandFeatureExtractor* extractor,
 // each shown with its mask; a poor one is said once when the reason changes.
 void RecordSource(const RecordOptions& options, const Config& config,
                   HandFeatureExtractor* extractor, HandNormalizer* normalizer,
-                  TemplateAverager* averager) {
+                  TemplateGroups* groups) {
   SourceOptions source_options;
   source_options.camera = ToCameraOptions(config.camera);
   const auto source = OpenFrameSource(options.camera, source_options);
@@ -53,7 +91,7 @@ void RecordSource(const RecordOptions& options, const Config& config,
   double start = NAN;
   int announced = -1, skipped = 0;
   std::string last_reason;
-  while (averager->frames() < options.frames && preview.IsOpen() && source->Read(frame)) {
+  while (groups->frames() < options.frames && preview.IsOpen() && source->Read(frame)) {
     if (std::isnan(start)) start = frame.t;
     extractor->Process(frame.image, &hands);
     const double left = options.countdown_s - (frame.t - start);
@@ -72,20 +110,20 @@ void RecordSource(const RecordOptions& options, const Config& config,
         std::cerr << "handar: skipping frame " << frame.index << ": " << *why << "\n";
       last_reason = *why;
     } else {
-      averager->Add(input);
+      groups->Add(input);
       last_reason.clear();
     }
     preview.Show(frame.image, extractor->mask(),
-                 std::to_string(averager->frames()) + "/" + std::to_string(options.frames) +
+                 std::to_string(groups->frames()) + "/" + std::to_string(options.frames) +
                      " frames" + (why ? " (skipped: " + *why + ")" : ""),
                  frame.t);
   }
-  if (averager->frames() < options.frames) {
+  if (groups->frames() < options.frames) {
     const std::string end = source->EndReason();
     std::cerr << "handar: " << source->Name()
               << (preview.IsOpen() ? " ended" + (end.empty() ? "" : " (" + end + ")")
                                    : std::string(" window closed"))
-              << " after " << averager->frames() << " of " << options.frames << " usable frames\n";
+              << " after " << groups->frames() << " of " << options.frames << " usable frames\n";
   }
   if (skipped) std::cerr << "handar: " << skipped << " frame(s) skipped\n";
 }
@@ -95,26 +133,38 @@ int RunRecord(const RecordOptions& options, const Config& config) {
     throw InputError("record-templates: give either --images or --camera");
   if (!options.camera.empty() && options.frames < 1)
     throw InputError("record-templates: --camera needs --frames N (N >= 1)");
+  if (options.per_template < 0)
+    throw InputError("record-templates: --per-template must be 1 or more (0: one template)");
   TemplateStore store = TemplateStore::LoadOrEmpty(options.out, config.hand_template);
   HandFeatureExtractor extractor(config.features);
   HandNormalizer normalizer(store.params());
-  TemplateAverager averager;
+  TemplateGroups groups(options.name, options.per_template);
   if (options.camera.empty())
-    RecordImages(options, &extractor, &normalizer, &averager);
+    RecordImages(options, &extractor, &normalizer, &groups);
   else
-    RecordSource(options, config, &extractor, &normalizer, &averager);
-  if (averager.frames() == 0)
+    RecordSource(options, config, &extractor, &normalizer, &groups);
+  groups.Finish();
+  if (groups.frames() == 0)
     throw InputError(options.camera.empty()
                          ? "no usable hand in any of the " + std::to_string(options.images.size()) +
                                " image(s)"
                          : "no usable hand in any frame of " + options.camera);
-  const int used = averager.frames();
-  const std::string file = store.Add(averager.Make(options.name));
-  std::cout << options.out << "/" << file << ": template '" << options.name << "' from " << used
-            << (options.camera.empty()
-                    ? " of " + std::to_string(options.images.size()) + " image(s)"
-                    : " frame(s)")
-            << "\n";
+  if (groups.made().empty())
+    throw InputError("only " + std::to_string(groups.frames()) +
+                     " usable frame(s), fewer than "
+                     "half of --per-template " +
+                     std::to_string(options.per_template));
+  // Each template's PNG, then the index naming it: a failure keeps the store whole.
+  for (const GestureTemplate& made : groups.made()) {
+    const std::string file = store.Add(made);
+    std::cout << options.out << "/" << file << ": template '" << options.name << "' from "
+              << made.frames
+              << (options.camera.empty() && options.per_template == 0
+                      ? " of " + std::to_string(options.images.size()) + " image(s)"
+                  : options.camera.empty() ? " image(s)"
+                                           : " frame(s)")
+              << "\n";
+  }
   return 0;
 }
 
@@ -137,6 +187,9 @@ void AddRecordTemplatesCommand(CLI::App& app, int* exit_code) {
                           "camera (/dev/videoN or N), video file or image folder to record from");
   images->excludes(camera);
   command->add_option("--frames", options->frames, "usable frames to average (with --camera)");
+  command->add_option("--per-template", options->per_template,
+                      "one template for every K usable frames or photos, e.g. while the hand "
+                      "turns (default 0: one template of all)");
   command->add_option("--countdown", options->countdown_s,
                       "seconds of frames shown before recording starts (default 3)");
   command->add_flag("!--no-window", options->window,

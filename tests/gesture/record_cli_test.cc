@@ -82,6 +82,46 @@ TEST_F(RecordFromSource, CountsDownSkipsPoorFramesAndTheStoreClassifies) {
   EXPECT_GE(right, 8);
 }
 
+TEST_F(RecordFromSource, PerTemplateMakesOneTemplateForEveryKUsableFrames) {
+  // Six usable frames, three to a template (the blank frame is not one of them).
+  ASSERT_EQ(Record("zoom_in", Folder(5), " --per-template 3"), 0) << err_;
+  EXPECT_NE(out_.find("zoom_in_1.png: template 'zoom_in' from 3 frame(s)"), std::string::npos)
+      << out_;
+  EXPECT_NE(out_.find("zoom_in_2.png: template 'zoom_in' from 3 frame(s)"), std::string::npos)
+      << out_;
+  EXPECT_FALSE(fs::exists(dir_ / "store" / "zoom_in_3.png"));
+  // Seven photos, three to a template: the last one alone is under half a group.
+  const auto photos = Photos(0);
+  std::string images;
+  for (int i = 0; i < 7; ++i) images += " " + photos[i];
+  ASSERT_EQ(Run("record-templates --name zoom_out --per-template 3 --out " +
+                (dir_ / "store").string() + " --images" + images),
+            0)
+      << err_;
+  EXPECT_NE(err_.find("dropping the last 1 frame(s): fewer than half of 3 per template"),
+            std::string::npos)
+      << err_;
+  EXPECT_NE(out_.find("zoom_out_2.png: template 'zoom_out' from 3 image(s)"), std::string::npos)
+      << out_;
+  EXPECT_FALSE(fs::exists(dir_ / "store" / "zoom_out_3.png"));
+  const std::string index = handar::test::Slurp(dir_ / "store" / "index.json");
+  size_t groups = 0;
+  for (size_t at = index.find("\"frames\": 3"); at != std::string::npos;
+       at = index.find("\"frames\": 3", at + 1))
+    ++groups;
+  EXPECT_EQ(groups, 4u) << index;
+  // One usable photo is under half of a group of four: an error, the store unchanged.
+  EXPECT_EQ(Run("record-templates --name zoom_out --per-template 4 --out " +
+                (dir_ / "store").string() + " --images " + photos[7]),
+            2);
+  EXPECT_NE(err_.find("handar: error: only 1 usable frame(s)"), std::string::npos) << err_;
+  EXPECT_EQ(handar::test::Slurp(dir_ / "store" / "index.json"), index);
+  EXPECT_EQ(Run("record-templates --name a --per-template -1 --out " + (dir_ / "store").string() +
+                " --images " + photos[7]),
+            2);
+  EXPECT_NE(err_.find("--per-template must be 1 or more"), std::string::npos) << err_;
+}
+
 TEST_F(RecordFromSource, ASourceWithoutAHandIsAnErrorAndWritesNothing) {
   const fs::path blank = dir_ / "blank";
   fs::create_directories(blank);
