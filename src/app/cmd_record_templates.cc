@@ -151,19 +151,18 @@ int RunRecord(const RecordOptions& options, const Config& config) {
                          : "no usable hand in any frame of " + options.camera);
   if (groups.made().empty())
     throw InputError("only " + std::to_string(groups.frames()) +
-                     " usable frame(s), fewer than "
-                     "half of --per-template " +
+                     " usable frame(s), fewer than half of --per-template " +
                      std::to_string(options.per_template));
+  // One template of all the photos says how many there were.
+  const std::string of_all = options.camera.empty() && options.per_template == 0
+                                 ? " of " + std::to_string(options.images.size())
+                                 : "";
+  const char* unit = options.camera.empty() ? " image(s)" : " frame(s)";
   // Each template's PNG, then the index naming it: a failure keeps the store whole.
   for (const GestureTemplate& made : groups.made()) {
-    const std::string file = store.Add(made);
+    const std::string file = store.Add(made);  // before the line: no half line on failure
     std::cout << options.out << "/" << file << ": template '" << options.name << "' from "
-              << made.frames
-              << (options.camera.empty() && options.per_template == 0
-                      ? " of " + std::to_string(options.images.size()) + " image(s)"
-                  : options.camera.empty() ? " image(s)"
-                                           : " frame(s)")
-              << "\n";
+              << made.frames << of_all << unit << "\n";
   }
   return 0;
 }
