@@ -5,11 +5,11 @@
 //                 [--template-runs RUNS] [--template-seed SEED] [--test-runs RUNS]
 //                 [--none-test-runs RUNS] [--miss-mosaic PNG]
 // --synth adds the synthetic-scene protocol (a few minutes); --none-templates sets how
-// many runs of no-command shapes give it rejection templates (default 0: none);
+// many runs of no-command shapes give it rejection templates (9; 0: none);
 // --test-seed the first seed of the classified runs (5000; 3000 for validation runs);
 // --none-digits adds the photos of digits 4 and 6-9 (no command) to both photo protocols
 // as rejection templates and as photos that should get no command. --template-runs and
-// --template-seed set the runs the synthetic templates come from (5 from 1000), --test-runs
+// --template-seed set the runs the synthetic templates come from (30 from 1000), --test-runs
 // and --none-test-runs how many runs are classified (4 per command, 8 of other shapes);
 // --miss-mosaic writes the templates and the misclassified synthetic frames, normalised.
 #include <algorithm>
@@ -113,7 +113,8 @@ int main(int argc, char** argv) {
                 << setup.template_runs << " runs, " << setup.per_template << " frames each), "
                 << r.none_templates << " \"none\" templates (" << setup.none_template_runs
                 << " runs of no-command shapes); " << setup.test_runs << " other runs of "
-                << setup.test_frames << " frames per command classified\n"
+                << setup.test_frames << " frames per command classified in order, scores smoothed ("
+                << "classifier.smoothing " << config.classifier.smoothing << ")\n"
                 << r.confusion.Table() << "templates (fingers, thumb):";
       for (const auto& t : r.templates)
         std::cout << " " << t.name << " " << t.fingers << "/" << t.thumb;

@@ -86,14 +86,16 @@ void ScoreNone(const GestureSample& sample, GestureClassifier& classifier, Confu
   confusion->misses.push_back(sample.path + ": none -> " + *scores.label);
 }
 
-// Classifies `sample` into `confusion`; its best score goes to `best` when given.
+// Classifies `sample` into `confusion`, through `smoother` when given (a frame of a
+// sequence); its best score goes to `best` when given.
 void Score(const GestureSample& sample, GestureClassifier& classifier, Confusion* confusion,
-           std::vector<double>* best = nullptr) {
+           std::vector<double>* best = nullptr, GestureSmoother* smoother = nullptr) {
   const int none = static_cast<int>(DefaultGestures().size());
   int predicted = none;
   GestureScores scores;
+  classifier.Classify(sample.input, &scores);
+  if (smoother) smoother->Process(&scores);
   if (!sample.input.normalized.empty()) {
-    classifier.Classify(sample.input, &scores);
     if (best) best->push_back(scores.score);
     for (int c = 0; c < none && scores.label; ++c)
       if (*scores.label == DefaultGestures()[c].command) predicted = c;
@@ -360,6 +362,7 @@ SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
     params.gesture = DefaultGestures()[c].command;
     for (int run = 0; run < setup.test_runs; ++run) {
       SceneGenerator generator(params, setup.test_seed + run);
+      GestureSmoother smoother(classifier_params);
       for (int f = 0; f < setup.test_frames; ++f) {
         generator.Render(f, &bgr, &mask, &truth);
         sample(static_cast<int>(c), &s);
@@ -367,7 +370,7 @@ SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
                  std::to_string(f) + " fingers " + std::to_string(s.input.fingers) + "/" +
                  std::to_string(TrueFingers(truth)) + " thumb " + std::to_string(s.input.thumb);
         const size_t missed = result.confusion.misses.size();
-        Score(s, classifier, &result.confusion, &result.gesture_scores);
+        Score(s, classifier, &result.confusion, &result.gesture_scores, &smoother);
         result.skin_tone_of_seed[setup.test_seed + run] = truth.skin_tone;
         auto& [correct, frames] = result.gesture_by_seed[setup.test_seed + run];
         ++frames;
@@ -381,13 +384,15 @@ SynthGestureResult SynthGestureProtocol(const HandFeatureParams& features,
   std::map<std::string, std::pair<int, int>> by_shape;
   for (int run = 0; run < setup.none_test_runs; ++run) {
     SceneGenerator generator(params, setup.test_seed + run);
+    GestureSmoother smoother(classifier_params);
     GestureDebouncer debouncer(classifier_params);
     for (int f = 0; f < setup.none_test_frames; ++f) {
       generator.Render(f, &bgr, &mask, &truth);
       sample(-1, &s);
       classifier.Classify(s.input, &scores);
+      smoother.Process(&scores);
       if (!s.input.normalized.empty()) result.none_scores.push_back(scores.score);
-      debouncer.Process(scores.label);
+      debouncer.Process(scores.label, scores.frame_label);
       const std::string shape = truth.hands.empty() ? "out of view" : truth.hands[0].pose;
       const bool commanded = debouncer.active().has_value();
       ++result.none_frames;

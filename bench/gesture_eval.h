@@ -75,14 +75,16 @@ Confusion LeaveOneOut(const std::vector<GestureSample>& samples, int per_templat
 // the generator varies them, over `backgrounds`): each command's templates come from
 // `template_runs` runs (seeds 1000+k), `per_template` frames of a run averaged into one;
 // `test_runs` other runs (seeds test_seed+k, 5000 by default) of `test_frames` frames each are
-// classified. Rejection templates ("none"): from `none_template_runs` runs (seeds 1000+k) of the
+// classified, each run's frames in order through one GestureSmoother (the scores smoothed
+// as the live pipeline smooths them; `classifier.smoothing` 0 classifies every frame on its
+// own). Rejection templates ("none"): from `none_template_runs` runs (seeds 1000+k) of the
 // generator's no-command shapes, `per_template` frames of one held shape each. Frames
 // with no gesture: `none_test_runs` runs (seeds test_seed+k) of `none_test_frames` frames of
 // those shapes, and as many frames of the bare background photos (no hand at all).
 struct SynthGestureSetup {
   std::vector<std::string> backgrounds;
-  int template_runs = 5, per_template = 6, test_runs = 4, test_frames = 40;
-  int none_template_runs = 0, none_test_runs = 8, none_test_frames = 120;
+  int template_runs = 30, per_template = 6, test_runs = 4, test_frames = 40;
+  int none_template_runs = 9, none_test_runs = 8, none_test_frames = 120;
   int template_seed = 1000;  // first seed of the template runs (gesture and none)
   // First seed of the classified runs: 5000 the test runs; another (e.g. 3000) gives
   // validation runs, disjoint from both, to choose parameters on.

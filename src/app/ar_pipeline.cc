@@ -31,6 +31,7 @@ ArPipeline::ArPipeline(const Config& config, const HandModel& hand_model, const 
                        const TemplateStore& templates, double thermal_mm_per_px)
     : pose_pipeline_(config, hand_model, camera, /*track=*/true),
       normalizer_(templates.params()),
+      smoother_(config.classifier),
       debouncer_(config.classifier),
       mapper_(config.commands),
       touch_detector_(config.touch, thermal_mm_per_px) {
@@ -53,14 +54,17 @@ void ArPipeline::Process(const Frame& frame) {
 void ArPipeline::ProcessGesture(const Frame& frame) {
   gesture_hand_ = FindGestureHand(hands(), marker_hand());
   scores_.label.reset();
+  scores_.frame_label.reset();
   scores_.score = 0;
   if (gesture_hand_ && classifier_) {
     GestureInputOf(*gesture_hand_, frame.image, &normalizer_, &gesture_input_);
     classifier_->Classify(gesture_input_, &scores_);
+    smoother_.Process(&scores_);
   } else if (!gesture_hand_) {
     gesture_input_.normalized.release();
+    smoother_.Reset();
   }
-  change_ = debouncer_.Process(scores_.label);
+  change_ = debouncer_.Process(scores_.label, scores_.frame_label);
 }
 
 void ArPipeline::ProcessThermal(double up_to_t) {

@@ -105,6 +105,7 @@ class ArPipeline {
   MarkerPosePipeline pose_pipeline_;
   HandNormalizer normalizer_;
   std::optional<GestureClassifier> classifier_;  // none without templates
+  GestureSmoother smoother_;                     // the scores over the gesture hand's frames
   GestureDebouncer debouncer_;
   CommandMapper mapper_;
   TouchDetector touch_detector_;

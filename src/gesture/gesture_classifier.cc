@@ -49,11 +49,14 @@ void GestureClassifier::Classify(const cv::Mat& normalized, int fingers, Gesture
     r = -1.0;
   }
   scores->label.reset();
+  scores->frame_label.reset();
   scores->score = -1;
   scores->none_score = -1;
+  scores->hand = false;
   if (normalized.empty() || normalized.total() != static_cast<size_t>(forms_.cols) ||
       !PearsonForm(normalized, &form_))
     return;
+  scores->hand = true;
   // r = dot(form, template form) for every template at once (eq. 8): one vectorised
   // matrix-vector product over the pre-normalised rows.
   using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
@@ -78,19 +81,45 @@ void GestureClassifier::Classify(const cv::Mat& normalized, int fingers, Gesture
         command_of_[t] < 0 ? scores->none_score : scores->by_command[command_of_[t]].second;
     best = std::max(best, std::max(-1.0, score));
   }
+  DecideGesture(params_, scores);
+  scores->frame_label = scores->label;
+}
+
+void DecideGesture(const GestureClassifierParams& params, GestureScores* scores) {
+  scores->score = -1;
+  scores->label.reset();
   for (const auto& [name, r] : scores->by_command)
     if (r > scores->score) scores->score = r, scores->label = name;
-  if (scores->score < params_.min_score ||
-      scores->score < scores->none_score + params_.reject_margin)
+  if (scores->score < params.min_score || scores->score < scores->none_score + params.reject_margin)
     scores->label.reset();
 }
 
-GestureDebouncer::Change GestureDebouncer::Process(const std::optional<std::string>& label) {
+void GestureSmoother::Process(GestureScores* scores) {
+  const size_t n = scores->by_command.size();
+  if (!scores->hand) {
+    Reset();
+    return;
+  }
+  const double w = params_.smoothing;
+  const bool fresh = smoothed_.size() != n + 1;
+  if (fresh) smoothed_.resize(n + 1);
+  auto smooth = [&](size_t k, double* r) {
+    smoothed_[k] = fresh ? *r : w * smoothed_[k] + (1 - w) * *r;
+    *r = smoothed_[k];
+  };
+  for (size_t c = 0; c < n; ++c) smooth(c, &scores->by_command[c].second);
+  smooth(n, &scores->none_score);
+  DecideGesture(params_, scores);
+}
+
+GestureDebouncer::Change GestureDebouncer::Process(const std::optional<std::string>& label,
+                                                   const std::optional<std::string>& frame_label) {
   Change change;
-  if (label == candidate_) {
+  const bool confirmed = label == frame_label || label == active_;
+  if (confirmed ? label == candidate_ : !candidate_) {
     ++held_;
   } else {
-    candidate_ = label;
+    candidate_ = confirmed ? label : std::nullopt;
     held_ = 1;
   }
   if (held_ >= (candidate_ ? frames_ : release_frames_) && candidate_ != active_) {

@@ -3,8 +3,8 @@
 // on pre-normalised vectors; a command's score is its best template's. Below the
 // rejection threshold the label is none, and so it is when a rejection template (name
 // "none": a hand shape that is no command) scores as well as the best command. A
-// debouncer turns per-frame labels into commands that start after k stable frames and
-// end cleanly.
+// smoother averages each command's score over the frames of one hand, and a debouncer
+// turns the labels into commands that start after k stable frames and end cleanly.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -30,6 +30,7 @@ struct GestureClassifierParams {
   double thumb_penalty = 0.1;     // taken off r when the thumb is out in one of template/frame
   double reject_margin = 0.0;     // a command must beat the best "none" template by this
   double solidity_penalty = 0.0;  // taken off r per unit of solidity a template differs by
+  double smoothing = 0.85;        // weight of the earlier frames in a smoothed score (0: none)
 
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
@@ -48,6 +49,9 @@ struct GestureClassifierParams {
     v("solidity_penalty", self.solidity_penalty, RealRange{0, 10},
       "score taken off per unit by which a template's outline solidity (area over convex hull) "
       "differs from the frame's");
+    v("smoothing", self.smoothing, RealRange{0, 0.99},
+      "weight of the earlier frames in each command's exponentially smoothed score over a "
+      "hand's frames (0: every frame on its own)");
   }
 };
 
@@ -58,10 +62,12 @@ struct GestureClassifierParams {
 // the palm, the count and the thumb by the fingers; the solidity tells a compact closed O
 // from a fist with one finger out whose tip was not found.
 struct GestureScores {
-  std::optional<std::string> label;                        // none when rejected
-  double score = 0;                                        // the best command's score
+  std::optional<std::string> label;        // none when rejected
+  std::optional<std::string> frame_label;  // the frame's own label (label before smoothing)
+  double score = 0;                        // the best command's score
   std::vector<std::pair<std::string, double>> by_command;  // best per command, store order
   double none_score = -1;  // the best rejection template's score (-1 when there is none)
+  bool hand = false;       // the frame had a usable hand (else every score is -1)
 };
 
 class GestureClassifier {
@@ -91,8 +97,34 @@ class GestureClassifier {
   cv::Mat form_, products_;
 };
 
+// Scores over time: while a hand stays usable, each command's score and the rejection
+// score become exponential moving averages (s = w s_before + (1 - w) r, w the smoothing
+// weight), and the label is decided again from them as the classifier decides it; a frame
+// without a usable hand starts afresh. A view that makes one frame's silhouette
+// ambiguous then does not flip the label.
+class GestureSmoother {
+ public:
+  explicit GestureSmoother(const GestureClassifierParams& params) : params_(params) {}
+
+  // `scores`: one frame's, from GestureClassifier::Classify; replaced by the smoothed ones.
+  void Process(GestureScores* scores);
+  void Reset() { smoothed_.clear(); }
+
+ private:
+  GestureClassifierParams params_;
+  std::vector<double> smoothed_;  // per command in store order, then "none"; empty: no history
+};
+
+// Sets the label and best score of `scores` from its per-command and rejection scores:
+// the best command, unless it is under min_score or not reject_margin above "none".
+void DecideGesture(const GestureClassifierParams& params, GestureScores* scores);
+
 // Per-frame labels to commands: a command starts once a label has held for k frames and
-// ends once another label (or none) has held for k frames.
+// ends once another label (or none) has held for k frames. With smoothed scores, a
+// smoothed label that the frame's own label does not confirm keeps the running command
+// if it is that command's, and is no label otherwise: a new command starts only on k
+// frames in a row that both name it, since a hand passing between two gestures can
+// hold a smoothed label for a while that no frame of its own shows for long.
 class GestureDebouncer {
  public:
   // A label starts its command after `frames` frames; no label (null) ends the active
@@ -105,7 +137,10 @@ class GestureDebouncer {
   struct Change {
     std::optional<std::string> ended, started;
   };
-  Change Process(const std::optional<std::string>& label);
+  Change Process(const std::optional<std::string>& label) { return Process(label, label); }
+  // `label` the smoothed label, `frame_label` the frame's own (GestureScores).
+  Change Process(const std::optional<std::string>& label,
+                 const std::optional<std::string>& frame_label);
   const std::optional<std::string>& active() const { return active_; }
 
  private:

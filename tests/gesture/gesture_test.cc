@@ -435,6 +435,89 @@ TEST(Debouncer, NoLabelEndsTheCommandAfterTheReleaseFrames) {
   EXPECT_FALSE(debounce.active().has_value());
 }
 
+TEST(Debouncer, ASmoothedLabelStartsACommandOnlyOnFramesThatConfirmIt) {
+  GestureDebouncer debounce(3, 1);
+  const std::optional<std::string> none, open = "zoom_in", fist = "zoom_out";
+  // The smoothed label holds zoom_in while the frames themselves show something else.
+  for (int i = 0; i < 5; ++i) EXPECT_FALSE(debounce.Process(open, fist).started);
+  EXPECT_FALSE(debounce.Process(open, none).started);
+  EXPECT_FALSE(debounce.Process(open, open).started);
+  EXPECT_FALSE(debounce.Process(open, open).started);
+  EXPECT_FALSE(debounce.Process(open, fist).started);  // three in a row are needed
+  EXPECT_FALSE(debounce.Process(open, open).started);
+  EXPECT_FALSE(debounce.Process(open, open).started);
+  EXPECT_EQ(debounce.Process(open, open).started, open);
+  // Once it runs, frames of its own smoothed label keep it, confirmed or not ...
+  for (int i = 0; i < 5; ++i) EXPECT_FALSE(debounce.Process(open, fist).ended);
+  EXPECT_EQ(debounce.active(), open);
+  // ... and another smoothed label that the frame does not confirm is no label: it ends.
+  const auto gone = debounce.Process(fist, open);
+  EXPECT_EQ(gone.ended, open);
+  EXPECT_FALSE(gone.started.has_value());
+  EXPECT_FALSE(debounce.active().has_value());
+}
+
+// One frame's scores as the classifier gives them: zoom_in, zoom_out, then "none".
+GestureScores FrameScores(double zoom_in, double zoom_out, double none) {
+  GestureScores scores;
+  scores.by_command = {{"zoom_in", zoom_in}, {"zoom_out", zoom_out}};
+  scores.none_score = none;
+  scores.hand = true;
+  return scores;
+}
+
+TEST(Smoother, AveragesScoresOverAHandsFramesAndStartsAfreshWithoutIt) {
+  GestureClassifierParams params;
+  params.smoothing = 0.75;
+  params.min_score = 0.5;
+  GestureSmoother smoother(params);
+  GestureScores s = FrameScores(0.9, 0.2, 0.1);
+  smoother.Process(&s);  // the first frame is its own average
+  EXPECT_DOUBLE_EQ(s.by_command[0].second, 0.9);
+  EXPECT_EQ(s.label, "zoom_in");
+  s = FrameScores(0.3, 0.8, 0.1);  // one frame that looks like zoom_out
+  smoother.Process(&s);
+  EXPECT_DOUBLE_EQ(s.by_command[0].second, 0.75 * 0.9 + 0.25 * 0.3);  // 0.75
+  EXPECT_DOUBLE_EQ(s.by_command[1].second, 0.75 * 0.2 + 0.25 * 0.8);  // 0.35
+  EXPECT_DOUBLE_EQ(s.score, 0.75);
+  EXPECT_EQ(s.label, "zoom_in");
+  s = FrameScores(0.2, 0.2, 0.9);  // the rejection score is smoothed too
+  smoother.Process(&s);
+  EXPECT_DOUBLE_EQ(s.none_score, 0.75 * 0.1 + 0.25 * 0.9);  // 0.3
+  EXPECT_DOUBLE_EQ(s.score, 0.75 * 0.75 + 0.25 * 0.2);      // 0.6125: still above none
+  EXPECT_EQ(s.label, "zoom_in");
+  for (int i = 0; i < 3; ++i) {
+    s = FrameScores(0.2, 0.2, 0.9);
+    smoother.Process(&s);
+  }
+  // zoom_in 0.6125 -> 0.509 -> 0.432 -> 0.374, under min_score after the second.
+  EXPECT_NEAR(s.by_command[0].second, 0.3740, 1e-4);
+  EXPECT_FALSE(s.label.has_value());
+  GestureScores lost;  // a frame without a usable hand passes untouched ...
+  smoother.Process(&lost);
+  EXPECT_FALSE(lost.label.has_value());
+  s = FrameScores(0.2, 0.8, 0.1);  // ... and the next frame is its own average again
+  smoother.Process(&s);
+  EXPECT_DOUBLE_EQ(s.by_command[1].second, 0.8);
+  EXPECT_EQ(s.label, "zoom_out");
+}
+
+TEST(Smoother, NoSmoothingLeavesTheClassifiersDecision) {
+  GestureClassifierParams params;
+  params.smoothing = 0;
+  params.reject_margin = 0.05;
+  GestureSmoother smoother(params);
+  GestureScores s = FrameScores(0.9, 0.2, 0.1);
+  smoother.Process(&s);
+  s = FrameScores(0.7, 0.6, 0.68);  // zoom_in, but not 0.05 above none
+  smoother.Process(&s);
+  EXPECT_DOUBLE_EQ(s.score, 0.7);
+  EXPECT_FALSE(s.label.has_value());
+  s = FrameScores(0.7, 0.8, 0.1);
+  smoother.Process(&s);
+  EXPECT_EQ(s.label, "zoom_out");
+}
+
 // The tool end to end: record templates from photos with the binary, classify others.
 TEST(RecordAndClassify, HeldOutPhotosGetTheirGesture) {
   const fs::path dir = fs::temp_directory_path() / "handar_record_classify";
