@@ -7,6 +7,7 @@ export CCACHE_BASEDIR ?= $(CURDIR)
 export CCACHE_NOHASHDIR ?= 1
 
 .PHONY: all deps configure build demo test bench soak eval eval-gestures eval-synth eval-pose eval-thermal eval-numpad eval-contacts clean
+.PHONY: backgrounds eval-hands eval-hands-tune
 .PHONY: test-asan fuzz tidy
 
 all: build
@@ -53,6 +54,24 @@ eval-pose: build
 	$(BUILD)/handar eval-pose --out $(POSE_EVAL)/result \
 	  --scenes $(POSE_EVAL)/smooth $(POSE_EVAL)/fast $(POSE_EVAL)/flip $(POSE_EVAL)/leave
 	$(BUILD)/handar eval-pose --static --out $(POSE_EVAL)/static-result --scenes $(POSE_EVAL)/static
+
+# The background pool (assets/background_pool.tsv): real photos from Debian packages,
+# fetched into $(BUILD)/backgrounds/{tune,test}.
+backgrounds:
+	@scripts/fetch-backgrounds.sh $(CURDIR)/$(BUILD)/backgrounds
+
+# Hand extraction and the marker pose over the pool's test half: 20 seeds never tuned on,
+# every sequence kind, the six skin tones in turn (docs/vision.md, "Evaluation").
+HANDS_EVAL = $(BUILD)/eval-hands
+eval-hands: build backgrounds
+	$(BUILD)/handar eval-hands --background $(BUILD)/backgrounds/test --seeds 500-519 \
+	  --out $(HANDS_EVAL)/test
+	$(BUILD)/handar eval-hands --seeds 500-519 --out $(HANDS_EVAL)/bundled
+
+# The same over the tuning half and the tuning seeds, for choosing settings.
+eval-hands-tune: build backgrounds
+	$(BUILD)/handar eval-hands --background $(BUILD)/backgrounds/tune --seeds 100-119 \
+	  --out $(HANDS_EVAL)/tune
 
 # Thermal touch: Kurz's Table 1 protocol on simulated sequences, ours vs the 4.2 baseline.
 eval-thermal: build

@@ -122,6 +122,7 @@ target_link_libraries(handar_models PUBLIC handar_render)
 # Synthetic scenes with ground truth: posed, rendered hands (src/synth/scene_generator.h);
 # aruco for the marker card.
 add_library(handar_scenes STATIC
+  synth/background_pool.cc
   synth/hand_pose.cc
   synth/scene_generator.cc
   synth/scene_models.cc
@@ -160,6 +161,7 @@ add_library(handar_app STATIC
   app/cmd_calibrate.cc
   app/cmd_replay.cc
   app/cmd_eval_pose.cc
+  app/cmd_eval_hands.cc
   app/cmd_touch.cc
   app/cmd_synth_thermal.cc
   app/cmd_calibrate_thermal.cc

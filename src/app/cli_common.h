@@ -51,6 +51,7 @@ void AddCalibrateHandCommand(CLI::App& app, int* exit_code);
 void AddPoseCommand(CLI::App& app, int* exit_code);
 void AddReplayCommand(CLI::App& app, int* exit_code);
 void AddEvalPoseCommand(CLI::App& app, int* exit_code);
+void AddEvalHandsCommand(CLI::App& app, int* exit_code);
 
 // --hand-model FILE, defaulting to the bundled hand model.
 void AddHandModelOption(CLI::App* command, std::string* path);

@@ -13,6 +13,7 @@
 
 #include "app/cli_common.h"
 #include "core/atomic_file.h"
+#include "synth/background_pool.h"
 #include "synth/hand_pose.h"
 #include "synth/scene_generator.h"
 
@@ -70,7 +71,7 @@ SynthParams Params(const SynthOptions& o, const Config& config) {
     p.width = w;
     p.height = h;
   }
-  p.backgrounds = o.backgrounds;
+  p.backgrounds = ResolveBackgrounds(o.backgrounds);
   if (o.frames < 1) throw InputError("synth: --frames must be at least 1");
   if (p.marker && p.gesture.size() && p.sequence != "two-hands")
     throw InputError(
@@ -95,7 +96,8 @@ int RunSynth(const SynthOptions& options, const Config& config) {
   for (int i = 0; i < options.frames; ++i) {
     char name[32], frame_name[32];
     std::snprintf(name, sizeof name, "%06d.png", i);
-    std::snprintf(frame_name, sizeof frame_name, "%06d.%s", i, options.jpeg_quality ? "jpg" : "png");
+    std::snprintf(frame_name, sizeof frame_name, "%06d.%s", i,
+                  options.jpeg_quality ? "jpg" : "png");
     generator.Render(i, &bgr, &mask, &truth);
     WritePng(bgr, options.out + "/frames/" + frame_name, options.jpeg_quality);
     WritePng(mask, options.out + "/masks/" + name);
@@ -124,12 +126,15 @@ void AddSynthCommand(CLI::App& app, int* exit_code) {
                       "(no-command shapes, labelled null); default: the left marker hand");
   command->add_option("--sequence", options->sequence,
                       "smooth|static|fast|flip|leave|two-hands (default smooth)");
-  command->add_option("--background", options->backgrounds,
-                      "background photo(s), one picked by the seed (default: assets/backgrounds)");
+  command->add_option(
+      "--background", options->backgrounds,
+      "background photo(s) or folder(s) of photos, one picked by the seed (default: "
+      "assets/backgrounds)");
   command->add_flag("--marker", options->marker, "an ArUco marker fixed in the left hand's frame");
   command->add_option("--size", options->size, "frame size WIDTHxHEIGHT (default 640x480)");
-  command->add_option("--jpeg-quality", options->jpeg_quality,
-                      "write the frames as JPEG of this quality (default: PNG)")
+  command
+      ->add_option("--jpeg-quality", options->jpeg_quality,
+                   "write the frames as JPEG of this quality (default: PNG)")
       ->check(CLI::Range(1, 100));
   command->add_option("--skin-tone", options->skin_tone,
                       "Fitzpatrick type 1-6 (default: drawn from the seed)");

@@ -9,23 +9,6 @@
 
 namespace handar {
 
-std::vector<std::string> ListImageFiles(const std::string& dir) {
-  if (!std::filesystem::is_directory(dir)) throw InputError(dir + ": no such image folder");
-  return ImageFolderSource(dir).files();
-}
-
-std::vector<std::string> ExpandImages(const std::vector<std::string>& paths) {
-  std::vector<std::string> files;
-  for (const std::string& path : paths) {
-    if (!std::filesystem::is_directory(path)) {
-      files.push_back(path);
-      continue;
-    }
-    for (std::string& file : ListImageFiles(path)) files.push_back(std::move(file));
-  }
-  return files;
-}
-
 std::unique_ptr<FrameSource> OpenImageFolder(const std::string& dir, double fps) {
   if (!std::filesystem::is_directory(dir)) throw InputError(dir + ": no such image folder");
   return std::make_unique<ImageFolderSource>(dir, fps);

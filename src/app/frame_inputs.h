@@ -9,15 +9,9 @@
 #include <vector>
 
 #include "io/frame_source.h"
+#include "io/image_io.h"  // ListImageFiles, ExpandImages
 
 namespace handar {
-
-// The image files of `dir`, sorted by name; InputError when the folder is missing or
-// holds no image.
-std::vector<std::string> ListImageFiles(const std::string& dir);
-
-// Files as given; a directory stands for its image files, sorted.
-std::vector<std::string> ExpandImages(const std::vector<std::string>& paths);
 
 // Every image file (.png .jpg .jpeg .bmp .tif .tiff) in `dir`, sorted by name; frame i
 // at t = i / fps. InputError when the folder is missing or holds no image.

@@ -1,5 +1,7 @@
 #include "io/image_io.h"
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -27,7 +29,45 @@ bool LooksTruncated(const std::string& path, uintmax_t size) {
   return tail.find("IEND") == std::string::npos;
 }
 
+bool IsImageFile(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  for (const char* known : {".png", ".jpg", ".jpeg", ".bmp", ".ppm", ".tif", ".tiff"})
+    if (ext == known) return true;
+  return false;
+}
+
 }  // namespace
+
+std::vector<std::string> ListImageFiles(const std::string& folder) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) throw InputError(folder + ": no such folder");
+  fs::directory_iterator it(folder, ec), end;
+  if (ec) throw InputError(folder + ": cannot be read (" + ec.message() + ")");
+  std::vector<std::string> files;
+  for (; it != end; it.increment(ec)) {
+    if (ec) throw InputError(folder + ": cannot be read (" + ec.message() + ")");
+    if (!it->is_directory(ec) && IsImageFile(it->path())) files.push_back(it->path().string());
+  }
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw InputError(folder + ": no image files (.png, .jpg, ...) in the folder");
+  return files;
+}
+
+std::vector<std::string> ExpandImages(const std::vector<std::string>& paths) {
+  std::vector<std::string> files;
+  for (const std::string& path : paths) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(path, ec)) {
+      files.push_back(path);
+      continue;
+    }
+    for (std::string& file : ListImageFiles(path)) files.push_back(std::move(file));
+  }
+  return files;
+}
 
 cv::Mat LoadBgrImage(const std::string& path) {
   namespace fs = std::filesystem;

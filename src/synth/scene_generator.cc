@@ -11,6 +11,7 @@
 #include "io/image_io.h"
 #include "render/gltf_model.h"
 #include "render/renderer.h"
+#include "synth/background_pool.h"
 #include "synth/hand_pose.h"
 #include "synth/scene_models.h"
 #include "synth/scene_random.h"
@@ -39,10 +40,6 @@ constexpr double kOcclusionMm = 12;
 constexpr double kShapeHoldS = 1.5, kShapeBlendS = 0.3;
 // The fist is not among them: it is the hand mouse's "O/fist" shape of zoom_out.
 const char* const kNullPoses[] = {"relaxed", "four_fingers", "thumb_up", "little_finger"};
-// Real photos; the first three hold large regions the static skin box takes for skin
-// (beige walls, brick), the last two none (tests/synth measures the hand stages on these).
-const char* const kBundledBackgrounds[] = {"home.jpg", "building.jpg", "leuven.jpg", "board.jpg",
-                                           "starry_night.jpg"};
 
 cv::Matx33d Rotation(const cv::Vec3d& axis, double deg) {
   cv::Matx33d r;
@@ -159,10 +156,8 @@ void SceneGenerator::Impl::DrawRunConstants() {
   camera.cx = (w - 1) / 2 + Uniform(Hash(seed, kCamera, 2), -0.02, 0.02) * w;
   camera.cy = (h - 1) / 2 + Uniform(Hash(seed, kCamera, 3), -0.02, 0.02) * h;
 
-  std::vector<std::string> files = params.backgrounds;
-  if (files.empty())
-    for (const char* name : kBundledBackgrounds)
-      files.push_back(DataPath(std::string("assets/backgrounds/") + name));
+  const std::vector<std::string> files =
+      params.backgrounds.empty() ? BundledBackgrounds() : params.backgrounds;
   const cv::Mat photo =
       LoadBgrImage(files[Hash(seed, kBackground, 0) % static_cast<uint64_t>(files.size())]);
   // A random crop of 1-1.6 times the frame's scale, mirrored half of the time.

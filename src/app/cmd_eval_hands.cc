@@ -1,0 +1,293 @@
+// `handar eval-hands`: hand extraction and the marker pose on synthetic scenes drawn over a
+// pool of background photos (docs/vision.md, "Evaluation"). Each run is one seed, one
+// sequence kind, one photo of the pool and one skin tone; every frame is rendered in
+// process, so nothing but the results is written: OUT/summary.json, OUT/table.md and
+// OUT/worst.png (the worst frame of each of the worst runs, with the true hand outlined
+// in green and the skin mask tinted red).
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "app/cli_common.h"
+#include "app/json_out.h"
+#include "app/pose_pipeline.h"
+#include "core/atomic_file.h"
+#include "synth/background_pool.h"
+#include "synth/detection_score.h"
+#include "synth/scene_generator.h"
+
+namespace handar {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kSequences[] = {"smooth", "static", "fast", "flip", "leave", "two-hands"};
+
+struct EvalHandsOptions {
+  std::vector<std::string> backgrounds;
+  std::string seeds = "500-519";
+  int frames = 30;
+  std::vector<std::string> sequences;
+  std::string out, hand_model;
+  int worst = 12;
+};
+
+// Counts of one group of frames (a photo, a skin tone, a sequence kind, or all).
+struct Tally {
+  int frames = 0;       // with the marker hand in view
+  int tracked = 0;      // of those, with a pose
+  int found = 0;        // a detected hand at the true palm
+  int counted = 0;      // frames with at least one extended fingertip in the image
+  int count_exact = 0;  // of those, every such tip found and nothing else
+  int false_hand = 0;   // frames with a hand reported off every true hand
+  std::vector<double> tip_errors;
+
+  void Add(const Tally& t) {
+    frames += t.frames, tracked += t.tracked, found += t.found, counted += t.counted;
+    count_exact += t.count_exact, false_hand += t.false_hand;
+    tip_errors.insert(tip_errors.end(), t.tip_errors.begin(), t.tip_errors.end());
+  }
+};
+
+double Percent(int part, int whole) { return whole > 0 ? 100.0 * part / whole : 0.0; }
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+std::pair<uint64_t, uint64_t> ParseSeeds(const std::string& text) {
+  std::istringstream in(text);
+  uint64_t first = 0, last = 0;
+  char dash = 0, rest = 0;
+  if (!(in >> first))
+    throw InputError("eval-hands: --seeds must be N or FIRST-LAST (got '" + text + "')");
+  if (!(in >> dash)) return {first, first};
+  if (dash != '-' || !(in >> last) || in >> rest || last < first)
+    throw InputError("eval-hands: --seeds must be N or FIRST-LAST (got '" + text + "')");
+  return {first, last};
+}
+
+// The worst frame of a run, kept for the mosaic.
+struct WorstFrame {
+  double badness = -1;
+  cv::Mat thumbnail;
+};
+
+cv::Mat Thumbnail(const cv::Mat& bgr, const cv::Mat& truth_mask, const cv::Mat& skin,
+                  const std::vector<Hand>& hands, const std::string& label) {
+  cv::Mat view = bgr.clone();
+  cv::Mat red(view.size(), CV_8UC3, cv::Scalar(0, 0, 255));
+  cv::Mat tinted;
+  cv::addWeighted(view, 0.55, red, 0.45, 0, tinted);
+  cv::Mat skin_full;
+  cv::resize(skin, skin_full, view.size(), 0, 0, cv::INTER_NEAREST);
+  tinted.copyTo(view, skin_full);
+  std::vector<std::vector<cv::Point>> outline;
+  cv::findContours(truth_mask.clone(), outline, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  cv::drawContours(view, outline, -1, cv::Scalar(0, 255, 0), 2);
+  for (const Hand& hand : hands)
+    for (const Fingertip& tip : hand.fingertips)
+      cv::circle(view, tip.position, 5, cv::Scalar(0, 255, 255), -1);
+  cv::Mat small;
+  cv::resize(view, small, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
+  cv::rectangle(small, {0, 0, 320, 18}, cv::Scalar(0, 0, 0), -1);
+  cv::putText(small, label, {4, 13}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255));
+  return small;
+}
+
+struct RunResult {
+  Tally tally;
+  WorstFrame worst;
+};
+
+RunResult EvaluateRun(const SynthParams& params, uint64_t seed, int frames, const Config& config,
+                      const HandModel& model, const std::string& label) {
+  SceneGenerator generator(params, seed);
+  CameraModel camera;
+  const CameraIntrinsics& k = generator.camera();
+  camera.camera_matrix = cv::Matx33d(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+  camera.image_size = {k.width, k.height};
+  MarkerPosePipeline pipeline(config, model, camera, true);
+  RunResult result;
+  cv::Mat bgr, mask, near_truth;
+  FrameTruth truth;
+  const cv::Mat grow = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(9, 9));
+  for (int i = 0; i < frames; ++i) {
+    generator.Render(i, &bgr, &mask, &truth);
+    pipeline.Process(bgr, truth.t, label);
+    const HandTruth& marker = truth.hands.front();
+    // A hand reported where no true hand is: its palm centre off every hand's mask.
+    cv::dilate(mask, near_truth, grow);
+    bool false_hand = false;
+    for (const Hand& hand : pipeline.hands()) {
+      const cv::Point p(std::clamp(cvRound(hand.palm_center.x), 0, mask.cols - 1),
+                        std::clamp(cvRound(hand.palm_center.y), 0, mask.rows - 1));
+      false_hand |= near_truth.at<uint8_t>(p) == 0;
+    }
+    Tally& t = result.tally;
+    t.false_hand += false_hand;
+    if (!marker.in_view) continue;
+    ++t.frames;
+    const bool tracked = pipeline.pose().tracked;
+    t.tracked += tracked;
+    const FrameScore s = ScoreFrame(pipeline.hands(), marker, truth.intrinsics);
+    t.found += s.hand_found;
+    const bool exact = s.hand_found && s.matched == s.expected && s.spurious == 0;
+    if (s.expected > 0) {
+      ++t.counted;
+      t.count_exact += exact;
+    }
+    t.tip_errors.insert(t.tip_errors.end(), s.tip_errors_px.begin(), s.tip_errors_px.end());
+    // Skin off the hands, as a share of the frame, orders frames of equal failures.
+    cv::Mat spill;
+    cv::Mat skin_full;
+    cv::resize(pipeline.extractor().mask(), skin_full, mask.size(), 0, 0, cv::INTER_NEAREST);
+    cv::bitwise_and(skin_full, ~near_truth, spill);
+    const double badness = 2.0 * !tracked + !exact + false_hand +
+                           static_cast<double>(cv::countNonZero(spill)) / spill.total();
+    if (badness > result.worst.badness) {
+      result.worst.badness = badness;
+      result.worst.thumbnail =
+          Thumbnail(bgr, mask, pipeline.extractor().mask(), pipeline.hands(),
+                    label + " f" + std::to_string(i) + (tracked ? "" : " lost") +
+                        (exact ? "" : " count") + (false_hand ? " false" : ""));
+    }
+  }
+  return result;
+}
+
+nlohmann::ordered_json TallyJson(const Tally& t) {
+  return {{"frames_in_view", t.frames},
+          {"pose_tracked", RoundTo(Percent(t.tracked, t.frames) / 100, 0.0001)},
+          {"hand_found", RoundTo(Percent(t.found, t.frames) / 100, 0.0001)},
+          {"count_frames", t.counted},
+          {"count_exact", RoundTo(Percent(t.count_exact, t.counted) / 100, 0.0001)},
+          {"median_tip_error_px",
+           t.tip_errors.empty() ? nlohmann::ordered_json()
+                                : nlohmann::ordered_json(RoundTo(Median(t.tip_errors), 0.01))},
+          {"false_hand_frames", t.false_hand}};
+}
+
+void TableRows(const std::string& what, const std::map<std::string, Tally>& groups,
+               std::ostringstream* table) {
+  *table << "\n| " << what
+         << " | frames | pose tracked | hand found | exact count | tip err median px | "
+            "frames with a false hand |\n|---|---|---|---|---|---|---|\n";
+  char line[256], error[32];
+  for (const auto& [name, t] : groups) {
+    std::snprintf(error, sizeof error, "%.2f", Median(t.tip_errors));
+    if (t.tip_errors.empty()) std::snprintf(error, sizeof error, "-");
+    std::snprintf(line, sizeof line, "| %s | %d | %.1f %% | %.1f %% | %.1f %% | %s | %d |\n",
+                  name.c_str(), t.frames, Percent(t.tracked, t.frames), Percent(t.found, t.frames),
+                  Percent(t.count_exact, t.counted), error, t.false_hand);
+    *table << line;
+  }
+}
+
+cv::Mat Mosaic(std::vector<WorstFrame> worst, int count) {
+  std::sort(worst.begin(), worst.end(),
+            [](const WorstFrame& a, const WorstFrame& b) { return a.badness > b.badness; });
+  worst.resize(std::min<size_t>(worst.size(), count));
+  const int columns = 4, rows = std::max<int>(1, (static_cast<int>(worst.size()) + 3) / 4);
+  cv::Mat mosaic(rows * 240, columns * 320, CV_8UC3, cv::Scalar(40, 40, 40));
+  for (size_t i = 0; i < worst.size(); ++i)
+    if (!worst[i].thumbnail.empty())
+      worst[i].thumbnail.copyTo(mosaic(cv::Rect(static_cast<int>(i % columns) * 320,
+                                                static_cast<int>(i / columns) * 240, 320, 240)));
+  return mosaic;
+}
+
+int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
+  const std::vector<std::string> photos = ResolveBackgrounds(options.backgrounds);
+  const auto [first_seed, last_seed] = ParseSeeds(options.seeds);
+  if (options.frames < 1) throw InputError("eval-hands: --frames must be at least 1");
+  std::vector<std::string> sequences = options.sequences;
+  if (sequences.empty()) sequences.assign(std::begin(kSequences), std::end(kSequences));
+  const HandModel model = LoadHandModel(options.hand_model);
+  CreateOutputDirectory(options.out);
+
+  std::map<std::string, Tally> by_photo, by_tone, by_sequence;
+  Tally all;
+  std::vector<WorstFrame> worst;
+  int run = 0;
+  const int kinds = static_cast<int>(sequences.size());
+  const int runs = static_cast<int>(last_seed - first_seed + 1) * kinds;
+  for (uint64_t seed = first_seed; seed <= last_seed; ++seed)
+    for (int kind = 0; kind < kinds; ++kind) {
+      const std::string& sequence = sequences[kind];
+      SynthParams params = config.synth;
+      params.sequence = sequence;
+      params.gesture.clear();
+      // Every photo in turn; the skin tones turn once per seed and are shifted by one from
+      // seed to seed, so that no tone stays with one sequence kind.
+      const int n = static_cast<int>(photos.size());
+      const std::string& photo = photos[run % n];
+      params.skin_tone = 1 + (run / kinds + kind) % 6;
+      params.backgrounds = {photo};
+      const std::string photo_name = fs::path(photo).filename().string();
+      const std::string label = photo_name + " " + sequence + " s" + std::to_string(seed) + " t" +
+                                std::to_string(params.skin_tone);
+      const RunResult r = EvaluateRun(params, seed, options.frames, config, model, label);
+      by_photo[photo_name].Add(r.tally);
+      by_tone["type " + std::to_string(params.skin_tone)].Add(r.tally);
+      by_sequence[sequence].Add(r.tally);
+      all.Add(r.tally);
+      worst.push_back(r.worst);
+      std::cerr << "\reval-hands: run " << ++run << "/" << runs << std::flush;
+    }
+  std::cerr << "\r";
+
+  nlohmann::ordered_json summary = {{"seeds", options.seeds},
+                                    {"frames_per_run", options.frames},
+                                    {"runs", runs},
+                                    {"photos", photos.size()}};
+  summary["all"] = TallyJson(all);
+  for (const auto& [key, groups] : {std::pair{"by_photo", &by_photo},
+                                    {"by_skin_tone", &by_tone},
+                                    {"by_sequence", &by_sequence}})
+    for (const auto& [name, t] : *groups) summary[key][name] = TallyJson(t);
+  std::ostringstream table;
+  TableRows("all", {{"all runs", all}}, &table);
+  TableRows("sequence", by_sequence, &table);
+  TableRows("skin tone", by_tone, &table);
+  TableRows("background", by_photo, &table);
+
+  const fs::path out(options.out);
+  std::vector<uchar> png;
+  cv::imencode(".png", Mosaic(worst, options.worst), png);
+  WriteFileAtomically((out / "worst.png").string(), std::string(png.begin(), png.end()));
+  WriteFileAtomically((out / "summary.json").string(), summary.dump(2) + "\n");
+  WriteFileAtomically((out / "table.md").string(), table.str());
+  std::cout << table.str();
+  return 0;
+}
+
+}  // namespace
+
+void AddEvalHandsCommand(CLI::App& app, int* exit_code) {
+  auto common = std::make_shared<CommonOptions>();
+  auto options = std::make_shared<EvalHandsOptions>();
+  CLI::App* command = AddCommand(
+      app, "eval-hands",
+      "hand extraction and the marker pose on synthetic scenes over a pool of photos", common,
+      exit_code, [options](const Config& config) { return RunEvalHands(*options, config); });
+  command->add_option("--background", options->backgrounds,
+                      "background photo(s) or folder(s) of photos (default: assets/backgrounds)");
+  command->add_option("--seeds", options->seeds, "seed or FIRST-LAST (default 500-519)");
+  command->add_option("--frames", options->frames, "frames per run (default 30)");
+  command->add_option("--sequence", options->sequences,
+                      "sequence kind(s) (default: smooth static fast flip leave two-hands)");
+  command->add_option("--worst", options->worst,
+                      "frames in the mosaic of the worst runs (default 12)");
+  command->add_option("--out", options->out, "folder for summary.json, table.md, worst.png")
+      ->required();
+  AddHandModelOption(command, &options->hand_model);
+}
+
+}  // namespace handar

@@ -1,0 +1,20 @@
+// Background photos for synthetic scenes: `--background` takes photos and folders of
+// photos alike (a pool), and every photo is checked before anything is rendered, so a
+// bad file ends a run before it has written a frame.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace handar {
+
+// The photos named by `paths`: a file is itself, a folder its image files (sorted by
+// name), in the order given; no paths: the bundled photos of assets/backgrounds. Every
+// photo is decoded once; InputError names the first folder without images, the first
+// file that is not a colour image, or a photo smaller than 64 px on a side.
+std::vector<std::string> ResolveBackgrounds(const std::vector<std::string>& paths);
+
+// The bundled photos of assets/backgrounds (paths), without checking them.
+std::vector<std::string> BundledBackgrounds();
+
+}  // namespace handar

@@ -1,0 +1,98 @@
+// Background pools as a user gives them (`handar synth --background DIR`) and `handar
+// eval-hands` over one: a folder is its photos in name order, a bad folder or photo is one
+// error line before anything is written, and the evaluation's tables count the frames.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/paths.h"
+#include "support/cli_test.h"
+
+namespace handar {
+namespace {
+
+namespace fs = std::filesystem;
+using test::Slurp;
+
+class PoolCli : public test::CliTest {
+ protected:
+  // A pool of two bundled photos (copied) in dir_/pool.
+  fs::path Pool() const {
+    const fs::path pool = dir_ / "pool";
+    fs::create_directories(pool);
+    for (const char* name : {"starry_night.jpg", "board.jpg"})
+      fs::copy_file(DataPath(std::string("assets/backgrounds/") + name), pool / name);
+    return pool;
+  }
+};
+
+TEST_F(PoolCli, AFolderIsItsPhotosInNameOrder) {
+  const fs::path pool = Pool();
+  const std::string options = " --frames 2 --seed 5";
+  ASSERT_EQ(Handar("synth --out " + Path("by_folder") + " --background " + pool.string() + options)
+                .exit_code,
+            0);
+  ASSERT_EQ(
+      Handar("synth --out " + Path("by_files") + " --background " + (pool / "board.jpg").string() +
+             " " + (pool / "starry_night.jpg").string() + options)
+          .exit_code,
+      0);
+  EXPECT_EQ(Slurp(dir_ / "by_folder" / "frames" / "000001.png"),
+            Slurp(dir_ / "by_files" / "frames" / "000001.png"));
+  EXPECT_FALSE(Slurp(dir_ / "by_folder" / "gt.jsonl").empty());
+}
+
+TEST_F(PoolCli, BadPoolsAreOneErrorLineAndWriteNothing) {
+  fs::create_directories(dir_ / "empty");
+  test::WriteFile(dir_ / "empty" / "notes.txt", "no photos here\n");
+  fs::create_directories(dir_ / "fake");
+  test::WriteFile(dir_ / "fake" / "photo.jpg", "this is text, not a JPEG\n");
+  fs::create_directories(dir_ / "tiny");
+  cv::imwrite((dir_ / "tiny" / "small.png").string(),
+              cv::Mat(32, 32, CV_8UC3, cv::Scalar(9, 9, 9)));
+  const std::pair<const char*, const char*> cases[] = {
+      {"empty", "no image files"}, {"fake", "photo.jpg"}, {"tiny", "too small"}};
+  for (const auto& [folder, mentions] : cases)
+    for (const std::string command : {"synth --frames 1", "eval-hands --frames 1 --seeds 1"}) {
+      const fs::path out = dir_ / (std::string("out_") + folder);
+      ExpectInputError(
+          command + " --out " + out.string() + " --background " + (dir_ / folder).string(),
+          mentions);
+      EXPECT_FALSE(fs::exists(out)) << command << " " << folder;
+    }
+  ExpectInputError("eval-hands --seeds 9-3 --out " + Path("out_seeds"), "--seeds");
+  EXPECT_FALSE(fs::exists(dir_ / "out_seeds"));
+}
+
+TEST_F(PoolCli, EvalHandsCountsTheFramesOfEveryRun) {
+  const fs::path pool = Pool();
+  // Two seeds, two kinds: four runs of 3 frames, the two photos in turn; the skin tones of
+  // seed 3 are types 1 and 2, those of seed 4 shifted by one, types 2 and 3.
+  ASSERT_EQ(
+      Run("eval-hands --background " + pool.string() +
+          " --seeds 3-4 --sequence static --sequence smooth --frames 3 --out " + Path("eval")),
+      0)
+      << err_;
+  const nlohmann::json summary = nlohmann::json::parse(Slurp(dir_ / "eval" / "summary.json"));
+  EXPECT_EQ(summary["runs"], 4);
+  EXPECT_EQ(summary["all"]["frames_in_view"], 12);
+  EXPECT_EQ(summary["by_photo"]["board.jpg"]["frames_in_view"], 6);
+  EXPECT_EQ(summary["by_photo"]["starry_night.jpg"]["frames_in_view"], 6);
+  EXPECT_EQ(summary["by_sequence"]["static"]["frames_in_view"], 6);
+  ASSERT_EQ(summary["by_skin_tone"].size(), 3u);
+  EXPECT_EQ(summary["by_skin_tone"]["type 1"]["frames_in_view"], 3);
+  EXPECT_EQ(summary["by_skin_tone"]["type 2"]["frames_in_view"], 6);
+  EXPECT_EQ(summary["by_skin_tone"]["type 3"]["frames_in_view"], 3);
+  // Photos without skin-coloured regions: the hand is found in every frame.
+  EXPECT_EQ(summary["all"]["hand_found"], 1.0);
+  EXPECT_NE(out_.find("| all runs | 12 |"), std::string::npos) << out_;
+  EXPECT_EQ(Slurp(dir_ / "eval" / "table.md"), out_);
+  const cv::Mat mosaic = cv::imread((dir_ / "eval" / "worst.png").string());
+  EXPECT_EQ(mosaic.cols, 4 * 320);
+  EXPECT_EQ(mosaic.rows, 240);
+}
+
+}  // namespace
+}  // namespace handar
