@@ -20,12 +20,20 @@ namespace {
 // A realistic frame: an open right hand (palm radius ~1/9 of the height) in skin tone
 // with sensor noise over a real room photo. A pale hand (Cr 137, Y 219), over the circuit
 // board photo, is segmented twice, the second time with the bright-skin bound (over the
-// room photo that bound would join the room's bright walls to the thumb).
-cv::Mat BenchFrame(cv::Size size, bool pale = false) {
+// room photo that bound would join the room's bright walls to the thumb). The hand before
+// a beige wall (the room photo's left 60 % painted a brighter skin colour, which the box
+// takes for skin) is one region with the wall until the edge cut parts them.
+enum class BenchScene { kRoom, kPale, kSkinWall };
+
+cv::Mat BenchFrame(cv::Size size, BenchScene scene = BenchScene::kRoom) {
+  const bool pale = scene == BenchScene::kPale;
   const std::string photo =
       pale ? "assets/backgrounds/board.jpg" : "assets/backgrounds/building.jpg";
-  const cv::Mat background = cv::imread(DataPath(photo));
+  cv::Mat background = cv::imread(DataPath(photo));
   if (background.empty()) throw std::runtime_error("bench: " + photo + " missing");
+  if (scene == BenchScene::kSkinWall)
+    background(cv::Rect(0, 0, background.cols * 3 / 5, background.rows)) =
+        cv::Scalar(150, 182, 226);
   SilhouetteSpec spec;
   spec.size = size;
   spec.palm_radius = size.height / 9.0;
@@ -57,15 +65,20 @@ void Segmentation(benchmark::State& state, cv::Size size, const HandFeatureParam
 }
 
 void HandFeatures(benchmark::State& state, cv::Size size, const HandFeatureParams& params,
-                  bool pale) {
-  const cv::Mat frame = BenchFrame(size, pale);
-  HandFeatureExtractor extractor(params);
+                  BenchScene scene) {
+  const cv::Mat frame = BenchFrame(size, scene);
+  // The wall frame measures the edge cut, at its measured gate where the config has it off.
+  HandFeatureParams used = params;
+  if (scene == BenchScene::kSkinWall && used.skin.edge_cut_area >= 1)
+    used.skin.edge_cut_area = 0.35;
+  HandFeatureExtractor extractor(used);
   std::vector<Hand> hands;
   for (auto _ : state) {
     extractor.Process(frame, &hands);
     benchmark::DoNotOptimize(hands.data());
   }
-  if (hands.empty() || hands[0].fingertips.size() != 5)
+  if (std::none_of(hands.begin(), hands.end(),
+                   [](const Hand& hand) { return hand.fingertips.size() == 5; }))
     state.SkipWithError("the bench frame's hand was not detected with five fingers");
 }
 
@@ -125,9 +138,12 @@ void RegisterVisionBenchmarks(const HandFeatureParams& params, int repetitions) 
         {"reference_cvtcolor", [s, params](benchmark::State& st) { Reference(st, s, params); }},
         {"skin_segmentation", [s, params](benchmark::State& st) { Segmentation(st, s, params); }},
         {"hand_features",
-         [s, params](benchmark::State& st) { HandFeatures(st, s, params, false); }},
+         [s, params](benchmark::State& st) { HandFeatures(st, s, params, BenchScene::kRoom); }},
         {"hand_features_pale",
-         [s, params](benchmark::State& st) { HandFeatures(st, s, params, true); }}};
+         [s, params](benchmark::State& st) { HandFeatures(st, s, params, BenchScene::kPale); }},
+        {"hand_features_skin_wall", [s, params](benchmark::State& st) {
+           HandFeatures(st, s, params, BenchScene::kSkinWall);
+         }}};
     for (const auto& [stage, fn] : stages) {
       benchmark::RegisterBenchmark((std::string(stage) + "/" + name).c_str(), fn)
           ->Unit(benchmark::kMillisecond)

@@ -4,6 +4,8 @@
 // process, so nothing but the results is written: OUT/summary.json, OUT/table.md and
 // OUT/worst.png (the worst frame of each of the worst runs, with the true hand outlined
 // in green and the skin mask tinted red).
+#include <unistd.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -215,6 +217,7 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
   std::map<std::string, Tally> by_photo, by_tone, by_sequence;
   Tally all;
   std::vector<WorstFrame> worst;
+  const bool progress = isatty(STDERR_FILENO) != 0;
   int run = 0;
   const int kinds = static_cast<int>(sequences.size());
   const int runs = static_cast<int>(last_seed - first_seed + 1) * kinds;
@@ -239,9 +242,10 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
       by_sequence[sequence].Add(r.tally);
       all.Add(r.tally);
       worst.push_back(r.worst);
-      std::cerr << "\reval-hands: run " << ++run << "/" << runs << std::flush;
+      ++run;
+      if (progress) std::cerr << "\reval-hands: run " << run << "/" << runs << std::flush;
     }
-  std::cerr << "\r";
+  if (progress) std::cerr << "\n";
 
   nlohmann::ordered_json summary = {{"seeds", options.seeds},
                                     {"frames_per_run", options.frames},

@@ -59,6 +59,22 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands)
     segmenter_.ProcessBright(*input, &mask_);
     FindHands(*input, hands);
   }
+  // A largest region this big is a hand joined to skin-coloured surroundings: cut along
+  // the luminance edges and look again. What is still that big is the surroundings (no hand
+  // the cut leaves alone is): it is taken out, and the hands are found in what remains.
+  const double too_big = segmenter_.params().edge_cut_area * static_cast<double>(input->total());
+  if (!hands->empty() && segmenter_.params().edge_cut_area < 1 && hands->front().area > too_big) {
+    segmenter_.CutEdges(*input, &mask_);
+    FindHands(*input, hands);
+    bool removed = false;
+    for (const Hand& hand : *hands)
+      if (hand.area > too_big) {
+        cv::drawContours(mask_, std::vector<std::vector<cv::Point>>{hand.contour}, 0, cv::Scalar(0),
+                         cv::FILLED);
+        removed = true;
+      }
+    if (removed) FindHands(*input, hands);
+  }
   if (segmenter_.params().adaptive && !hands->empty()) {
     // The confident core: well inside the palm, away from edges and shadows.
     extractor_.CoreMask(0, 0.5, hands->front().palm_radius, &core_);

@@ -170,6 +170,14 @@ void SkinSegmenter::Segment(const cv::Mat& bgr, const Box& box, cv::Mat* mask) {
   CleanUp(bgr.rows, mask, &scratch_);
 }
 
+void SkinSegmenter::CutEdges(const cv::Mat& bgr, cv::Mat* mask) {
+  CV_Assert(bgr.type() == CV_8UC3 && mask->size() == bgr.size());
+  cv::cvtColor(bgr, luma_, cv::COLOR_BGR2GRAY);
+  cv::Canny(luma_, edges_, params_.edge_low, params_.edge_high, 3, true);
+  if (params_.edge_width > 0) SquareDilate(params_.edge_width, &edges_, &scratch_);
+  cv::subtract(*mask, edges_, *mask);
+}
+
 void SkinSegmenter::Process(const cv::Mat& bgr, cv::Mat* mask) {
   Box box = box_;
   if (bright_gated()) box.bright_cr_min = box.cr_min;  // until a pale hand is seen

@@ -54,6 +54,14 @@ struct SkinParams {
   int bright_extension = 3;
   int bright_luma = 210;
   double bright_pale_fraction = 0.1;
+  // Luminance edges (beyond the paper): when the largest skin region covers more than
+  // edge_cut_area of the frame (a hand joined to a skin-coloured wall, face or table), skin
+  // pixels on a Canny edge of the luminance, grown by edge_width px, are cut from the mask,
+  // so the hand is its own region wherever its outline shows in the luminance. A hand alone
+  // is left whole: the creases and touching fingers of a real hand are edges too.
+  double edge_cut_area = 0.35;            // 1: off
+  double edge_low = 40, edge_high = 100;  // Canny hysteresis thresholds (L2 gradient)
+  int edge_width = 1;
 
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
@@ -90,6 +98,11 @@ struct SkinParams {
     v("bright_pale_fraction", self.bright_pale_fraction, RealRange{0, 1},
       "share of the largest hand's pixels bright and in the pale band that turns the bright bound "
       "on (0: always on)");
+    v("edge_cut_area", self.edge_cut_area, RealRange{0, 1},
+      "share of the frame the largest skin region must exceed for the edge cut (1: off)");
+    v("edge_low", self.edge_low, RealRange{0, 1000}, "Canny low threshold of the edge cut");
+    v("edge_high", self.edge_high, RealRange{0, 1000}, "Canny high threshold of the edge cut");
+    v("edge_width", self.edge_width, IntRange{0, 8}, "half-width the edges are grown by, px");
   }
   void CheckConsistency(const std::string& section) const;
 };
@@ -106,6 +119,8 @@ class SkinSegmenter {
   void Process(const cv::Mat& bgr, cv::Mat* mask);
   // Process() with the bright bound, for frames in which BrightEdgeShare() finds a pale hand.
   void ProcessBright(const cv::Mat& bgr, cv::Mat* mask);
+  // The edge cut: skin of `mask` (Process()'s output for `bgr`) on luminance edges removed.
+  void CutEdges(const cv::Mat& bgr, cv::Mat* mask);
   // Whether the bright bound waits for a pale hand.
   bool bright_gated() const {
     return params_.bright_extension > 0 && params_.bright_pale_fraction > 0;
@@ -162,6 +177,7 @@ class SkinSegmenter {
   SkinParams params_;
   Box box_{};
   cv::Mat scratch_;
+  cv::Mat luma_, edges_;                                             // the edge cut
   cv::Mat pale_storage_, pale_scratch_storage_, pale_near_storage_;  // views for pale hands
   std::vector<int> flood_;  // pixel stack of the pale hand's fill
   cv::Mat open_kernel_, close_kernel_;

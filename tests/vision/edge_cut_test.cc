@@ -1,0 +1,89 @@
+// The edge cut of the hand-feature chain (skin.edge_cut_area): a hand painted in front of
+// a skin-coloured wall, brighter than the hand, on a synthetic silhouette whose fingertips
+// are known exactly. Without the cut, hand and wall are one region that fills most of the
+// frame; with it, the hand is found alone with its five tips where they are drawn.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "synth/silhouette.h"
+#include "vision/hand_features.h"
+
+namespace handar {
+namespace {
+
+struct WallScene {
+  cv::Mat frame;
+  SilhouetteTruth truth;
+};
+
+// An open right hand whose palm overlaps the wall's edge; the wall (the left 60 % of a
+// grey frame) is in the skin box, about 40 grey levels brighter than the hand.
+WallScene HandBeforeAWall() {
+  SilhouetteSpec spec;
+  spec.palm_radius = 480 / 9.0;
+  spec.palm_center = {640 * 0.55, 480 * 0.62};
+  spec.rotation_deg = 12;
+  cv::Mat mask;
+  WallScene scene;
+  scene.truth = DrawHandSilhouette(spec, &mask);
+  cv::Mat background(480, 640, CV_8UC3, cv::Scalar(90, 90, 90));
+  background(cv::Rect(0, 0, 384, 480)) = cv::Scalar(150, 182, 226);
+  scene.frame = PaintSkin(mask, background, cv::Scalar(105, 140, 196), 3.0, 5);
+  return scene;
+}
+
+TEST(EdgeCut, AHandBeforeASkinColouredWallIsFoundAloneWithItsTips) {
+  const WallScene scene = HandBeforeAWall();
+  const double frame_area = 640.0 * 480.0;
+
+  HandFeatureParams off;
+  off.skin.edge_cut_area = 1;
+  HandFeatureExtractor joined(off);
+  std::vector<Hand> hands;
+  joined.Process(scene.frame, &hands);
+  ASSERT_FALSE(hands.empty());
+  EXPECT_GT(hands[0].area, 0.6 * frame_area);  // the wall and the hand in one region
+
+  HandFeatureParams on;
+  on.skin.edge_cut_area = 0.35;
+  HandFeatureExtractor cut(on);
+  cut.Process(scene.frame, &hands);
+  ASSERT_EQ(hands.size(), 1u);  // the wall, still larger than the gate, is dropped
+  const Hand& hand = hands[0];
+  EXPECT_LT(hand.area, 0.2 * frame_area);
+  EXPECT_LT(cv::norm(cv::Point2d(hand.palm_center) - scene.truth.palm_center), 8.0);
+  ASSERT_EQ(hand.fingertips.size(), 5u);
+  for (const cv::Point2d& tip : scene.truth.fingertips) {
+    double nearest = 1e9;
+    for (const Fingertip& found : hand.fingertips)
+      nearest = std::min(nearest, cv::norm(cv::Point2d(found.position) - tip));
+    EXPECT_LT(nearest, 4.0) << tip;
+  }
+}
+
+TEST(EdgeCut, AHandAloneIsNotCut) {
+  // The same hand over the grey frame only: the largest region is under the gate, and the
+  // mask is the one without the cut, pixel for pixel.
+  SilhouetteSpec spec;
+  spec.palm_radius = 480 / 9.0;
+  spec.palm_center = {640 * 0.55, 480 * 0.62};
+  cv::Mat mask;
+  DrawHandSilhouette(spec, &mask);
+  const cv::Mat frame = PaintSkin(mask, cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 90, 90)),
+                                  cv::Scalar(105, 140, 196), 3.0, 5);
+  HandFeatureParams off, on;
+  off.skin.edge_cut_area = 1;
+  on.skin.edge_cut_area = 0.35;
+  HandFeatureExtractor plain(off), gated(on);
+  std::vector<Hand> a, b;
+  plain.Process(frame, &a);
+  gated.Process(frame, &b);
+  ASSERT_EQ(a.size(), 1u);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_EQ(cv::countNonZero(plain.mask() != gated.mask()), 0);
+  EXPECT_EQ(a[0].fingertips.size(), b[0].fingertips.size());
+}
+
+}  // namespace
+}  // namespace handar
