@@ -18,6 +18,7 @@
 #include "app/json_out.h"
 #include "app/pose_pipeline.h"
 #include "core/atomic_file.h"
+#include "render/snapshots.h"
 #include "synth/background_pool.h"
 #include "synth/detection_score.h"
 #include "synth/scene_generator.h"
@@ -57,12 +58,6 @@ struct Tally {
 
 double Percent(int part, int whole) { return whole > 0 ? 100.0 * part / whole : 0.0; }
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
 std::pair<uint64_t, uint64_t> ParseSeeds(const std::string& text) {
   std::istringstream in(text);
   uint64_t first = 0, last = 0;
@@ -81,15 +76,14 @@ struct WorstFrame {
   cv::Mat thumbnail;
 };
 
+// `skin`: the chain's skin mask at the frame's size.
 cv::Mat Thumbnail(const cv::Mat& bgr, const cv::Mat& truth_mask, const cv::Mat& skin,
                   const std::vector<Hand>& hands, const std::string& label) {
   cv::Mat view = bgr.clone();
-  cv::Mat red(view.size(), CV_8UC3, cv::Scalar(0, 0, 255));
   cv::Mat tinted;
-  cv::addWeighted(view, 0.55, red, 0.45, 0, tinted);
-  cv::Mat skin_full;
-  cv::resize(skin, skin_full, view.size(), 0, 0, cv::INTER_NEAREST);
-  tinted.copyTo(view, skin_full);
+  cv::addWeighted(view, 0.55, cv::Mat(view.size(), CV_8UC3, cv::Scalar(0, 0, 255)), 0.45, 0,
+                  tinted);
+  tinted.copyTo(view, skin);
   std::vector<std::vector<cv::Point>> outline;
   cv::findContours(truth_mask.clone(), outline, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
   cv::drawContours(view, outline, -1, cv::Scalar(0, 255, 0), 2);
@@ -147,16 +141,15 @@ RunResult EvaluateRun(const SynthParams& params, uint64_t seed, int frames, cons
     }
     t.tip_errors.insert(t.tip_errors.end(), s.tip_errors_px.begin(), s.tip_errors_px.end());
     // Skin off the hands, as a share of the frame, orders frames of equal failures.
-    cv::Mat spill;
-    cv::Mat skin_full;
-    cv::resize(pipeline.extractor().mask(), skin_full, mask.size(), 0, 0, cv::INTER_NEAREST);
-    cv::bitwise_and(skin_full, ~near_truth, spill);
+    cv::Mat skin, spill;  // the skin mask is at working resolution (small frames upsampled)
+    cv::resize(pipeline.extractor().mask(), skin, mask.size(), 0, 0, cv::INTER_NEAREST);
+    cv::bitwise_and(skin, ~near_truth, spill);
     const double badness = 2.0 * !tracked + !exact + false_hand +
                            static_cast<double>(cv::countNonZero(spill)) / spill.total();
     if (badness > result.worst.badness) {
       result.worst.badness = badness;
       result.worst.thumbnail =
-          Thumbnail(bgr, mask, pipeline.extractor().mask(), pipeline.hands(),
+          Thumbnail(bgr, mask, skin, pipeline.hands(),
                     label + " f" + std::to_string(i) + (tracked ? "" : " lost") +
                         (exact ? "" : " count") + (false_hand ? " false" : ""));
     }
@@ -263,9 +256,7 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
   TableRows("background", by_photo, &table);
 
   const fs::path out(options.out);
-  std::vector<uchar> png;
-  cv::imencode(".png", Mosaic(worst, options.worst), png);
-  WriteFileAtomically((out / "worst.png").string(), std::string(png.begin(), png.end()));
+  WritePngAtomically(Mosaic(worst, options.worst), (out / "worst.png").string());
   WriteFileAtomically((out / "summary.json").string(), summary.dump(2) + "\n");
   WriteFileAtomically((out / "table.md").string(), table.str());
   std::cout << table.str();

@@ -53,12 +53,6 @@ cv::Vec3d Vec3(const nlohmann::json& j) {
   return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
 }
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
 struct FrameResult {
   int scene = 0, frame = 0;
   bool in_view = true;  // some of the hand is in the image
@@ -229,8 +223,7 @@ nlohmann::ordered_json SceneSummary(const std::vector<FrameResult>& results, int
 int RunEvalPose(const EvalOptions& options, const Config& config) {
   const HandModel model = LoadHandModel(options.hand_model);
   std::vector<FrameResult> results;
-  for (size_t i = 0; i < options.scenes.size(); ++i)
-    try {
+  for (size_t i = 0; i < options.scenes.size(); ++i) try {
       EvaluateScenes(options.scenes[i], static_cast<int>(i), config, model, options, &results);
     } catch (const nlohmann::json::exception& e) {  // a field missing or of the wrong type
       throw InputError((fs::path(options.scenes[i]) / "gt.jsonl").string() +

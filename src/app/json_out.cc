@@ -1,5 +1,6 @@
 #include "app/json_out.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -12,6 +13,12 @@ double RoundTo(double value, double step) {
     return std::round(value * scale) / scale;
   }
   return std::round(value / step) * step;
+}
+
+double Median(std::vector<double> values) {
+  if (values.empty()) return std::nan("");
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
 }
 
 nlohmann::ordered_json PointJson(cv::Point2f p) { return {RoundTo(p.x), RoundTo(p.y)}; }

@@ -13,6 +13,10 @@ namespace handar {
 double RoundTo(double value, double step = 0.01);
 nlohmann::ordered_json PointJson(cv::Point2f p);
 
+// The median of `values` (the upper one of an even count), NaN when there are none: the
+// figure the evaluation summaries report.
+double Median(std::vector<double> values);
+
 // One hand of the detect line: side, area, bbox, palm, palm_radius, fingertips
 // (thumb→little), plus the finger names and track ids where known.
 nlohmann::ordered_json HandJson(const Hand& hand);
