@@ -67,11 +67,7 @@ void Segmentation(benchmark::State& state, cv::Size size, const HandFeatureParam
 void HandFeatures(benchmark::State& state, cv::Size size, const HandFeatureParams& params,
                   BenchScene scene) {
   const cv::Mat frame = BenchFrame(size, scene);
-  // The wall frame measures the edge cut, at its measured gate where the config has it off.
-  HandFeatureParams used = params;
-  if (scene == BenchScene::kSkinWall && used.skin.edge_cut_area >= 1)
-    used.skin.edge_cut_area = 0.35;
-  HandFeatureExtractor extractor(used);
+  HandFeatureExtractor extractor(params);
   std::vector<Hand> hands;
   for (auto _ : state) {
     extractor.Process(frame, &hands);

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "core/image_buffer.h"
+#include "vision/square_morphology.h"
+
 namespace handar {
 namespace {
 
@@ -59,28 +62,48 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands)
     segmenter_.ProcessBright(*input, &mask_);
     FindHands(*input, hands);
   }
-  // A largest region this big is a hand joined to skin-coloured surroundings: cut along
-  // the luminance edges and look again. What is still that big is the surroundings (no hand
-  // the cut leaves alone is): it is taken out, and the hands are found in what remains.
   const double too_big = segmenter_.params().edge_cut_area * static_cast<double>(input->total());
-  if (!hands->empty() && segmenter_.params().edge_cut_area < 1 && hands->front().area > too_big) {
-    segmenter_.CutEdges(*input, &mask_);
-    FindHands(*input, hands);
-    bool removed = false;
-    for (const Hand& hand : *hands)
-      if (hand.area > too_big) {
-        cv::drawContours(mask_, std::vector<std::vector<cv::Point>>{hand.contour}, 0, cv::Scalar(0),
-                         cv::FILLED);
-        removed = true;
-      }
-    if (removed) FindHands(*input, hands);
-  }
+  if (!hands->empty() && segmenter_.params().edge_cut_area < 1 && hands->front().area > too_big)
+    CutFromSurroundings(*input, too_big, hands);
   if (segmenter_.params().adaptive && !hands->empty()) {
     // The confident core: well inside the palm, away from edges and shadows.
     extractor_.CoreMask(0, 0.5, hands->front().palm_radius, &core_);
     segmenter_.Adapt(*input, core_, hands->front().bbox.tl() - cv::Point(1, 1));
   }
   for (Hand& hand : *hands) ToInputCoordinates(&hand);
+}
+
+void HandFeatureExtractor::CutFromSurroundings(const cv::Mat& input, double too_big,
+                                               std::vector<Hand>* hands) {
+  mask_.copyTo(uncut_);
+  segmenter_.CutEdges(input, &mask_);
+  FindHands(input, hands);
+  // What is still that big is the surroundings (no hand the cut leaves alone is).
+  for (const Hand& hand : *hands)
+    if (hand.area > too_big)
+      cv::drawContours(mask_, std::vector<std::vector<cv::Point>>{hand.contour}, 0, cv::Scalar(0),
+                       cv::FILLED);
+  // The cut took edge_width px off every outline: each hand kept grows back by as much
+  // into the skin of the uncut mask, alone in a fresh mask, so it keeps its outline.
+  const int w = segmenter_.params().edge_width;
+  FindHands(input, hands);
+  SetZero(&mask_);
+  for (int i = 0; i < static_cast<int>(hands->size()); ++i) {
+    const cv::Mat& region = extractor_.region(i);
+    cv::Mat grown = GrowView(&grown_storage_, region.rows + 2 * w, region.cols + 2 * w, CV_8UC1);
+    SetZero(&grown);
+    region.copyTo(grown(cv::Rect(w, w, region.cols, region.rows)));
+    if (w > 0) SquareDilate(w, &grown, &scratch_);
+    const cv::Point origin = (*hands)[i].bbox.tl() - cv::Point(1 + w, 1 + w);
+    for (int y = std::max(0, -origin.y); y < std::min(grown.rows, mask_.rows - origin.y); ++y) {
+      const uint8_t* g = grown.ptr<uint8_t>(y);
+      const uint8_t* skin = uncut_.ptr<uint8_t>(y + origin.y);
+      uint8_t* out = mask_.ptr<uint8_t>(y + origin.y);
+      for (int x = std::max(0, -origin.x); x < std::min(grown.cols, mask_.cols - origin.x); ++x)
+        if (g[x] && skin[x + origin.x]) out[x + origin.x] = 255;
+    }
+  }
+  FindHands(input, hands);
 }
 
 void HandFeatureExtractor::FindHands(const cv::Mat& input, std::vector<Hand>* hands) {

@@ -55,6 +55,9 @@ class HandFeatureExtractor {
   // Hand regions, fingertips and finger names from mask_, in `input`'s pixels.
   void FindHands(const cv::Mat& input, std::vector<Hand>* hands);
   void ToInputCoordinates(Hand* hand) const;
+  // The edge cut (skin.edge_cut_area): mask_ cut along luminance edges, regions larger
+  // than `too_big` px dropped, the hands kept grown back to their outline; hands found.
+  void CutFromSurroundings(const cv::Mat& input, double too_big, std::vector<Hand>* hands);
 
   HandFeatureParams params_;
   SkinSegmenter segmenter_;
@@ -63,6 +66,7 @@ class HandFeatureExtractor {
   FingerIdentifier identifier_;
   LinearUpsampler upsampler_;
   cv::Mat working_, mask_, core_;
+  cv::Mat uncut_, grown_storage_, scratch_;  // the edge cut
   double scale_ = 1;
 };
 

@@ -174,6 +174,16 @@ void SkinSegmenter::CutEdges(const cv::Mat& bgr, cv::Mat* mask) {
   CV_Assert(bgr.type() == CV_8UC3 && mask->size() == bgr.size());
   cv::cvtColor(bgr, luma_, cv::COLOR_BGR2GRAY);
   cv::Canny(luma_, edges_, params_.edge_low, params_.edge_high, 3, true);
+  // The skin on either side is traced 8-connected: a diagonal step of the edge would let
+  // it through, so each step gets the pixel that makes the line 4-connected.
+  for (int y = 0; y + 1 < edges_.rows; ++y) {
+    uint8_t* top = edges_.ptr<uint8_t>(y);
+    const uint8_t* below = edges_.ptr<uint8_t>(y + 1);
+    for (int x = 0; x + 1 < edges_.cols; ++x) {
+      if (top[x] && below[x + 1] && !top[x + 1] && !below[x]) top[x + 1] = 255;
+      if (top[x + 1] && below[x] && !top[x] && !below[x + 1]) top[x] = 255;
+    }
+  }
   if (params_.edge_width > 0) SquareDilate(params_.edge_width, &edges_, &scratch_);
   cv::subtract(*mask, edges_, *mask);
 }

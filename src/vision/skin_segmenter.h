@@ -59,7 +59,7 @@ struct SkinParams {
   // pixels on a Canny edge of the luminance, grown by edge_width px, are cut from the mask,
   // so the hand is its own region wherever its outline shows in the luminance. A hand alone
   // is left whole: the creases and touching fingers of a real hand are edges too.
-  double edge_cut_area = 1;               // 1: off; docs/vision.md measures 0.35
+  double edge_cut_area = 0.35;            // 1: off
   double edge_low = 40, edge_high = 100;  // Canny hysteresis thresholds (L2 gradient)
   int edge_width = 1;
 
