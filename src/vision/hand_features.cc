@@ -62,9 +62,10 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands)
     segmenter_.ProcessBright(*input, &mask_);
     FindHands(*input, hands);
   }
+  // A region larger than edge_cut_area of the frame (never, at 1) is a hand joined to
+  // skin-coloured surroundings.
   const double too_big = segmenter_.params().edge_cut_area * static_cast<double>(input->total());
-  if (!hands->empty() && segmenter_.params().edge_cut_area < 1 && hands->front().area > too_big)
-    CutFromSurroundings(*input, too_big, hands);
+  if (!hands->empty() && hands->front().area > too_big) CutFromSurroundings(*input, too_big, hands);
   if (segmenter_.params().adaptive && !hands->empty()) {
     // The confident core: well inside the palm, away from edges and shadows.
     extractor_.CoreMask(0, 0.5, hands->front().palm_radius, &core_);

@@ -57,8 +57,9 @@ struct SkinParams {
   // Luminance edges (beyond the paper): when the largest skin region covers more than
   // edge_cut_area of the frame (a hand joined to a skin-coloured wall, face or table), skin
   // pixels on a Canny edge of the luminance, grown by edge_width px, are cut from the mask,
-  // so the hand is its own region wherever its outline shows in the luminance. A hand alone
-  // is left whole: the creases and touching fingers of a real hand are edges too.
+  // so the hand is its own region wherever its outline shows in the luminance; the hands
+  // kept then regain their outline (vision/hand_features). A hand alone is left whole: the
+  // creases and touching fingers of a real hand are edges too.
   double edge_cut_area = 0.35;            // 1: off
   double edge_low = 40, edge_high = 100;  // Canny hysteresis thresholds (L2 gradient)
   int edge_width = 1;
