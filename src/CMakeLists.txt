@@ -29,6 +29,7 @@ target_link_libraries(handar_io PUBLIC handar_core ${OpenCV_LIBS} opencv_videoio
 
 add_library(handar_vision STATIC
   vision/skin_segmenter.cc
+  vision/still_background.cc
   vision/hand_extractor.cc
   vision/fingertips.cc
   vision/finger_identity.cc

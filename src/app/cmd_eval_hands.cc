@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -97,8 +98,15 @@ cv::Mat Thumbnail(const cv::Mat& bgr, const cv::Mat& truth_mask, const cv::Mat& 
   return small;
 }
 
+// Frames since the run began, in groups: what a still camera's background model has
+// learned by then differs (vision/still_background).
+constexpr int kTimeGroups = 3;
+const char* const kTimeGroupNames[kTimeGroups] = {"frames 0-2", "frames 3-9", "frames 10-"};
+int TimeGroup(int frame) { return frame < 3 ? 0 : frame < 10 ? 1 : 2; }
+
 struct RunResult {
   Tally tally;
+  std::array<Tally, kTimeGroups> by_time;
   WorstFrame worst;
 };
 
@@ -126,9 +134,17 @@ RunResult EvaluateRun(const SynthParams& params, uint64_t seed, int frames, cons
                         std::clamp(cvRound(hand.palm_center.y), 0, mask.rows - 1));
       false_hand |= near_truth.at<uint8_t>(p) == 0;
     }
-    Tally& t = result.tally;
+    Tally frame_tally;
+    Tally& t = frame_tally;
     t.false_hand += false_hand;
-    if (!marker.in_view) continue;
+    const auto add = [&] {
+      result.tally.Add(frame_tally);
+      result.by_time[TimeGroup(i)].Add(frame_tally);
+    };
+    if (!marker.in_view) {
+      add();
+      continue;
+    }
     ++t.frames;
     const bool tracked = pipeline.pose().tracked;
     t.tracked += tracked;
@@ -140,6 +156,7 @@ RunResult EvaluateRun(const SynthParams& params, uint64_t seed, int frames, cons
       t.count_exact += exact;
     }
     t.tip_errors.insert(t.tip_errors.end(), s.tip_errors_px.begin(), s.tip_errors_px.end());
+    add();
     // Skin off the hands, as a share of the frame, orders frames of equal failures.
     cv::Mat skin, spill;  // the skin mask is at working resolution (small frames upsampled)
     cv::resize(pipeline.extractor().mask(), skin, mask.size(), 0, 0, cv::INTER_NEAREST);
@@ -207,7 +224,7 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
   const HandModel model = LoadHandModel(options.hand_model);
   CreateOutputDirectory(options.out);
 
-  std::map<std::string, Tally> by_photo, by_tone, by_sequence;
+  std::map<std::string, Tally> by_photo, by_tone, by_sequence, by_time;
   Tally all;
   std::vector<WorstFrame> worst;
   const bool progress = isatty(STDERR_FILENO) != 0;
@@ -233,6 +250,7 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
       by_photo[photo_name].Add(r.tally);
       by_tone["type " + std::to_string(params.skin_tone)].Add(r.tally);
       by_sequence[sequence].Add(r.tally);
+      for (int g = 0; g < kTimeGroups; ++g) by_time[kTimeGroupNames[g]].Add(r.by_time[g]);
       all.Add(r.tally);
       worst.push_back(r.worst);
       ++run;
@@ -247,11 +265,13 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
   summary["all"] = TallyJson(all);
   for (const auto& [key, groups] : {std::pair{"by_photo", &by_photo},
                                     {"by_skin_tone", &by_tone},
-                                    {"by_sequence", &by_sequence}})
+                                    {"by_sequence", &by_sequence},
+                                    {"by_time", &by_time}})
     for (const auto& [name, t] : *groups) summary[key][name] = TallyJson(t);
   std::ostringstream table;
   TableRows("all", {{"all runs", all}}, &table);
   TableRows("sequence", by_sequence, &table);
+  TableRows("since the run began", by_time, &table);
   TableRows("skin tone", by_tone, &table);
   TableRows("background", by_photo, &table);
 

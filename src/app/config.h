@@ -43,6 +43,7 @@ template <class Self, class F>
 void ForEachSection(Self& config, F&& f) {
   f("features", config.features);
   f("skin", config.features.skin);
+  f("background", config.features.background);
   f("hands", config.features.hands);
   f("fingertips", config.features.fingertips);
   f("identity", config.features.identity);

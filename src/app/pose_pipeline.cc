@@ -1,5 +1,7 @@
 #include "app/pose_pipeline.h"
 
+#include <cmath>
+
 #include "app/json_out.h"
 #include "vision/camera_model.h"
 
@@ -9,6 +11,18 @@ const Hand* FindMarkerHand(const std::vector<Hand>& hands, HandSide marker_side)
   for (const Hand& hand : hands)
     if (hand.side == marker_side) return &hand;
   return hands.size() == 1 ? &hands.front() : nullptr;
+}
+
+const Hand* FollowMarkerHand(const std::vector<Hand>& hands, cv::Point2f last_palm,
+                             float last_radius) {
+  const Hand* nearest = nullptr;
+  float best = last_radius;
+  for (const Hand& hand : hands) {
+    const cv::Point2f d = hand.palm_center - last_palm;
+    const float distance = std::hypot(d.x, d.y);
+    if (distance < best) best = distance, nearest = &hand;
+  }
+  return nearest;
 }
 
 MarkerPosePipeline::MarkerPosePipeline(const Config& config, const HandModel& model,
@@ -22,10 +36,13 @@ MarkerPosePipeline::MarkerPosePipeline(const Config& config, const HandModel& mo
 
 void MarkerPosePipeline::Process(const cv::Mat& frame, double t, const std::string& origin) {
   CheckFrameSize(camera_, frame.size(), origin);
-  extractor_.Process(frame, &hands_);
+  extractor_.Process(frame, &hands_, track_);
   // The estimator filters the pose itself, so the tips go in unfiltered (one lag, not two).
   if (!track_) estimator_.Reset();
-  marker_ = FindMarkerHand(hands_, marker_side_);
+  marker_ = track_ && had_marker_ ? FollowMarkerHand(hands_, last_palm_, last_radius_) : nullptr;
+  if (!marker_) marker_ = FindMarkerHand(hands_, marker_side_);
+  had_marker_ = marker_ != nullptr;
+  if (marker_) last_palm_ = marker_->palm_center, last_radius_ = marker_->palm_radius;
   PoseObservation observation;
   if (marker_)
     observation =

@@ -37,10 +37,19 @@ class MarkerPosePipeline {
   std::vector<Hand> hands_;
   const Hand* marker_ = nullptr;
   HandPose pose_;
+  // The last frame's marker hand (a sequence only): the hand found there again is the
+  // marker, whatever side it is given, so a background patch named left cannot take over.
+  bool had_marker_ = false;
+  cv::Point2f last_palm_;
+  float last_radius_ = 0;
 };
 
 // The hand used as the marker: the one of `marker_side`, else the only hand, else null.
 const Hand* FindMarkerHand(const std::vector<Hand>& hands, HandSide marker_side);
+// The hand whose palm centre is nearest `last_palm` within `last_radius` px (the marker
+// hand of the frame before, found again whatever side it is given now), else null.
+const Hand* FollowMarkerHand(const std::vector<Hand>& hands, cv::Point2f last_palm,
+                             float last_radius);
 
 // {"frame","t","tracked","rvec","tvec","reproj_px","fingertips"} plus "palm_faces_camera",
 // "inliers" and "status"; rvec/tvec/reproj_px are null when not tracked.

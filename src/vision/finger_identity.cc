@@ -69,20 +69,32 @@ float FingerIdentifier::IdentifyFingers(const Hand& hand, std::vector<Fingertip>
     order[j] = i;
   }
 
-  const int thumb_end = FindThumbEnd(angle.data(), height.data(), order.data(), n);
+  // More tips than fingers: a joined patch of background put the rest there. The five
+  // of least angular span are the hand's (the spurious ones lie beyond its fan).
+  int n_kept = n;
+  if (n > 5) {
+    int best = 0;
+    for (int w = 1; w + 5 <= n; ++w)
+      if (angle[order[w]] - angle[order[w + 4]] < angle[order[best]] - angle[order[best + 4]])
+        best = w;
+    std::copy(order.begin() + best, order.begin() + best + 5, order.begin());
+    n_kept = 5;
+  }
+  const int thumb_end = FindThumbEnd(angle.data(), height.data(), order.data(), n_kept);
   // Order thumb→little: start from the thumb's end, or the positive end if unknown.
-  if (thumb_end == 1) std::reverse(order.begin(), order.begin() + n);
+  if (thumb_end == 1) std::reverse(order.begin(), order.begin() + n_kept);
   std::array<Fingertip, kMaxFingertips> ordered;
   std::array<float, kMaxFingertips> toward_thumb{};
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < n_kept; ++i) {
     ordered[i] = tips[order[i]];
     ordered[i].finger = Finger::kUnknown;
     toward_thumb[i] = (thumb_end == 1 ? -1.0f : 1.0f) * angle[order[i]];
   }
-  std::copy(ordered.begin(), ordered.begin() + n, tips.begin());
+  std::copy(ordered.begin(), ordered.begin() + n_kept, tips.begin());
+  tips.resize(n_kept);
   if (thumb_end < 0) return 0;
   tips[0].finger = Finger::kThumb;
-  if (n <= 5) NameInOrder(toward_thumb.data() + 1, n - 1, tips.data() + 1);
+  NameInOrder(toward_thumb.data() + 1, n_kept - 1, tips.data() + 1);
   const cv::Point2f d = tips[0].position - hand.palm_center;
   const float lateral = d.x * right.x + d.y * right.y;
   return lateral == 0 ? 1e-3f : lateral;

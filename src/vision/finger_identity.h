@@ -45,7 +45,8 @@ class FingerIdentifier {
  public:
   explicit FingerIdentifier(const FingerIdentityParams& params);
 
-  // Orders each hand's fingertips thumb→little, names them when the thumb is found,
+  // Orders each hand's fingertips thumb→little (of more than five, the five of least
+  // angular span about the palm centre are kept), names them when the thumb is found,
   // and sets side and side_confidence on every hand.
   void Process(std::vector<Hand>* hands) const;
 

@@ -20,12 +20,13 @@ FingertipParams GestureFingertipParams(const HandFeatureParams& params) {
 HandFeatureExtractor::HandFeatureExtractor(const HandFeatureParams& params)
     : params_(params),
       segmenter_(params.skin),
+      background_(params.background),
       extractor_(params.hands),
       fingertips_(params.fingertips),
       gesture_fingertips_(GestureFingertipParams(params)),
       identifier_(params.identity) {}
 
-void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands) {
+void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands, bool sequence) {
   CV_Assert(bgr.type() == CV_8UC3 && !bgr.empty());
   const cv::Mat* input = &bgr;
   scale_ = 1;
@@ -35,7 +36,10 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands)
     upsampler_.Process(bgr, factor, &working_);
     input = &working_;
   }
+  sequence_ = sequence && params_.background.enabled;
+  if (sequence_) background_.Observe(*input);
   segmenter_.Process(*input, &mask_);
+  if (sequence_) background_.Remove(&mask_);
   FindHands(*input, hands);
   // A pale hand grows into the Cr levels below the box, and the hands are found again.
   bool grown = false;
@@ -51,7 +55,10 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands)
     grown |= segmenter_.GrowPaleHand(*input, extractor_.region(i), hand.bbox.tl() - cv::Point(1, 1),
                                      seed, reach, near, &mask_);
   }
-  if (grown) FindHands(*input, hands);
+  if (grown) {
+    if (sequence_) background_.Remove(&mask_);
+    FindHands(*input, hands);
+  }
   // The bright bound, when it waits for a pale hand: the frame again with it when the
   // largest hand is pale (both hands share a skin tone; a smaller region may be a patch
   // of background at the box's edge).
@@ -60,6 +67,7 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands)
                                  hands->front().bbox.tl() - cv::Point(1, 1)) >=
           segmenter_.params().bright_pale_fraction) {
     segmenter_.ProcessBright(*input, &mask_);
+    if (sequence_) background_.Remove(&mask_);
     FindHands(*input, hands);
   }
   // A region larger than edge_cut_area of the frame (never, at 1) is a hand joined to
@@ -70,6 +78,17 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands)
     // The confident core: well inside the palm, away from edges and shadows.
     extractor_.CoreMask(0, 0.5, hands->front().palm_radius, &core_);
     segmenter_.Adapt(*input, core_, hands->front().bbox.tl() - cv::Point(1, 1));
+  }
+  if (sequence_) {
+    // Hands still joined to their surroundings are not protected: that would keep the
+    // surroundings from ever being learned.
+    background_.BeginProtect();
+    for (int i = 0; i < static_cast<int>(hands->size()); ++i) {
+      const Hand& hand = (*hands)[i];
+      if (hand.area <= too_big)
+        background_.ProtectHand(hand, extractor_.region(i), hand.bbox.tl() - cv::Point(1, 1));
+    }
+    background_.Learn();
   }
   for (Hand& hand : *hands) ToInputCoordinates(&hand);
 }

@@ -14,12 +14,14 @@
 #include "vision/fingertips.h"
 #include "vision/hand_extractor.h"
 #include "vision/skin_segmenter.h"
+#include "vision/still_background.h"
 #include "vision/upsample.h"
 
 namespace handar {
 
 struct HandFeatureParams {
   SkinParams skin;
+  StillBackgroundParams background;
   HandExtractorParams hands;
   FingertipParams fingertips;
   FingerIdentityParams identity;
@@ -44,12 +46,15 @@ class HandFeatureExtractor {
  public:
   explicit HandFeatureExtractor(const HandFeatureParams& params);
 
-  // bgr: CV_8UC3. hands: coordinates in the input image's pixels.
-  void Process(const cv::Mat& bgr, std::vector<Hand>* hands);
+  // bgr: CV_8UC3. hands: coordinates in the input image's pixels. `sequence`: bgr is the
+  // next frame of a still camera's recording, whose learned background leaves the skin
+  // mask (vision/still_background); false for unrelated images.
+  void Process(const cv::Mat& bgr, std::vector<Hand>* hands, bool sequence = false);
 
   const cv::Mat& mask() const { return mask_; }  // skin mask at working resolution
   double working_scale() const { return scale_; }
   SkinSegmenter& segmenter() { return segmenter_; }
+  const StillBackground& background() const { return background_; }
 
  private:
   // Hand regions, fingertips and finger names from mask_, in `input`'s pixels.
@@ -61,6 +66,7 @@ class HandFeatureExtractor {
 
   HandFeatureParams params_;
   SkinSegmenter segmenter_;
+  StillBackground background_;
   HandExtractor extractor_;
   FingertipDetector fingertips_, gesture_fingertips_;
   FingerIdentifier identifier_;
@@ -68,6 +74,7 @@ class HandFeatureExtractor {
   cv::Mat working_, mask_, core_;
   cv::Mat uncut_, grown_storage_, scratch_;  // the edge cut
   double scale_ = 1;
+  bool sequence_ = false;
 };
 
 }  // namespace handar

@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "app/pose_pipeline.h"
 #include "support/cli_test.h"
 #include "synth/silhouette.h"
 #include "vision/camera_model.h"
@@ -211,6 +212,17 @@ TEST_F(SilhouetteRecording, BadInputIsOneClearError) {
 
 // Folded fingers leave fewer than four points (three tips + the palm is four, two + palm
 // three): those frames are not tracked, and nothing is printed as a pose.
+TEST(MarkerHand, TheHandFoundAgainNearItsLastPalmStaysTheMarkerWhateverItsSide) {
+  // The marker hand, called right in this frame, and a patch of background called left.
+  std::vector<Hand> hands(2);
+  hands[0].palm_center = {300, 300}, hands[0].palm_radius = 60, hands[0].side = HandSide::kRight;
+  hands[1].palm_center = {600, 240}, hands[1].palm_radius = 30, hands[1].side = HandSide::kLeft;
+  EXPECT_EQ(FindMarkerHand(hands, HandSide::kLeft), &hands[1]);
+  EXPECT_EQ(FollowMarkerHand(hands, {310, 290}, 60), &hands[0]);
+  EXPECT_EQ(FollowMarkerHand(hands, {590, 250}, 60), &hands[1]);  // the nearer one
+  EXPECT_EQ(FollowMarkerHand(hands, {100, 100}, 60), nullptr);    // nothing where it was
+}
+
 TEST_F(PoseCli, FewerThanFourPointsAreNotTracked) {
   CameraModel camera;
   camera.camera_matrix = cv::Matx33d(600, 0, 319.5, 0, 600, 239.5, 0, 0, 1);

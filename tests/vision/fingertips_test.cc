@@ -388,6 +388,35 @@ void CheckTwoHands(std::initializer_list<double> rotations) {
     }
 }
 
+TEST(Fingertips, OfSixTipsTheFiveOfLeastSpanAreKeptAndNamed) {
+  // The five tips of FiveTipsNameTheThumbByItsGapNotItsHeight and a sixth beyond the
+  // little finger, far out to the side and low: the corner of a skin-coloured wall
+  // joined to the hand. The five of least angular span are the hand's, named as before.
+  const std::array<std::pair<double, double>, 6> angle_height = {
+      {{95.0, -10}, {52.2, 93}, {28.0, 145}, {3.2, 179}, {-14.8, 183}, {-49.4, 130}}};
+  Hand hand;
+  hand.palm_center = {320, 300};
+  hand.palm_radius = 60;
+  hand.wrist_direction = {0, 1};
+  for (const auto& [deg, height] : angle_height) {
+    const double a = deg * M_PI / 180;
+    const double reach = std::abs(std::cos(a)) > 0.2 ? height / std::cos(a) : 200.0;
+    Fingertip tip;
+    tip.position = hand.palm_center + cv::Point2f(static_cast<float>(reach * std::sin(a)),
+                                                  static_cast<float>(-reach * std::cos(a)));
+    hand.fingertips.push_back(tip);
+  }
+  const cv::Point2f spurious = hand.fingertips[0].position;
+  std::vector<Hand> hands = {hand};
+  FingerIdentifier{FingerIdentityParams{}}.Process(&hands);
+  const std::vector<Fingertip>& tips = hands[0].fingertips;
+  ASSERT_EQ(tips.size(), 5u);
+  for (const Fingertip& tip : tips) EXPECT_GT(cv::norm(tip.position - spurious), 1.0);
+  EXPECT_EQ(tips[0].finger, Finger::kThumb);
+  EXPECT_EQ(tips[4].finger, Finger::kLittle);
+  EXPECT_EQ(hands[0].side, HandSide::kLeft);
+}
+
 TEST(Fingertips, TwoHandsInOneFrame) { CheckTwoHands({0.0, 15.0}); }
 
 TEST(Fingertips, TwoHandsWithArmsFromTheCorners) { CheckTwoHands({30.0}); }
