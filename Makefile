@@ -21,8 +21,10 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# Live with a camera, else the bundled demo input (headless without a display).
-demo: build
+# Live with a camera, else the bundled demo input (headless without a display). Builds the
+# handar binary only; `make test` (or `make build`) builds the tests, benchmarks and evaluations.
+demo: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target handar
 	$(BUILD)/handar demo --out $(BUILD)/demo
 
 test: build
@@ -99,7 +101,7 @@ clean:
 # only the executables ctest runs are built (no benchmarks, evaluations or tools).
 ASAN_BUILD ?= build-asan
 SANITIZE_FLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
-ASAN_TARGETS = handar handar_tests handar_render_tests handar_io_tests handar_synth_tests \
+ASAN_TARGETS = handar handar-bench handar_tests handar_render_tests handar_io_tests handar_synth_tests \
   handar_contacts_tests handar_alloc_tests handar_bad_input_tests handar_bad_input_fixtures \
   handar_fuzz_replay live_soak
 test-asan: deps

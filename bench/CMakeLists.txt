@@ -22,11 +22,18 @@ target_link_libraries(handar_bench_cases PUBLIC
 add_executable(handar_bench main.cc)
 target_link_libraries(handar_bench PRIVATE handar_bench_cases)
 
+# What `handar bench` runs: the cases with handar's options and its medians table. It lies
+# beside the handar binary, where the subcommand looks for it (src/app/cmd_bench.cc).
+add_executable(handar-bench bench_runner.cc)
+target_link_libraries(handar-bench PRIVATE handar_bench_cases handar_app)
+set_target_properties(handar-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+install(TARGETS handar-bench RUNTIME DESTINATION bin)
+
 add_executable(eval_sign_digits eval_main.cc)
-target_link_libraries(eval_sign_digits PRIVATE handar_app)
+target_link_libraries(eval_sign_digits PRIVATE handar_app handar_bench_cases)
 
 add_executable(eval_gestures eval_gestures_main.cc)
-target_link_libraries(eval_gestures PRIVATE handar_app)
+target_link_libraries(eval_gestures PRIVATE handar_app handar_bench_cases)
 # The foundation measured on synthetic scenes (make eval-synth).
 add_executable(eval_synth eval_synth.cc)
 target_link_libraries(eval_synth PRIVATE handar_scenes handar_vision)
@@ -38,8 +45,8 @@ add_executable(eval_numpad numpad_eval_main.cc)
 target_link_libraries(eval_numpad PRIVATE handar_bench_cases)
 # Contact maps on simulated captures (make eval-contacts).
 add_executable(eval_contacts eval_contacts.cc)
-target_link_libraries(eval_contacts PRIVATE handar_app)
+target_link_libraries(eval_contacts PRIVATE handar_app handar_bench_cases)
 # The live pipeline end to end with the off-screen render, and memory over a long run
 # (make soak; a short run in ctest).
 add_executable(live_soak live_soak.cc)
-target_link_libraries(live_soak PRIVATE handar_app)
+target_link_libraries(live_soak PRIVATE handar_app handar_bench_cases)

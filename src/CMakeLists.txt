@@ -189,7 +189,6 @@ target_link_libraries(handar_app PUBLIC
   handar_synth
   handar_thermal
   handar_io
-  handar_bench_cases
   handar_contact_capture
   CLI11::CLI11)
 # Recordings in and MP4 out (frame_inputs, replay); the ArUco comparison of eval-pose.

@@ -51,14 +51,15 @@ add_executable(handar_tests
   vision/upsample_test.cc
   vision/hand_extractor_test.cc
   vision/file_storage_test.cc)
-target_link_libraries(handar_tests PRIVATE handar_app handar_synth handar_cli_test_support
+target_link_libraries(handar_tests PRIVATE handar_app handar_bench_cases handar_synth handar_cli_test_support
   GTest::gtest GTest::gtest_main)
 target_compile_definitions(handar_tests PRIVATE
   HANDAR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   # The CLI tests run the built binary.
   HANDAR_BINARY="$<TARGET_FILE:handar>"
   HANDAR_SOURCE_ROOT="${CMAKE_SOURCE_DIR}")
-add_dependencies(handar_tests handar)
+# Cli.BenchRunsOnTheShippedDataWithoutError runs `handar bench`, which runs handar-bench.
+add_dependencies(handar_tests handar handar-bench)
 gtest_discover_tests(handar_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(render)
 add_subdirectory(io)

@@ -1,19 +1,14 @@
-// `handar bench`: the per-stage benchmarks of bench/, reported as medians over
-// repetitions, with each stage's time as a multiple of the reference pass measured in
-// the same run.
-#include <benchmark/benchmark.h>
+// `handar bench`: per-stage timings. The benchmark cases live in bench/ and are run by
+// the program handar-bench beside this binary (bench/bench_runner.cc), so the product
+// does not link them; this command checks its options and hands them over.
+#include <unistd.h>
 
-#include <iomanip>
-#include <iostream>
-#include <map>
+#include <filesystem>
+#include <string>
+#include <vector>
 
 #include "app/cli_common.h"
-#include "app/json_out.h"
-#include "bench/capture_bench.h"
-#include "bench/pose_bench.h"
-#include "bench/render_bench.h"
-#include "bench/thermal_bench.h"
-#include "bench/vision_bench.h"
+#include "core/errors.h"
 
 namespace handar {
 namespace {
@@ -24,72 +19,29 @@ struct BenchOptions {
   std::string filter = ".";
 };
 
-// Keeps the median aggregate of every benchmark, in milliseconds (with one repetition,
-// which has no aggregates, the run itself).
-class MedianCollector : public benchmark::BenchmarkReporter {
- public:
-  explicit MedianCollector(bool single_run) : single_run_(single_run) {}
-  bool ReportContext(const Context&) override { return true; }
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs) {
-      if (run.error_occurred) errors.push_back(run.benchmark_name() + ": " + run.error_message);
-      const bool median = single_run_
-                              ? run.run_type == Run::RT_Iteration
-                              : run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
-      if (median && !run.error_occurred)
-        medians.emplace_back(run.run_name.function_name, run.GetAdjustedRealTime());
-    }
-  }
-  std::vector<std::pair<std::string, double>> medians;  // in the benchmark's unit (ms)
-  std::vector<std::string> errors;
+// handar-bench in the folder of the running handar binary (build/ in a build tree, the
+// bin/ folder once installed).
+std::filesystem::path BenchRunnerPath() {
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (error) throw RuntimeFailure("bench: cannot locate the handar binary: " + error.message());
+  return self.parent_path() / "handar-bench";
+}
 
- private:
-  bool single_run_;
-};
-
-int RunBench(const BenchOptions& options, const Config& config) {
-  std::string program = "handar", filter = "--benchmark_filter=" + options.filter;
-  char* argv[] = {program.data(), filter.data()};
-  int argc = 2;
-  benchmark::Initialize(&argc, argv);
-  RegisterVisionBenchmarks(config.features, options.repetitions);
-  RegisterRenderBenchmarks(options.repetitions);
-  RegisterCaptureBenchmarks(options.repetitions);
-  RegisterPoseBenchmarks(config.pose, options.repetitions);
-  RegisterThermalBenchmarks(config.touch, options.repetitions);
-  MedianCollector collector(options.repetitions == 1);
-  benchmark::RunSpecifiedBenchmarks(&collector);
-  benchmark::ClearRegisteredBenchmarks();
-  for (const std::string& e : collector.errors) PrintError("bench: " + e);
-
-  // name is "stage/size"; the reference of a size is "reference_cvtcolor/size".
-  std::map<std::string, double> reference;
-  for (const auto& [name, ms] : collector.medians)
-    if (name.rfind("reference_", 0) == 0) reference[name.substr(name.find('/') + 1)] = ms;
-  nlohmann::ordered_json out = nlohmann::ordered_json::array();
-  for (const auto& [name, ms] : collector.medians) {
-    const std::string size = name.substr(name.find('/') + 1);
-    const double ratio = reference.count(size) ? ms / reference[size] : 0;
-    out.push_back({{"name", name},
-                   {"median_ms", RoundTo(ms, 0.0001)},
-                   {"x_reference", RoundTo(ratio, 0.01)},
-                   {"repetitions", options.repetitions}});
-  }
-  if (options.json) {
-    std::cout << nlohmann::ordered_json{{"benchmarks", out}}.dump() << std::endl;
-  } else {
-    std::cout << std::left << std::setw(32) << "stage/frame" << std::right << std::setw(12)
-              << "median ms" << std::setw(14) << "x reference"
-              << "\n";
-    for (const auto& row : out)
-      std::cout << std::left << std::setw(32) << row["name"].get<std::string>() << std::right
-                << std::setw(12) << std::fixed << std::setprecision(3)
-                << row["median_ms"].get<double>() << std::setw(14) << std::setprecision(2)
-                << row["x_reference"].get<double>() << "\n";
-    std::cout << "(medians of " << options.repetitions
-              << " repetitions; reference = one cvtColor BGR->YCrCb pass over the same frame)\n";
-  }
-  return collector.errors.empty() ? 0 : static_cast<int>(ExitCode::kRuntimeFailure);
+int RunBench(const BenchOptions& options, const std::string& config_path) {
+  const std::filesystem::path runner = BenchRunnerPath();
+  if (!std::filesystem::is_regular_file(runner))
+    throw RuntimeFailure("bench: " + runner.string() +
+                         " is not built (the benchmark cases: `make bench` builds and runs them)");
+  std::vector<std::string> args = {runner.string(), "--repetitions",
+                                   std::to_string(options.repetitions), "--filter", options.filter};
+  if (options.json) args.push_back("--json");
+  if (!config_path.empty()) args.insert(args.end(), {"--config", config_path});
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execv(argv[0], argv.data());
+  throw RuntimeFailure("bench: cannot run " + runner.string());
 }
 
 }  // namespace
@@ -97,9 +49,9 @@ int RunBench(const BenchOptions& options, const Config& config) {
 void AddBenchCommand(CLI::App& app, int* exit_code) {
   auto common = std::make_shared<CommonOptions>();
   auto options = std::make_shared<BenchOptions>();
-  CLI::App* command =
-      AddCommand(app, "bench", "per-stage timings (medians over repetitions)", common, exit_code,
-                 [options](const Config& config) { return RunBench(*options, config); });
+  CLI::App* command = AddCommand(
+      app, "bench", "per-stage timings (medians over repetitions; runs handar-bench)", common,
+      exit_code, [options, common](const Config&) { return RunBench(*options, common->config_path); });
   command->add_flag("--json", options->json, "print the results as one JSON object");
   command->add_option("--repetitions", options->repetitions, "repetitions per benchmark")
       ->check(CLI::Range(1, 100));
