@@ -6,7 +6,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 export CCACHE_BASEDIR ?= $(CURDIR)
 export CCACHE_NOHASHDIR ?= 1
 
-.PHONY: all deps configure build demo test bench soak eval eval-gestures eval-synth eval-pose eval-thermal eval-numpad eval-contacts clean
+.PHONY: all deps configure build demo demo-strip test bench soak eval eval-gestures eval-synth eval-pose eval-thermal eval-numpad eval-contacts clean
 .PHONY: backgrounds eval-hands eval-hands-tune
 .PHONY: test-asan fuzz tidy
 
@@ -26,6 +26,11 @@ build: configure
 demo: configure
 	@cmake --build $(BUILD) -j $(JOBS) --target handar
 	$(BUILD)/handar demo --out $(BUILD)/demo
+
+# The README's picture (docs/demo-strip.png): four frames of the demo's video side by side.
+demo-strip: demo
+	@cmake --build $(BUILD) -j $(JOBS) --target handar_make_demo_strip
+	$(BUILD)/tools/handar_make_demo_strip $(BUILD)/demo/demo.mp4 docs/demo-strip.png 240 12 47 100 150
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -16,7 +16,7 @@ OUT=assets/demo
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 SEED=21
-SIZE=400x300
+SIZE=640x480
 FRAMES=165
 
 # Right-hand segments by frame: [first, last] and the gesture shown.
@@ -98,11 +98,13 @@ json.dump({"name": "numpad", "widgets": keys}, open(out + "/widgets.json", "w"),
 # The simulated rig as a surface file: the thermal camera (160x120, f 200 px, 400 mm over
 # the surface, looking straight at it) sees 2 mm per pixel with surface mm = thermal px x 2,
 # the touch detector's frame above; the webcam sees the same surface (the board) tilted
-# 20 degrees, the pad's centre 350 mm away between the two arms, at about (195, 215) px.
+# 20 degrees, the pad's centre 350 mm away between the two arms, at about (0.49, 0.72) of
+# the frame's width and height (312, 344 px at 640x480).
 import math
 tilt = math.radians(-20)
 centre = (122 + 37.5, 70 + 50)
-at = ((195 - k["cx"]) * 350 / k["fx"], (215 - k["cy"]) * 350 / k["fy"], 350.0)
+pad_px = (0.4875 * k["width"], 0.7167 * k["height"])
+at = ((pad_px[0] - k["cx"]) * 350 / k["fx"], (pad_px[1] - k["cy"]) * 350 / k["fy"], 350.0)
 rotated = (centre[0], centre[1] * math.cos(tilt), centre[1] * math.sin(tilt))
 tvec = [at[i] - rotated[i] for i in range(3)]
 def matrix(rows, cols, data):

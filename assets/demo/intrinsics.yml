@@ -1,12 +1,12 @@
 %YAML:1.0
 ---
-image_width: 400
-image_height: 300
+image_width: 640
+image_height: 480
 camera_matrix: !!opencv-matrix
    rows: 3
    cols: 3
    dt: d
-   data: [ 316.097763, 0., 197.154553, 0., 316.128325, 153.46689, 0., 0., 1. ]
+   data: [ 505.756421, 0., 315.747285, 0., 505.80532, 245.847023, 0., 0., 1. ]
 distortion_coefficients: !!opencv-matrix
    rows: 5
    cols: 1

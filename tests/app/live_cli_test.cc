@@ -82,7 +82,7 @@ TEST_F(LiveCli, DemoHeadlessMatchesTheBundledGroundTruth) {
       for (size_t f = e["frame"].get<size_t>(); f < active.size(); ++f)
         if (active[f] == e["gesture"]) active[f].clear();
   }
-  // Tracked: of the frames where the left hand is in view (66.7 % measured).
+  // Tracked: of the frames where the left hand is in view (83.6 % measured).
   int in_view = 0;
   for (const auto& line : truth)
     for (const auto& hand : line["hands"])
@@ -152,8 +152,9 @@ TEST_F(LiveCli, TruncatedVideoKeepsTheFramesBefore) {
   const fs::path video = dir_ / "input.avi";
   {
     // FFmpeg's AVI muxer: frames stay readable without the index at the end.
+    const cv::Size size = cv::imread((kDemo / "frames/000000.jpg").string()).size();
     cv::VideoWriter writer(video.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
-                           30, cv::Size(400, 300));
+                           30, size);
     ASSERT_TRUE(writer.isOpened());
     for (const auto& entry : fs::directory_iterator(DemoFrames(40)))
       writer.write(cv::imread(entry.path().string()));
