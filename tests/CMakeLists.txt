@@ -50,7 +50,8 @@ add_executable(handar_tests
   vision/chamfer_distance_test.cc
   vision/upsample_test.cc
   vision/hand_extractor_test.cc
-  vision/file_storage_test.cc)
+  vision/file_storage_test.cc
+  docs/docs_test.cc)
 target_link_libraries(handar_tests PRIVATE handar_app handar_bench_cases handar_synth handar_cli_test_support
   GTest::gtest GTest::gtest_main)
 target_compile_definitions(handar_tests PRIVATE

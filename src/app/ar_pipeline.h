@@ -1,4 +1,4 @@
-// One frame of the whole AR application, the wiring of DESIGN.md's data flow in one place:
+// One frame of the whole AR application, the wiring of the data flow of docs/architecture.md in one place:
 // camera frame → skin, both hands → the left (marker) hand's pose → the right hand's
 // gesture (classifier, debounced) → the command mapper's model transform; thermal frames
 // up to the camera frame's time → touches → widget presses. Stages keep their own

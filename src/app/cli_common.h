@@ -1,6 +1,6 @@
 // What every subcommand shares: the --config option, loading the config once the
 // command line is parsed, and the error boundary that turns exceptions into the one
-// line "handar: error: ..." with the documented exit code (README, "Errors").
+// line "handar: error: ..." with the documented exit code (README, "Errors and exit codes").
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -1,5 +1,5 @@
 // `handar devices`: every /dev/video* node with its driver, name, formats, sizes and
-// rates, or "no camera found" (exit 1) when there is no capture device (README, "Cameras").
+// rates, or "no camera found" (exit 1) when there is no capture device (docs/live.md, "Capture").
 #include <iostream>
 #include <nlohmann/json.hpp>
 

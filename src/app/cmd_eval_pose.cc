@@ -1,5 +1,5 @@
 // `handar eval-pose`: the marker hand's pose against the ground truth of synthetic scenes
-// (`handar synth`, gt.jsonl of DESIGN.md), and, for scenes made with --marker, OpenCV's
+// (`handar synth`, gt.jsonl of docs/architecture.md), and, for scenes made with --marker, OpenCV's
 // ArUco pose of the marker fixed in the hand frame beside it (004 section 5, Fig. 12).
 // Writes OUT/summary.json, OUT/frames.csv, OUT/table.md and OUT/trajectories.png.
 #include <algorithm>

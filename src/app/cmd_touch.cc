@@ -1,6 +1,6 @@
 // `handar touch --thermal DIR [--mm-per-px F] [--json] [--surface SURFACE.yml [--widgets
 // LAYOUT.json]]`: touch events of a recorded thermal sequence, one per physical touch, as
-// the touch line of DESIGN.md; with a located surface each touch also carries its surface
+// the touch line of docs/architecture.md; with a located surface each touch also carries its surface
 // position ("surface_mm"), and with a widget layout a touch inside a widget is followed by
 // a press event. `--surface-mesh FILE` (or the surface file's `mesh`) maps touches onto a
 // triangle mesh instead of the plane.

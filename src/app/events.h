@@ -1,4 +1,4 @@
-// Events for other programs (DESIGN.md, "events"): one JSON object per line with "event"
+// Events for other programs (docs/architecture.md, "JSON lines"): one JSON object per line with "event"
 // and "t": pose, gesture_start / gesture_end, touch, press, lost / found. A sink sends
 // them to stdout, a file (written under a temporary name, renamed when closed, so a file
 // with its final name is whole) or a UDP port on this machine, one datagram per line.

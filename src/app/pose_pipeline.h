@@ -1,6 +1,6 @@
 // The marker hand's chain for one frame, shared by `pose`, `replay`, `detect
 // --intrinsics` and `eval-pose`: hand features → the marker hand → HandPoseEstimator
-// (which keeps the temporal state). Also the pose JSON line of DESIGN.md.
+// (which keeps the temporal state). Also the pose JSON line of docs/architecture.md.
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-// Recorded thermal sequences on disk (DESIGN.md, "Thermal sequence on disk"): a folder of
+// Recorded thermal sequences on disk (docs/architecture.md, "Files on disk"): a folder of
 // 16-bit grey PNG frames in centikelvin sorted by name, an optional meta.json
 // {"fps":F,"mm_per_px":M} and an optional timestamps.txt (one time in seconds per frame)
 // that overrides fps. The reader is a FrameSource; the writer makes the same layout with

@@ -4,7 +4,7 @@
 // binary hold both backends: the OSMesa and GLX implementations each export gl*
 // symbols, and a direct link would bind every call to whichever library loads first.
 //
-// Only src/render/ includes this header (DESIGN.md: the renderer owns GL).
+// Only src/render/ includes this header (docs/architecture.md: the renderer owns GL).
 #pragma once
 
 // Types and enums only: without GL_GLEXT_PROTOTYPES glcorearb.h declares no functions.

@@ -1,7 +1,7 @@
 // A place to draw with OpenGL 3.3 core: an off-screen OSMesa buffer (llvmpipe, for the
 // headless regression and benchmarks) or a GLFW window (live demo). The draw code is
 // the same for both; only context creation, presenting and proc-address lookup differ
-// (DESIGN.md, "Renderer").
+// (docs/renderer.md).
 //
 // One backend per process: Mesa's OSMesa and GLX share libglapi's current-context
 // state, and swapping a GLX window after an OSMesa context was made current crashes

@@ -1,6 +1,6 @@
 // A GLSL 330 core program built from a vertex and a fragment shader file, read at run
 // time (shaders/ under the data root). A missing file or a compile or link error is an
-// InputError naming the file and quoting the driver's log (STYLE.md, "rendering").
+// InputError naming the file and quoting the driver's log (docs/renderer.md).
 #pragma once
 
 #include <glm/glm.hpp>

@@ -4,7 +4,7 @@
 // chessboard's poses, here with the generator's). The detector places a tip at the end
 // of the finger's silhouette, which lies off the generator's fingertip by 1-2 mm in a
 // direction that differs per finger (the thumb, turned sideways, the most); a model of
-// the silhouette ends fits the detected tips without that bias (README "Hand model").
+// the silhouette ends fits the detected tips without that bias (docs/pose.md, "Hand model").
 #pragma once
 
 #include <array>

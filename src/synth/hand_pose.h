@@ -2,7 +2,7 @@
 // WebXR-style rig: every joint a child of the armature) from joint angles, and the hand
 // frame every stage of handar measures poses in.
 //
-// Hand frame (fixed contract, DESIGN.md "synth gt.jsonl"): millimetres; origin at the
+// Hand frame (fixed contract, docs/architecture.md, "JSON lines"): millimetres; origin at the
 // palm centre; z the palm normal pointing out of the palm (palm side); y from the palm
 // centre toward the middle finger (palm centre → middle-finger knuckle, the
 // `middle-finger-phalanx-proximal` joint, made orthogonal to z); x = y × z.

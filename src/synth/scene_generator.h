@@ -123,7 +123,7 @@ struct FrameTruth {
   int jpeg_quality = 0;  // 0: no JPEG
 };
 
-// The gt.jsonl line of `truth` (DESIGN.md contract plus "pose", "side", "visible",
+// The gt.jsonl line of `truth` (the contract of docs/architecture.md plus "pose", "side", "visible",
 // "extended", "palm_3d", "t", "hands" and the degradations); `image` is the frame's path
 // relative to the output folder.
 nlohmann::ordered_json TruthToJson(const FrameTruth& truth, const std::string& image);

@@ -22,7 +22,7 @@ struct WidgetLayout {
   std::vector<Widget> widgets;
 };
 
-// Reads a layout file (format in README, "Widgets"). A file that is missing, not JSON,
+// Reads a layout file (format in docs/thermal-touch.md, "Widgets"). A file that is missing, not JSON,
 // has unknown keys, a widget without id, an unknown kind, an empty or non-finite rectangle,
 // repeated ids or overlapping widgets is an InputError naming the file and the problem.
 WidgetLayout LoadWidgetLayout(const std::string& path);

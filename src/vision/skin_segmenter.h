@@ -2,7 +2,7 @@
 // (Cb, Cr) lies in a box; luminance is ignored so brightness changes do not matter.
 // The box printed in eq. 2 does not contain skin under eq. 1 with the usual +128
 // offset (skin has Cb < 128), so the defaults were measured on the sign-digit photos
-// (README, "Skin model"). Beyond the paper, an optional adaptive model learns the mean
+// (docs/hand-features.md, "Skin model"). Beyond the paper, an optional adaptive model learns the mean
 // and spread of (Cb, Cr) over the confident core of the hand, updated slowly, and
 // classifies with the box they give (kept inside the static box grown by a margin),
 // so it follows changing light at the same cost per pixel. Also beyond the paper, pale

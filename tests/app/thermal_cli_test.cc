@@ -1,5 +1,5 @@
 // `handar synth-thermal` and `handar touch` against their contracts: the touch JSON line
-// of DESIGN.md, byte-reproducible sequences, and one error line with exit 2 for bad
+// of docs/architecture.md, byte-reproducible sequences, and one error line with exit 2 for bad
 // thermal input, never a crash.
 #include <gtest/gtest.h>
 

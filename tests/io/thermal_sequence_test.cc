@@ -1,4 +1,4 @@
-// The thermal sequence reader and writer against the on-disk format of DESIGN.md, and
+// The thermal sequence reader and writer against the on-disk format of docs/architecture.md, and
 // every way a folder can be wrong: clear errors or skipped frames with a count.
 #include "io/thermal_sequence.h"
 

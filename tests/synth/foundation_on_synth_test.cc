@@ -1,7 +1,7 @@
 // The foundation's hand features and fingertip tracker measured on synthetic scenes with
 // exact ground truth (small versions of `make eval-synth`): fingertip error in pixels,
 // detection rate, palm-centre agreement and id swaps. The thresholds are the figures
-// reached today with some margin; README lists the full evaluation.
+// reached today with some margin; docs/hand-features.md lists the full evaluation.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -110,7 +110,7 @@ int FramesWithTheirFingers(const SynthParams& params, uint64_t seed, const SkinP
 TEST(FoundationOnSynth, GestureShapesShowTheirFingerCounts) {
   // The right hand in each command's shape: the detector's tips are exactly the extended
   // fingers (reached: every frame for these four; zoom_out, with no finger held out, gets
-  // spurious tips on about half of its frames, see README).
+  // spurious tips on about half of its frames, see docs/hand-features.md).
   for (const char* gesture : {"zoom_in", "rotate_x", "rotate_y", "rotate_z"}) {
     SynthParams p = MarkerScene(3);
     p.gesture = gesture;
@@ -123,7 +123,7 @@ TEST(FoundationOnSynth, APaleHandKeepsItsFingers) {
   // levels below the box's cr_min, so the box alone leaves them ragged and the detector
   // finds tips along them. By default the frame is segmented again with the bright bound
   // (skin.bright_extension, as the hand is pale); grown into those levels instead
-  // (skin.pale_extension, off by default: README "Pale skin" says why) they are whole too.
+  // (skin.pale_extension, off by default: docs/hand-features.md, "Pale and bright skin", says why) they are whole too.
   SkinParams box;
   box.bright_extension = 0;
   SkinParams grow = box;

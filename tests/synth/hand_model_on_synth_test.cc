@@ -22,7 +22,7 @@ TEST(BundledHandModel, HoldsTheDetectedTipsOfTheSyntheticHand) {
   for (int f = 0; f < 5; ++f) {
     // The file keeps 1e-3 mm; rendering and detection are deterministic.
     EXPECT_LT((model.fingertips[f] - fit.model.fingertips[f]).norm(), 0.01) << "finger " << f;
-    // Measured: 47-61 views per finger, RMS 0.9-3.3 px (README "Hand model").
+    // Measured: 47-61 views per finger, RMS 0.9-3.3 px (docs/pose.md, "Hand model").
     EXPECT_GE(fit.rays[f], 10) << "finger " << f;
     EXPECT_LT(fit.rms_px[f], 6.0) << "finger " << f;
   }

@@ -67,7 +67,7 @@ TEST(HandPose, OnePixelNoiseStaysWithinTwoDegreesAndTwoPercent) {
 // One wrong finger or palm point among five tips and the palm centre. (A wrong thumb, the
 // one tip far off the palm plane, can be absorbed by a tilted pose; and the four points
 // left after dropping the wrong one are nearly planar, so without a previous pose the
-// mirrored planar solution sometimes wins: figures in README.)
+// mirrored planar solution sometimes wins: figures in docs/pose.md.)
 TEST(HandPose, AWrongFingertipIsLeftOut) {
   const HandModel model = DefaultModel();
   const CameraModel camera = TestCamera();

@@ -483,7 +483,7 @@ struct PaleScene {
   }
 };
 
-// The pale-hand growth on (off by default, README "Pale skin"): 3 levels below cr_min.
+// The pale-hand growth on (off by default, docs/hand-features.md, "Pale and bright skin"): 3 levels below cr_min.
 SkinParams PaleGrowth() {
   SkinParams params;
   params.pale_extension = 3;
