@@ -100,7 +100,7 @@ soak: build
 clean:
 	rm -rf $(BUILD)
 
-# Hardening (README "Hardening"). The whole suite under AddressSanitizer and
+# Hardening (docs/hardening.md). The whole suite under AddressSanitizer and
 # UndefinedBehaviorSanitizer in its own build directory; suppressions in .sanitizers/.
 # -O1 (not the release -O2) halves the compile time and keeps sanitizer stacks exact;
 # only the executables ctest runs are built (no benchmarks, evaluations or tools).
@@ -134,5 +134,8 @@ fuzz: deps
 	scripts/run-fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
 # clang-tidy over src/ with the checks of .clang-tidy (each with its reason); any finding fails.
-tidy: configure
-	run-clang-tidy -p $(BUILD) -j $(JOBS) -quiet '$(CURDIR)/src/.*\.cc$$'
+# Its own build directory, configured file by file (no unity sources) for the compile commands.
+TIDY_BUILD ?= build-tidy
+tidy: deps
+	@cmake -S . -B $(TIDY_BUILD) $(CMAKE_FLAGS) -DHANDAR_UNITY_BUILD=OFF >/dev/null
+	run-clang-tidy -p $(TIDY_BUILD) -j $(JOBS) -quiet '$(CURDIR)/src/.*\.cc$$'

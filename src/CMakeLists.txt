@@ -1,3 +1,14 @@
+# Each library compiles as unity sources of up to 8 files (CMake's UNITY_BUILD), so the
+# heavy headers (OpenCV, Eigen, nlohmann-json, CLI11) are parsed and instantiated once per
+# batch instead of once per file: about half the compile time of a cold build of handar.
+# A file's helpers in its anonymous namespace must therefore not clash with another
+# file's of the same library. HANDAR_UNITY_BUILD=OFF compiles file by file (make tidy).
+option(HANDAR_UNITY_BUILD "compile each library of src/ as unity batches" ON)
+set(CMAKE_UNITY_BUILD ${HANDAR_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+# Compiled on their own: helpers that share a name with another file's of their library.
+set_source_files_properties(vision/fingertips.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+
 configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/core/version.h @ONLY)
 
 add_library(handar_core STATIC

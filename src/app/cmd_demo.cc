@@ -21,11 +21,6 @@ struct DemoOptions {
   int64_t frames = 0;
 };
 
-bool HasDisplay() {
-  const char* display = std::getenv("DISPLAY");
-  return display && *display;
-}
-
 int RunDemo(const DemoOptions& options, const Config& config) {
   const std::string input = options.input.empty() ? DataPath("assets/demo") : options.input;
   LiveOptions live;

@@ -17,7 +17,7 @@ struct DetectOptions {
   std::string intrinsics, hand_model;  // with intrinsics: the marker hand's pose too
 };
 
-void PrintSummary(const std::string& path, const std::vector<Hand>& hands, double ms) {
+void PrintDetectSummary(const std::string& path, const std::vector<Hand>& hands, double ms) {
   std::cout << path << ": " << hands.size() << " hand(s)";
   for (const Hand& hand : hands)
     std::cout << "; " << HandSideName(hand.side) << " hand, " << hand.fingertips.size()
@@ -58,7 +58,7 @@ int RunDetect(const DetectOptions& options, const Config& config) {
       }
       std::cout << line.dump() << "\n";
     } else {
-      PrintSummary(path, hands, ms);
+      PrintDetectSummary(path, hands, ms);
     }
   });
 }

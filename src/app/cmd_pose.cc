@@ -1,5 +1,5 @@
 // `handar pose`: the pose of the marker hand in every frame of a recording, one JSON
-// line per frame (DESIGN.md) or one summary line.
+// line per frame (docs/architecture.md, "JSON lines") or one summary line.
 #include <iostream>
 
 #include "app/cli_common.h"
@@ -16,7 +16,7 @@ struct PoseOptions {
   bool json = false;
 };
 
-void PrintSummary(int64_t frame, const HandPose& pose) {
+void PrintPoseSummary(int64_t frame, const HandPose& pose) {
   std::cout << "frame " << frame << ": ";
   if (!pose.tracked) {
     std::cout << "not tracked (" << PoseStatusName(pose.status) << ")\n";
@@ -40,7 +40,7 @@ int RunPose(const PoseOptions& options, const Config& config) {
       std::cout << PoseJson(frame.index, frame.t, pipeline.pose(), pipeline.marker_hand()).dump()
                 << "\n";
     else
-      PrintSummary(frame.index, pipeline.pose());
+      PrintPoseSummary(frame.index, pipeline.pose());
   }
   if (!source->EndReason().empty()) throw RuntimeFailure(source->EndReason());
   return 0;

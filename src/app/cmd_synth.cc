@@ -42,7 +42,7 @@ void WritePng(const cv::Mat& image, const std::string& path, int jpeg_quality = 
   WriteFileAtomically(path, std::string(png.begin(), png.end()));
 }
 
-void ShowProgress(int done, int total, double seconds) {
+void ShowSynthProgress(int done, int total, double seconds) {
   constexpr int kWidth = 30;
   const int filled = total > 0 ? done * kWidth / total : kWidth;
   std::fprintf(stderr, "\r[%s%s] %d/%d frames  %.1f fps", std::string(filled, '#').c_str(),
@@ -103,7 +103,7 @@ int RunSynth(const SynthOptions& options, const Config& config) {
     WritePng(mask, options.out + "/masks/" + name);
     lines += TruthToJson(truth, std::string("frames/") + frame_name).dump() + "\n";
     if (progress)
-      ShowProgress(i + 1, options.frames,
+      ShowSynthProgress(i + 1, options.frames,
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   WriteFileAtomically(options.out + "/gt.jsonl", lines);

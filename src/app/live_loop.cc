@@ -153,13 +153,13 @@ void HandleKey(int key, const LiveOptions& options, const cv::Mat& drawn, ArPipe
   }
 }
 
+}  // namespace
+
 bool HasDisplay() {
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   return (display && *display) || (wayland && *wayland);
 }
-
-}  // namespace
 
 std::vector<std::pair<int64_t, int>> ParseKeyScript(const std::string& script) {
   std::vector<std::pair<int64_t, int>> keys;

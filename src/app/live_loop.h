@@ -37,4 +37,7 @@ ReplayOutcome RunLive(const LiveOptions& options, const Config& config);
 // The first /dev/video* that opens as a capture device; empty when there is none.
 std::string FindCamera();
 
+// A display to open a window on (DISPLAY or WAYLAND_DISPLAY set).
+bool HasDisplay();
+
 }  // namespace handar

@@ -8,7 +8,7 @@ namespace handar {
 namespace {
 
 const cv::Scalar kKey(70, 62, 56), kLitKey(60, 190, 60), kFill(0, 150, 255);
-const cv::Scalar kGreen(0, 255, 0), kWhite(255, 255, 255), kTouch(255, 255, 0);
+const cv::Scalar kPressedGreen(0, 255, 0), kKeyWhite(255, 255, 255), kTouch(255, 255, 0);
 constexpr float kKeyAlpha = 0.85f, kFillAlpha = 0.55f;
 constexpr double kFillLiftMm = 0.5;  // the slider's bar just above its track
 
@@ -166,11 +166,11 @@ void WidgetView::AddPanel(const WidgetLayout& layout, Overlay* overlay) {
                         origin.y + (w.rect_mm.y - top) * scale);
     const cv::Point2f b(a.x + w.rect_mm.width * scale, a.y + w.rect_mm.height * scale);
     outline_.assign({a, {b.x, a.y}, b, {a.x, b.y}});
-    overlay->AddPolyline(outline_, true, lit ? 3.f : 1.f, lit ? kGreen : kWhite, 0.8f);
+    overlay->AddPolyline(outline_, true, lit ? 3.f : 1.f, lit ? kPressedGreen : kKeyWhite, 0.8f);
     std::string label = w.label.empty() ? w.id : w.label;
     for (const auto& [id, value] : slider_values_)
       if (id == w.id) label += " " + std::to_string(value).substr(0, 4);
-    overlay->AddText({a.x + 3, b.y - 4}, label, 13, lit ? kGreen : kWhite);
+    overlay->AddText({a.x + 3, b.y - 4}, label, 13, lit ? kPressedGreen : kKeyWhite);
   }
 }
 
