@@ -215,6 +215,11 @@ const std::string& PoseLine(const HandPose& pose, const Hand* hand, const Frame&
 
 }  // namespace
 
+const std::string& PoseEventLine(const HandPose& pose, const Hand* hand, const Frame& frame) {
+  thread_local EventLine line;
+  return PoseLine(pose, hand, frame, &line);
+}
+
 std::unique_ptr<EventSink> OpenEventSink(const std::string& spec) {
   if (spec == "-") return std::make_unique<StdoutSink>();
   if (spec.rfind("udp://", 0) == 0) return OpenUdp(spec);

@@ -44,6 +44,10 @@ struct EventCounts {
 
 // The events of the pipeline's last frame, in order: found/lost, pose (when tracked),
 // gesture_end, gesture_start, touch, press. Updates `counts` when given.
+// The "pose" event of a frame: the fields of PoseJson (src/app/pose_pipeline.h), the line of
+// `handar pose`, after "event":"pose". Valid until the next call on this thread.
+const std::string& PoseEventLine(const HandPose& pose, const Hand* hand, const Frame& frame);
+
 void WriteFrameEvents(const ArPipeline& pipeline, const Frame& frame, EventSink* sink,
                       EventCounts* counts = nullptr);
 

@@ -43,7 +43,7 @@ void WarmRegionDetector::Process(const cv::Mat& celsius, const cv::Mat& object_m
   // Contrast on the object only, so the background never forms a region.
   cv::subtract(celsius, cv::Scalar(object), contrast_);
   contrast_.setTo(0, object_mask == 0);
-  cv::blur(contrast_, smoothed_, cv::Size(3, 3), cv::Point(-1, -1), cv::BORDER_REPLICATE);
+  blur_.Apply(contrast_, &smoothed_);  // cv::blur 3x3, BORDER_REPLICATE, without its allocations
   components_.Label(smoothed_, static_cast<float>(params_.min_contrast_c), &found_);
   for (const ContrastComponent& c : found_) {
     if (c.sign < 0 || c.peak < params_.min_peak_c) continue;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/params.h"
+#include "thermal/box_blur.h"
 #include "thermal/contrast_components.h"
 
 namespace handar {
@@ -58,6 +59,7 @@ class WarmRegionDetector {
   std::vector<ContrastComponent> found_;
   std::vector<float> samples_;
   cv::Mat core_, contrast_, smoothed_;
+  BoxBlur3 blur_;
 };
 
 }  // namespace handar

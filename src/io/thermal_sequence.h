@@ -48,7 +48,6 @@ class ThermalSequenceSource : public FrameSource {
   const ThermalSequenceMeta& meta() const { return meta_; }
   const ThermalSkips& skips() const { return skips_; }
   int FrameCount() const { return static_cast<int>(files_.size()); }
-  cv::Size FrameSize() const { return size_; }
   const std::vector<double>& times() const { return times_; }  // one per frame file
   // A frame with more than this fraction of no-data pixels is skipped.
   static constexpr double kMaxInvalidFraction = 0.01;

@@ -24,22 +24,6 @@ glm::mat4 ProjectionFromIntrinsics(const CameraIntrinsics& k, double near, doubl
 
 glm::mat4 OpenCvToGlCamera() { return glm::mat4(1, 0, 0, 0, 0, -1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1); }
 
-glm::mat4 ViewFromRvecTvec(const cv::Vec3d& rvec, const cv::Vec3d& tvec) {
-  cv::Matx33d r;
-  cv::Rodrigues(rvec, r);
-  glm::mat4 pose(1.0f);
-  for (int row = 0; row < 3; ++row) {
-    for (int col = 0; col < 3; ++col) pose[col][row] = static_cast<float>(r(row, col));
-    pose[3][row] = static_cast<float>(tvec[row]);
-  }
-  return OpenCvToGlCamera() * pose;
-}
-
-glm::vec2 PixelToNdc(const glm::vec2& pixel, const cv::Size& size) {
-  return {2.0f * (pixel.x + 0.5f) / size.width - 1.0f,
-          1.0f - 2.0f * (pixel.y + 0.5f) / size.height};
-}
-
 void LinearizeDepth(const cv::Mat& window_depth, double near, double far, cv::Mat* metric) {
   CV_Assert(window_depth.type() == CV_32FC1);
   metric->create(window_depth.size(), CV_32FC1);

@@ -20,15 +20,8 @@ struct CameraIntrinsics {
 // the optical axis). InputError on non-positive focal lengths, size or bad planes.
 glm::mat4 ProjectionFromIntrinsics(const CameraIntrinsics& intrinsics, double near, double far);
 
-// GL view matrix of an OpenCV pose: x_cv = R(rvec) x + tvec, then the axis flip
-// diag(1, -1, -1) into GL's eye space.
-glm::mat4 ViewFromRvecTvec(const cv::Vec3d& rvec, const cv::Vec3d& tvec);
-
 // The flip diag(1, -1, -1, 1) between the OpenCV and GL camera frames (its own inverse).
 glm::mat4 OpenCvToGlCamera();
-
-// Pixel (u, v) in OpenCV image coordinates to GL normalised device coordinates.
-glm::vec2 PixelToNdc(const glm::vec2& pixel, const cv::Size& size);
 
 // Window depth in [0, 1] (ReadDepth) to distance along the optical axis; 0 where the
 // depth is 1 (nothing drawn).

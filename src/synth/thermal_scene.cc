@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "io/thermal_sequence.h"
+#include "synth/scene_random.h"
 
 namespace handar {
 namespace {
@@ -63,16 +64,15 @@ nlohmann::ordered_json Pair(cv::Point2d p, double step = 0.001) {
 
 }  // namespace
 
+// SplitMix64: the state advances by the golden-ratio step, and the finaliser of
+// synth/scene_random.h (which adds that step first) mixes the state before the advance.
 uint64_t SceneRandom::Next() {
-  uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
+  const uint64_t z = state_;
+  state_ += 0x9e3779b97f4a7c15ull;
+  return synth_random::Mix(z);
 }
 
-double SceneRandom::Uniform(double lo, double hi) {
-  return lo + (hi - lo) * (static_cast<double>(Next() >> 11) * (1.0 / 9007199254740992.0));
-}
+double SceneRandom::Uniform(double lo, double hi) { return synth_random::Uniform(Next(), lo, hi); }
 
 double SceneRandom::Normal(double mean, double sigma) {
   if (has_spare_) {

@@ -92,8 +92,6 @@ class TouchDetector {
   // moving camera.
   void Process(const cv::Mat& frame, double t, int64_t index, const cv::Matx23d& image_to_surface,
                std::vector<TouchEvent>* events);
-  // Prints currently remembered (for tests and overlays).
-  int RememberedPrints() const { return static_cast<int>(prints_.size()); }
 
  private:
   enum class PrintState { kMemory, kCandidate, kReported };
