@@ -28,6 +28,7 @@
 
 #include "app/ar_session.h"
 #include "app/ar_view.h"
+#include "app/json_out.h"
 #include "core/paths.h"
 #include "render/render_context.h"
 #include "synth/scene_generator.h"
@@ -42,12 +43,6 @@ double RssMb() {
   long pages_total = 0, pages_resident = 0;
   statm >> pages_total >> pages_resident;
   return pages_resident * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
-}
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
 }
 
 // Heap in use by malloc (all arenas), MB: unlike RSS it does not move with pages the
