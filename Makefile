@@ -6,7 +6,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 export CCACHE_BASEDIR ?= $(CURDIR)
 export CCACHE_NOHASHDIR ?= 1
 
-.PHONY: all deps configure build demo test bench soak eval eval-gestures eval-synth eval-pose eval-thermal eval-numpad eval-contacts clean
+.PHONY: all deps configure build demo demo-strip test bench soak eval eval-gestures eval-synth eval-pose eval-thermal eval-numpad eval-contacts clean
 .PHONY: backgrounds eval-hands eval-hands-tune
 .PHONY: test-asan fuzz tidy
 
@@ -21,9 +21,16 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# Live with a camera, else the bundled demo input (headless without a display).
-demo: build
+# Live with a camera, else the bundled demo input (headless without a display). Builds the
+# handar binary only; `make test` (or `make build`) builds the tests, benchmarks and evaluations.
+demo: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target handar
 	$(BUILD)/handar demo --out $(BUILD)/demo
+
+# The README's picture (docs/demo-strip.png): four frames of the demo's video side by side.
+demo-strip: demo
+	@cmake --build $(BUILD) -j $(JOBS) --target handar_make_demo_strip
+	$(BUILD)/tools/handar_make_demo_strip $(BUILD)/demo/demo.mp4 docs/demo-strip.png 240 12 47 100 150
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
@@ -93,13 +100,13 @@ soak: build
 clean:
 	rm -rf $(BUILD)
 
-# Hardening (README "Hardening"). The whole suite under AddressSanitizer and
+# Hardening (docs/hardening.md). The whole suite under AddressSanitizer and
 # UndefinedBehaviorSanitizer in its own build directory; suppressions in .sanitizers/.
 # -O1 (not the release -O2) halves the compile time and keeps sanitizer stacks exact;
 # only the executables ctest runs are built (no benchmarks, evaluations or tools).
 ASAN_BUILD ?= build-asan
 SANITIZE_FLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
-ASAN_TARGETS = handar handar_tests handar_render_tests handar_io_tests handar_synth_tests \
+ASAN_TARGETS = handar handar-bench handar_tests handar_render_tests handar_io_tests handar_synth_tests \
   handar_contacts_tests handar_alloc_tests handar_bad_input_tests handar_bad_input_fixtures \
   handar_fuzz_replay live_soak
 test-asan: deps
@@ -127,5 +134,8 @@ fuzz: deps
 	scripts/run-fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
 # clang-tidy over src/ with the checks of .clang-tidy (each with its reason); any finding fails.
-tidy: configure
-	run-clang-tidy -p $(BUILD) -j $(JOBS) -quiet '$(CURDIR)/src/.*\.cc$$'
+# Its own build directory, configured file by file (no unity sources) for the compile commands.
+TIDY_BUILD ?= build-tidy
+tidy: deps
+	@cmake -S . -B $(TIDY_BUILD) $(CMAKE_FLAGS) -DHANDAR_UNITY_BUILD=OFF >/dev/null
+	run-clang-tidy -p $(TIDY_BUILD) -j $(JOBS) -quiet '$(CURDIR)/src/.*\.cc$$'

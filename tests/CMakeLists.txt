@@ -43,6 +43,7 @@ add_executable(handar_tests
   thermal/touch_bad_input_test.cc
   app/surface_cli_test.cc
   app/command_mapper_test.cc
+  app/pose_line_test.cc
   app/live_cli_test.cc
   vision/square_morphology_test.cc
   app/surface_mesh_test.cc
@@ -51,15 +52,17 @@ add_executable(handar_tests
   vision/chamfer_distance_test.cc
   vision/upsample_test.cc
   vision/hand_extractor_test.cc
-  vision/file_storage_test.cc)
-target_link_libraries(handar_tests PRIVATE handar_app handar_synth handar_cli_test_support
+  vision/file_storage_test.cc
+  docs/docs_test.cc)
+target_link_libraries(handar_tests PRIVATE handar_app handar_bench_cases handar_synth handar_cli_test_support
   GTest::gtest GTest::gtest_main)
 target_compile_definitions(handar_tests PRIVATE
   HANDAR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   # The CLI tests run the built binary.
   HANDAR_BINARY="$<TARGET_FILE:handar>"
   HANDAR_SOURCE_ROOT="${CMAKE_SOURCE_DIR}")
-add_dependencies(handar_tests handar)
+# Cli.BenchRunsOnTheShippedDataWithoutError runs `handar bench`, which runs handar-bench.
+add_dependencies(handar_tests handar handar-bench)
 gtest_discover_tests(handar_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(render)
 add_subdirectory(io)

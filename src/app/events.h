@@ -1,4 +1,4 @@
-// Events for other programs (DESIGN.md, "events"): one JSON object per line with "event"
+// Events for other programs (docs/architecture.md, "JSON lines"): one JSON object per line with "event"
 // and "t": pose, gesture_start / gesture_end, touch, press, lost / found. A sink sends
 // them to stdout, a file (written under a temporary name, renamed when closed, so a file
 // with its final name is whole) or a UDP port on this machine, one datagram per line.
@@ -44,6 +44,10 @@ struct EventCounts {
 
 // The events of the pipeline's last frame, in order: found/lost, pose (when tracked),
 // gesture_end, gesture_start, touch, press. Updates `counts` when given.
+// The "pose" event of a frame: the fields of PoseJson (src/app/pose_pipeline.h), the line of
+// `handar pose`, after "event":"pose". Valid until the next call on this thread.
+const std::string& PoseEventLine(const HandPose& pose, const Hand* hand, const Frame& frame);
+
 void WriteFrameEvents(const ArPipeline& pipeline, const Frame& frame, EventSink* sink,
                       EventCounts* counts = nullptr);
 

@@ -1,4 +1,4 @@
-// Recorded thermal sequences on disk (DESIGN.md, "Thermal sequence on disk"): a folder of
+// Recorded thermal sequences on disk (docs/architecture.md, "Files on disk"): a folder of
 // 16-bit grey PNG frames in centikelvin sorted by name, an optional meta.json
 // {"fps":F,"mm_per_px":M} and an optional timestamps.txt (one time in seconds per frame)
 // that overrides fps. The reader is a FrameSource; the writer makes the same layout with
@@ -48,7 +48,6 @@ class ThermalSequenceSource : public FrameSource {
   const ThermalSequenceMeta& meta() const { return meta_; }
   const ThermalSkips& skips() const { return skips_; }
   int FrameCount() const { return static_cast<int>(files_.size()); }
-  cv::Size FrameSize() const { return size_; }
   const std::vector<double>& times() const { return times_; }  // one per frame file
   // A frame with more than this fraction of no-data pixels is skipped.
   static constexpr double kMaxInvalidFraction = 0.01;
