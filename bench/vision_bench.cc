@@ -25,7 +25,7 @@ namespace {
 // takes for skin) is one region with the wall until the edge cut parts them.
 enum class BenchScene { kRoom, kPale, kSkinWall };
 
-cv::Mat BenchFrame(cv::Size size, BenchScene scene = BenchScene::kRoom) {
+cv::Mat BenchFrame(cv::Size size, BenchScene scene = BenchScene::kRoom, double palm_x = 0.45) {
   const bool pale = scene == BenchScene::kPale;
   const std::string photo =
       pale ? "assets/backgrounds/board.jpg" : "assets/backgrounds/building.jpg";
@@ -37,7 +37,7 @@ cv::Mat BenchFrame(cv::Size size, BenchScene scene = BenchScene::kRoom) {
   SilhouetteSpec spec;
   spec.size = size;
   spec.palm_radius = size.height / 9.0;
-  spec.palm_center = cv::Point2d(size.width * 0.45, size.height * 0.62);
+  spec.palm_center = cv::Point2d(size.width * palm_x, size.height * 0.62);
   spec.rotation_deg = 12;
   cv::Mat mask;
   DrawHandSilhouette(spec, &mask);
@@ -76,6 +76,25 @@ void HandFeatures(benchmark::State& state, cv::Size size, const HandFeatureParam
   if (std::none_of(hands.begin(), hands.end(),
                    [](const Hand& hand) { return hand.fingertips.size() == 5; }))
     state.SkipWithError("the bench frame's hand was not detected with five fingers");
+}
+
+// A hand moving before the skin-coloured wall, as a sequence: two frames with the hand
+// size/160 px apart in turn, so that the still background is learned and the hand keeps
+// moving (vision/still_background).
+void HandFeaturesSequence(benchmark::State& state, cv::Size size, const HandFeatureParams& params) {
+  const cv::Mat frames[2] = {BenchFrame(size, BenchScene::kSkinWall, 0.45),
+                             BenchFrame(size, BenchScene::kSkinWall, 0.45 + 1.0 / 160)};
+  HandFeatureExtractor extractor(params);
+  std::vector<Hand> hands;
+  for (int i = 0; i < 20; ++i) extractor.Process(frames[i % 2], &hands, /*sequence=*/true);
+  int i = 0;
+  for (auto _ : state) {
+    extractor.Process(frames[i++ % 2], &hands, true);
+    benchmark::DoNotOptimize(hands.data());
+  }
+  if (std::none_of(hands.begin(), hands.end(),
+                   [](const Hand& hand) { return hand.fingertips.size() == 5; }))
+    state.SkipWithError("the bench sequence's hand was not detected with five fingers");
 }
 
 // The gesture stage of one frame: normalise the hand found in it (unless `scores_only`)
@@ -139,7 +158,9 @@ void RegisterVisionBenchmarks(const HandFeatureParams& params, int repetitions) 
          [s, params](benchmark::State& st) { HandFeatures(st, s, params, BenchScene::kPale); }},
         {"hand_features_skin_wall", [s, params](benchmark::State& st) {
            HandFeatures(st, s, params, BenchScene::kSkinWall);
-         }}};
+         }},
+        {"hand_features_skin_wall_sequence",
+         [s, params](benchmark::State& st) { HandFeaturesSequence(st, s, params); }}};
     for (const auto& [stage, fn] : stages) {
       benchmark::RegisterBenchmark((std::string(stage) + "/" + name).c_str(), fn)
           ->Unit(benchmark::kMillisecond)

@@ -101,7 +101,7 @@ cv::Mat Thumbnail(const cv::Mat& bgr, const cv::Mat& truth_mask, const cv::Mat& 
 // Frames since the run began, in groups: what a still camera's background model has
 // learned by then differs (vision/still_background).
 constexpr int kTimeGroups = 3;
-const char* const kTimeGroupNames[kTimeGroups] = {"frames 0-2", "frames 3-9", "frames 10-"};
+const char* const kTimeGroupNames[kTimeGroups] = {"frames 00-02", "frames 03-09", "frames 10-"};
 int TimeGroup(int frame) { return frame < 3 ? 0 : frame < 10 ? 1 : 2; }
 
 struct RunResult {

@@ -82,7 +82,7 @@ TEST_F(LiveCli, DemoHeadlessMatchesTheBundledGroundTruth) {
       for (size_t f = e["frame"].get<size_t>(); f < active.size(); ++f)
         if (active[f] == e["gesture"]) active[f].clear();
   }
-  // Tracked: of the frames where the left hand is in view (83.6 % measured).
+  // Tracked: of the frames where the left hand is in view (93.3 % measured).
   int in_view = 0;
   for (const auto& line : truth)
     for (const auto& hand : line["hands"])
