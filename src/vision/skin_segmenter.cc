@@ -7,32 +7,24 @@
 
 #include "core/image_buffer.h"
 #include "vision/square_morphology.h"
+#include "vision/ycbcr.h"
 
 namespace handar {
 namespace {
 
-// Eq. 1 in 17.15 fixed point (-0.16874 -> -5529/32768 ...), each set summing to 0 so
-// grey stays at 128, with the +128 offset and rounding in one constant: within 0.02 of
-// a level of eq. 1 in real numbers. The vector path computes exactly the same values.
-constexpr int kFix = 15;
-constexpr int kCbR = -5529, kCbG = -10855, kCbB = 16384;
-constexpr int kCrR = 16384, kCrG = -13720, kCrB = -2664;
-constexpr int kOffset = (128 << kFix) + (1 << (kFix - 1));
-static_assert(kCbR + kCbG + kCbB == 0 && kCrR + kCrG + kCrB == 0, "grey must map to 128");
+using ycbcr::kCbB;
+using ycbcr::kCbG;
+using ycbcr::kCbR;
+using ycbcr::kCrB;
+using ycbcr::kCrG;
+using ycbcr::kCrR;
+using ycbcr::kFix;
+using ycbcr::kOffset;
 static_assert(kCbB == 1 << 14 && kCrR == 1 << 14, "the vector path multiplies these by a shift");
-
-inline int ChromaCb(int b, int g, int r) {
-  return (kCbR * r + kCbG * g + kCbB * b + kOffset) >> kFix;
-}
-inline int ChromaCr(int b, int g, int r) {
-  return (kCrR * r + kCrG * g + kCrB * b + kOffset) >> kFix;
-}
-// Luminance (eq. 1's Y) in the same fixed point.
-inline int Luma(int b, int g, int r) {
-  constexpr int kYR = 9798, kYG = 19234, kYB = 3736;
-  static_assert(kYR + kYG + kYB == 1 << kFix, "white must map to 255");
-  return (kYR * r + kYG * g + kYB * b + (1 << (kFix - 1))) >> kFix;
-}
+// The vector path computes exactly the values of these.
+inline int ChromaCb(int b, int g, int r) { return ycbcr::Cb(b, g, r); }
+inline int ChromaCr(int b, int g, int r) { return ycbcr::Cr(b, g, r); }
+inline int Luma(int b, int g, int r) { return ycbcr::Luma(b, g, r); }
 
 // Square structuring elements: separable, so opening and closing cost O(r) per pixel in
 // two vectorised 1-D passes (a disc would cost O(r^2)); see vision/square_morphology.h.

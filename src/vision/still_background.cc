@@ -5,19 +5,16 @@
 #include <cstring>
 
 #include "core/image_buffer.h"
+#include "vision/ycbcr.h"
 
 namespace handar {
 namespace {
 
-// YCrCb of OpenCV's 8-bit conversion (eq. 1 of 004 with the +128 offset), in floats.
-inline void ToYCrCb(float b, float g, float r, uint8_t* out) {
-  const float y = 0.299f * r + 0.587f * g + 0.114f * b;
-  const auto level = [](float v) {
-    return static_cast<uint8_t>(std::clamp(v + 0.5f, 0.0f, 255.0f));
-  };
-  out[0] = level(y);
-  out[1] = level(0.713f * (r - y) + 128);
-  out[2] = level(0.564f * (b - y) + 128);
+// (Y, Cr, Cb) of eq. 1 from sums of 2^shift pixels' channels.
+inline void ToYCrCb(int b, int g, int r, int shift, uint8_t* out) {
+  out[0] = static_cast<uint8_t>(ycbcr::Luma(b, g, r, shift));
+  out[1] = static_cast<uint8_t>(ycbcr::Cr(b, g, r, shift));
+  out[2] = static_cast<uint8_t>(ycbcr::Cb(b, g, r, shift));
 }
 
 // Sets to 255 the pixels of `mask` within `radius` of the segment a-b.
@@ -59,14 +56,14 @@ void StillBackground::Shrink(const cv::Mat& bgr) {
     uint8_t* out = ycrcb_.ptr<uint8_t>(y);
     if (shrink_ == 1) {
       const uint8_t* in = bgr.ptr<uint8_t>(y);
-      for (int x = 0; x < ycrcb_.cols; ++x, in += 3, out += 3) ToYCrCb(in[0], in[1], in[2], out);
+      for (int x = 0; x < ycrcb_.cols; ++x, in += 3, out += 3) ToYCrCb(in[0], in[1], in[2], 0, out);
       continue;
     }
     const uint8_t* a = bgr.ptr<uint8_t>(2 * y);
     const uint8_t* b = bgr.ptr<uint8_t>(2 * y + 1);
     for (int x = 0; x < ycrcb_.cols; ++x, a += 6, b += 6, out += 3)
-      ToYCrCb(0.25f * (a[0] + a[3] + b[0] + b[3]), 0.25f * (a[1] + a[4] + b[1] + b[4]),
-              0.25f * (a[2] + a[5] + b[2] + b[5]), out);
+      ToYCrCb(a[0] + a[3] + b[0] + b[3], a[1] + a[4] + b[1] + b[4], a[2] + a[5] + b[2] + b[5], 2,
+              out);
   }
 }
 
