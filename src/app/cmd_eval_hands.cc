@@ -134,12 +134,11 @@ RunResult EvaluateRun(const SynthParams& params, uint64_t seed, int frames, cons
                         std::clamp(cvRound(hand.palm_center.y), 0, mask.rows - 1));
       false_hand |= near_truth.at<uint8_t>(p) == 0;
     }
-    Tally frame_tally;
-    Tally& t = frame_tally;
+    Tally t;  // this frame's counts
     t.false_hand += false_hand;
     const auto add = [&] {
-      result.tally.Add(frame_tally);
-      result.by_time[TimeGroup(i)].Add(frame_tally);
+      result.tally.Add(t);
+      result.by_time[TimeGroup(i)].Add(t);
     };
     if (!marker.in_view) {
       add();

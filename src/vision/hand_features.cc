@@ -36,10 +36,10 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands,
     upsampler_.Process(bgr, factor, &working_);
     input = &working_;
   }
-  sequence_ = sequence && params_.background.enabled;
-  if (sequence_) background_.Observe(*input);
+  const bool learn = sequence && params_.background.enabled;
+  if (learn) background_.Observe(*input);
   segmenter_.Process(*input, &mask_);
-  if (sequence_) background_.Remove(&mask_);
+  if (learn) background_.Remove(&mask_);
   FindHands(*input, hands);
   // A pale hand grows into the Cr levels below the box, and the hands are found again.
   bool grown = false;
@@ -56,7 +56,7 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands,
                                      seed, reach, near, &mask_);
   }
   if (grown) {
-    if (sequence_) background_.Remove(&mask_);
+    if (learn) background_.Remove(&mask_);
     FindHands(*input, hands);
   }
   // The bright bound, when it waits for a pale hand: the frame again with it when the
@@ -67,7 +67,7 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands,
                                  hands->front().bbox.tl() - cv::Point(1, 1)) >=
           segmenter_.params().bright_pale_fraction) {
     segmenter_.ProcessBright(*input, &mask_);
-    if (sequence_) background_.Remove(&mask_);
+    if (learn) background_.Remove(&mask_);
     FindHands(*input, hands);
   }
   // A region larger than edge_cut_area of the frame (never, at 1) is a hand joined to
@@ -79,7 +79,7 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands,
     extractor_.CoreMask(0, 0.5, hands->front().palm_radius, &core_);
     segmenter_.Adapt(*input, core_, hands->front().bbox.tl() - cv::Point(1, 1));
   }
-  if (sequence_) {
+  if (learn) {
     // Hands still joined to their surroundings are not protected: that would keep the
     // surroundings from ever being learned.
     background_.BeginProtect();

@@ -74,7 +74,6 @@ class HandFeatureExtractor {
   cv::Mat working_, mask_, core_;
   cv::Mat uncut_, grown_storage_, scratch_;  // the edge cut
   double scale_ = 1;
-  bool sequence_ = false;
 };
 
 }  // namespace handar
