@@ -8,6 +8,7 @@
 #include <iostream>
 #include <map>
 
+#include "app/bench_options.h"
 #include "app/cli_common.h"
 #include "app/json_out.h"
 #include "bench/capture_bench.h"
@@ -18,12 +19,6 @@
 
 namespace handar {
 namespace {
-
-struct BenchOptions {
-  bool json = false;
-  int repetitions = 5;
-  std::string filter = ".";
-};
 
 // Keeps the median aggregate of every benchmark, in milliseconds (with one repetition,
 // which has no aggregates, the run itself).
@@ -102,10 +97,7 @@ int main(int argc, char** argv) {
   auto common = std::make_shared<handar::CommonOptions>();
   auto options = std::make_shared<handar::BenchOptions>();
   app.add_option("--config", common->config_path, "config file (JSON)");
-  app.add_flag("--json", options->json, "print the results as one JSON object");
-  app.add_option("--repetitions", options->repetitions, "repetitions per benchmark")
-      ->check(CLI::Range(1, 100));
-  app.add_option("--filter", options->filter, "regular expression selecting benchmarks");
+  AddBenchOptions(&app, options.get());
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

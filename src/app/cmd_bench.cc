@@ -7,17 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "app/bench_options.h"
 #include "app/cli_common.h"
 #include "core/errors.h"
 
 namespace handar {
 namespace {
-
-struct BenchOptions {
-  bool json = false;
-  int repetitions = 5;
-  std::string filter = ".";
-};
 
 // handar-bench in the folder of the running handar binary (build/ in a build tree, the
 // bin/ folder once installed).
@@ -52,10 +47,7 @@ void AddBenchCommand(CLI::App& app, int* exit_code) {
   CLI::App* command = AddCommand(
       app, "bench", "per-stage timings (medians over repetitions; runs handar-bench)", common,
       exit_code, [options, common](const Config&) { return RunBench(*options, common->config_path); });
-  command->add_flag("--json", options->json, "print the results as one JSON object");
-  command->add_option("--repetitions", options->repetitions, "repetitions per benchmark")
-      ->check(CLI::Range(1, 100));
-  command->add_option("--filter", options->filter, "regular expression selecting benchmarks");
+  AddBenchOptions(command, options.get());
 }
 
 }  // namespace handar
