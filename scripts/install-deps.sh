@@ -10,7 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev libglfw3-dev libglm-dev libtinygltf-dev libstb-dev
   xvfb xauth
-  libopencv-contrib-dev
+  libopencv-contrib-dev opencv-data
   clang libclang-rt-14-dev clang-tidy
 )
 

@@ -41,6 +41,9 @@ target_link_libraries(handar_io PUBLIC handar_core ${OpenCV_LIBS} opencv_videoio
 add_library(handar_vision STATIC
   vision/skin_segmenter.cc
   vision/still_background.cc
+  vision/capsule.cc
+  vision/hand_colour.cc
+  vision/faces.cc
   vision/hand_extractor.cc
   vision/fingertips.cc
   vision/finger_identity.cc
@@ -59,7 +62,8 @@ add_library(handar_vision STATIC
   vision/outer_contours.cc
   vision/chamfer_distance.cc
   vision/upsample.cc)
-target_link_libraries(handar_vision PUBLIC handar_core Eigen3::Eigen ${OpenCV_LIBS} opencv_calib3d)
+target_link_libraries(handar_vision PUBLIC handar_core Eigen3::Eigen ${OpenCV_LIBS} opencv_calib3d
+  opencv_objdetect)
 
 add_library(handar_gesture STATIC
   gesture/hand_template.cc

@@ -25,6 +25,7 @@ add_executable(handar_tests
   vision/skin_segmenter_test.cc
   vision/edge_cut_test.cc
   vision/still_background_test.cc
+  vision/faces_test.cc
   gesture/gesture_test.cc
   gesture/record_cli_test.cc
   vision/camera_calibration_test.cc

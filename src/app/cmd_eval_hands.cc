@@ -3,7 +3,7 @@
 // sequence kind, one photo of the pool and one skin tone; every frame is rendered in
 // process, so nothing but the results is written: OUT/summary.json, OUT/table.md and
 // OUT/worst.png (the worst frame of each of the worst runs, with the true hand outlined
-// in green and the skin mask tinted red).
+// in green, the labelled faces in magenta and the skin mask tinted red).
 #include <unistd.h>
 
 #include <algorithm>
@@ -29,6 +29,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using FaceLabels = std::map<std::string, std::vector<cv::Rect>>;
+
 const char* const kSequences[] = {"smooth", "static", "fast", "flip", "leave", "two-hands"};
 
 struct EvalHandsOptions {
@@ -48,11 +50,14 @@ struct Tally {
   int counted = 0;      // frames with at least one extended fingertip in the image
   int count_exact = 0;  // of those, every such tip found and nothing else
   int false_hand = 0;   // frames with a hand reported off every true hand
+  int face_frames = 0;  // frames with a labelled face in view
+  int on_face = 0;      // of those, with a hand reported on a face (off every true hand)
   std::vector<double> tip_errors;
 
   void Add(const Tally& t) {
     frames += t.frames, tracked += t.tracked, found += t.found, counted += t.counted;
     count_exact += t.count_exact, false_hand += t.false_hand;
+    face_frames += t.face_frames, on_face += t.on_face;
     tip_errors.insert(tip_errors.end(), t.tip_errors.begin(), t.tip_errors.end());
   }
 };
@@ -79,7 +84,8 @@ struct WorstFrame {
 
 // `skin`: the chain's skin mask at the frame's size.
 cv::Mat Thumbnail(const cv::Mat& bgr, const cv::Mat& truth_mask, const cv::Mat& skin,
-                  const std::vector<Hand>& hands, const std::string& label) {
+                  const std::vector<Hand>& hands, const std::vector<cv::Rect>& faces,
+                  const std::string& label) {
   cv::Mat view = bgr.clone();
   cv::Mat tinted;
   cv::addWeighted(view, 0.55, cv::Mat(view.size(), CV_8UC3, cv::Scalar(0, 0, 255)), 0.45, 0,
@@ -88,6 +94,7 @@ cv::Mat Thumbnail(const cv::Mat& bgr, const cv::Mat& truth_mask, const cv::Mat& 
   std::vector<std::vector<cv::Point>> outline;
   cv::findContours(truth_mask.clone(), outline, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
   cv::drawContours(view, outline, -1, cv::Scalar(0, 255, 0), 2);
+  for (const cv::Rect& face : faces) cv::rectangle(view, face, cv::Scalar(255, 0, 255), 2);
   for (const Hand& hand : hands)
     for (const Fingertip& tip : hand.fingertips)
       cv::circle(view, tip.position, 5, cv::Scalar(0, 255, 255), -1);
@@ -110,9 +117,25 @@ struct RunResult {
   WorstFrame worst;
 };
 
+// The labelled faces of the run's photo in the frame: those at least half inside it.
+std::vector<cv::Rect> FacesInView(const SceneGenerator& generator, const FaceLabels& labels) {
+  std::vector<cv::Rect> faces;
+  const auto it = labels.find(fs::path(generator.background_photo()).filename().string());
+  if (it == labels.end()) return faces;
+  const cv::Rect2d frame(0, 0, generator.params().width, generator.params().height);
+  for (const cv::Rect& face : it->second) {
+    const cv::Rect2d box = generator.PhotoToFrame(face);
+    const cv::Rect2d inside = box & frame;
+    if (inside.area() >= 0.5 * box.area()) faces.push_back(inside);
+  }
+  return faces;
+}
+
 RunResult EvaluateRun(const SynthParams& params, uint64_t seed, int frames, const Config& config,
-                      const HandModel& model, const std::string& label) {
+                      const HandModel& model, const FaceLabels& labels,
+                      const std::string& label) {
   SceneGenerator generator(params, seed);
+  const std::vector<cv::Rect> faces = FacesInView(generator, labels);
   CameraModel camera;
   const CameraIntrinsics& k = generator.camera();
   camera.camera_matrix = cv::Matx33d(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
@@ -128,14 +151,18 @@ RunResult EvaluateRun(const SynthParams& params, uint64_t seed, int frames, cons
     const HandTruth& marker = truth.hands.front();
     // A hand reported where no true hand is: its palm centre off every hand's mask.
     cv::dilate(mask, near_truth, grow);
-    bool false_hand = false;
+    bool false_hand = false, on_face = false;
     for (const Hand& hand : pipeline.hands()) {
       const cv::Point p(std::clamp(cvRound(hand.palm_center.x), 0, mask.cols - 1),
                         std::clamp(cvRound(hand.palm_center.y), 0, mask.rows - 1));
-      false_hand |= near_truth.at<uint8_t>(p) == 0;
+      if (near_truth.at<uint8_t>(p) != 0) continue;
+      false_hand = true;
+      for (const cv::Rect& face : faces) on_face |= face.contains(p);
     }
     Tally t;  // this frame's counts
     t.false_hand += false_hand;
+    t.face_frames += !faces.empty();
+    t.on_face += on_face;
     const auto add = [&] {
       result.tally.Add(t);
       result.by_time[TimeGroup(i)].Add(t);
@@ -160,14 +187,15 @@ RunResult EvaluateRun(const SynthParams& params, uint64_t seed, int frames, cons
     cv::Mat skin, spill;  // the skin mask is at working resolution (small frames upsampled)
     cv::resize(pipeline.extractor().mask(), skin, mask.size(), 0, 0, cv::INTER_NEAREST);
     cv::bitwise_and(skin, ~near_truth, spill);
-    const double badness = 2.0 * !tracked + !exact + false_hand +
+    const double badness = 2.0 * !tracked + !exact + false_hand + on_face +
                            static_cast<double>(cv::countNonZero(spill)) / spill.total();
     if (badness > result.worst.badness) {
       result.worst.badness = badness;
       result.worst.thumbnail =
-          Thumbnail(bgr, mask, skin, pipeline.hands(),
+          Thumbnail(bgr, mask, skin, pipeline.hands(), faces,
                     label + " f" + std::to_string(i) + (tracked ? "" : " lost") +
-                        (exact ? "" : " count") + (false_hand ? " false" : ""));
+                        (exact ? "" : " count") + (false_hand ? " false" : "") +
+                        (on_face ? " face" : ""));
     }
   }
   return result;
@@ -182,21 +210,27 @@ nlohmann::ordered_json TallyJson(const Tally& t) {
           {"median_tip_error_px",
            t.tip_errors.empty() ? nlohmann::ordered_json()
                                 : nlohmann::ordered_json(RoundTo(Median(t.tip_errors), 0.01))},
-          {"false_hand_frames", t.false_hand}};
+          {"false_hand_frames", t.false_hand},
+          {"face_frames", t.face_frames},
+          {"hand_on_face_frames", t.on_face}};
 }
 
 void TableRows(const std::string& what, const std::map<std::string, Tally>& groups,
                std::ostringstream* table) {
   *table << "\n| " << what
          << " | frames | pose tracked | hand found | exact count | tip err median px | "
-            "frames with a false hand |\n|---|---|---|---|---|---|---|\n";
-  char line[256], error[32];
+            "frames with a false hand | frames with a face | hand on a face |\n"
+            "|---|---|---|---|---|---|---|---|---|\n";
+  char line[320], error[32], on_face[32];
   for (const auto& [name, t] : groups) {
     std::snprintf(error, sizeof error, "%.2f", Median(t.tip_errors));
     if (t.tip_errors.empty()) std::snprintf(error, sizeof error, "-");
-    std::snprintf(line, sizeof line, "| %s | %d | %.1f %% | %.1f %% | %.1f %% | %s | %d |\n",
-                  name.c_str(), t.frames, Percent(t.tracked, t.frames), Percent(t.found, t.frames),
-                  Percent(t.count_exact, t.counted), error, t.false_hand);
+    std::snprintf(on_face, sizeof on_face, "%.1f %%", Percent(t.on_face, t.face_frames));
+    if (t.face_frames == 0) std::snprintf(on_face, sizeof on_face, "-");
+    std::snprintf(line, sizeof line,
+                  "| %s | %d | %.1f %% | %.1f %% | %.1f %% | %s | %d | %d | %s |\n", name.c_str(),
+                  t.frames, Percent(t.tracked, t.frames), Percent(t.found, t.frames),
+                  Percent(t.count_exact, t.counted), error, t.false_hand, t.face_frames, on_face);
     *table << line;
   }
 }
@@ -221,6 +255,7 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
   std::vector<std::string> sequences = options.sequences;
   if (sequences.empty()) sequences.assign(std::begin(kSequences), std::end(kSequences));
   const HandModel model = LoadHandModel(options.hand_model);
+  const FaceLabels labels = LoadFaceLabels();
   CreateOutputDirectory(options.out);
 
   std::map<std::string, Tally> by_photo, by_tone, by_sequence, by_time;
@@ -245,7 +280,7 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
       const std::string photo_name = fs::path(photo).filename().string();
       const std::string label = photo_name + " " + sequence + " s" + std::to_string(seed) + " t" +
                                 std::to_string(params.skin_tone);
-      const RunResult r = EvaluateRun(params, seed, options.frames, config, model, label);
+      const RunResult r = EvaluateRun(params, seed, options.frames, config, model, labels, label);
       by_photo[photo_name].Add(r.tally);
       by_tone["type " + std::to_string(params.skin_tone)].Add(r.tally);
       by_sequence[sequence].Add(r.tally);

@@ -44,6 +44,8 @@ void ForEachSection(Self& config, F&& f) {
   f("features", config.features);
   f("skin", config.features.skin);
   f("background", config.features.background);
+  f("hand_colour", config.features.colour);
+  f("faces", config.features.faces);
   f("hands", config.features.hands);
   f("fingertips", config.features.fingertips);
   f("identity", config.features.identity);

@@ -48,6 +48,10 @@ void MarkerPosePipeline::Process(const cv::Mat& frame, double t, const std::stri
     observation =
         ObservationFromHand(*marker_, marker_side_, config_.features.identity.palm_faces_camera);
   estimator_.Process(t, observation, &pose_);
+  // Five fingertips that fit the hand model at once: this hand's colour is learned.
+  bool five = pose_.tracked && pose_.reproj_px <= config_.features.colour.confirm_rms_px;
+  for (int i = 0; i < 5; ++i) five = five && pose_.inlier[i];
+  if (track_ && marker_ && five) extractor_.ConfirmHand(static_cast<int>(marker_ - hands_.data()));
 }
 
 nlohmann::ordered_json PoseJson(int64_t frame, double t, const HandPose& pose, const Hand* hand) {

@@ -1,5 +1,8 @@
 #include "synth/background_pool.h"
 
+#include <fstream>
+#include <sstream>
+
 #include "core/errors.h"
 #include "core/paths.h"
 #include "io/image_io.h"
@@ -27,6 +30,33 @@ std::vector<std::string> ResolveBackgrounds(const std::vector<std::string>& path
                        " is too small for a background (64x64 at least)");
   }
   return photos;
+}
+
+std::map<std::string, std::vector<cv::Rect>> LoadFaceLabels(const std::string& path) {
+  const std::string file = path.empty() ? DataPath("assets/background_faces.tsv") : path;
+  std::ifstream in(file);
+  if (!in) throw InputError(file + ": cannot read the face labels");
+  std::map<std::string, std::vector<cv::Rect>> labels;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.empty() || line[0] == '#') continue;
+    const size_t tab = line.find('\t');
+    std::istringstream boxes(tab == std::string::npos ? "" : line.substr(tab + 1));
+    std::vector<cv::Rect>& faces = labels[line.substr(0, tab)];
+    for (std::string box; boxes >> box;) {
+      cv::Rect r;
+      char c1 = 0, c2 = 0, c3 = 0;
+      std::istringstream fields(box);
+      if (!(fields >> r.x >> c1 >> r.y >> c2 >> r.width >> c3 >> r.height) || c1 != ',' ||
+          c2 != ',' || c3 != ',' || r.width <= 0 || r.height <= 0)
+        throw InputError(file + ":" + std::to_string(number) + ": a face is x,y,width,height (got '" +
+                         box + "')");
+      faces.push_back(r);
+    }
+    if (faces.empty())
+      throw InputError(file + ":" + std::to_string(number) + ": a photo without faces");
+  }
+  return labels;
 }
 
 }  // namespace handar

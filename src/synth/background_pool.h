@@ -3,6 +3,8 @@
 // bad file ends a run before it has written a frame.
 #pragma once
 
+#include <map>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
@@ -16,5 +18,9 @@ std::vector<std::string> ResolveBackgrounds(const std::vector<std::string>& path
 
 // The bundled photos of assets/backgrounds (paths), without checking them.
 std::vector<std::string> BundledBackgrounds();
+
+// The labelled faces of the pool's photos (assets/background_faces.tsv): boxes in photo
+// pixels by file name. `path`: another table of the same format.
+std::map<std::string, std::vector<cv::Rect>> LoadFaceLabels(const std::string& path = "");
 
 }  // namespace handar

@@ -142,6 +142,10 @@ class SceneGenerator {
   void Render(int frame, cv::Mat* bgr, cv::Mat* mask, FrameTruth* truth);
 
   const CameraIntrinsics& camera() const;
+  // The photo behind the scene, and a box of its pixels where the frame shows it (the
+  // run's crop, scale and mirroring).
+  const std::string& background_photo() const;
+  cv::Rect2d PhotoToFrame(const cv::Rect2d& box) const;
   const SynthParams& params() const;
 
  private:

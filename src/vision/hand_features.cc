@@ -21,6 +21,9 @@ HandFeatureExtractor::HandFeatureExtractor(const HandFeatureParams& params)
     : params_(params),
       segmenter_(params.skin),
       background_(params.background),
+      colour_(params.colour, {params.skin.cb_min, params.skin.cb_max, params.skin.cr_min,
+                              params.skin.cr_max}),
+      faces_(params.faces),
       extractor_(params.hands),
       fingertips_(params.fingertips),
       gesture_fingertips_(GestureFingertipParams(params)),
@@ -37,10 +40,19 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands,
     input = &working_;
   }
   const bool learn = sequence && params_.background.enabled;
+  const bool colour = sequence && params_.colour.enabled;
+  if (colour) colour_.Tick();
+  segmenter_.UseTable(colour && colour_.learned() ? &colour_.table() : nullptr, colour_.bounds());
   if (learn) background_.Observe(*input);
   segmenter_.Process(*input, &mask_);
   if (learn) background_.Remove(&mask_);
   FindHands(*input, hands);
+  // A face where a hand shows its fingers is that hand (spread fingers look like a face to
+  // the cascade); the other faces leave the mask.
+  if (faces_.Observe(*input, sequence, *hands) > 0) {
+    faces_.Remove(&mask_);
+    FindHands(*input, hands);
+  }
   // A pale hand grows into the Cr levels below the box, and the hands are found again.
   bool grown = false;
   const int growable = segmenter_.params().pale_extension > 0 ? static_cast<int>(hands->size()) : 0;
@@ -56,7 +68,7 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands,
                                      seed, reach, near, &mask_);
   }
   if (grown) {
-    if (learn) background_.Remove(&mask_);
+    RemoveNotHands(learn);
     FindHands(*input, hands);
   }
   // The bright bound, when it waits for a pale hand: the frame again with it when the
@@ -67,7 +79,7 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands,
                                  hands->front().bbox.tl() - cv::Point(1, 1)) >=
           segmenter_.params().bright_pale_fraction) {
     segmenter_.ProcessBright(*input, &mask_);
-    if (learn) background_.Remove(&mask_);
+    RemoveNotHands(learn);
     FindHands(*input, hands);
   }
   // A region larger than edge_cut_area of the frame (never, at 1) is a hand joined to
@@ -90,7 +102,24 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands,
     }
     background_.Learn();
   }
+  offsets_.clear();
+  for (const Hand& hand : *hands) offsets_.push_back(hand.bbox.tl() - cv::Point(1, 1));
   for (Hand& hand : *hands) ToInputCoordinates(&hand);
+  input_ = colour ? *input : cv::Mat();
+  hands_ = colour ? hands : nullptr;
+}
+
+void HandFeatureExtractor::ConfirmHand(int index) {
+  if (!hands_ || index < 0 || index >= static_cast<int>(hands_->size())) return;
+  const Hand& hand = (*hands_)[index];
+  // The region is at working resolution, the hand in the input's pixels.
+  colour_.Learn(input_, hand, static_cast<float>(scale_), extractor_.region(index),
+                offsets_[index]);
+}
+
+void HandFeatureExtractor::RemoveNotHands(bool background) {
+  if (background) background_.Remove(&mask_);
+  faces_.Remove(&mask_);
 }
 
 void HandFeatureExtractor::CutFromSurroundings(const cv::Mat& input, double too_big,

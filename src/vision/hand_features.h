@@ -10,8 +10,10 @@
 #include <vector>
 
 #include "core/types.h"
+#include "vision/faces.h"
 #include "vision/finger_identity.h"
 #include "vision/fingertips.h"
+#include "vision/hand_colour.h"
 #include "vision/hand_extractor.h"
 #include "vision/skin_segmenter.h"
 #include "vision/still_background.h"
@@ -22,6 +24,8 @@ namespace handar {
 struct HandFeatureParams {
   SkinParams skin;
   StillBackgroundParams background;
+  HandColourParams colour;
+  FaceParams faces;
   HandExtractorParams hands;
   FingertipParams fingertips;
   FingerIdentityParams identity;
@@ -51,15 +55,24 @@ class HandFeatureExtractor {
   // mask (vision/still_background); false for unrelated images.
   void Process(const cv::Mat& bgr, std::vector<Hand>* hands, bool sequence = false);
 
+  // The hand `index` of the last Process() (a sequence's frame) is confirmed: its
+  // fingertips and palm agree with the hand model. Its colour is learned (vision/hand_colour).
+  void ConfirmHand(int index);
+
   const cv::Mat& mask() const { return mask_; }  // skin mask at working resolution
   double working_scale() const { return scale_; }
   SkinSegmenter& segmenter() { return segmenter_; }
   const StillBackground& background() const { return background_; }
+  const HandColour& colour() const { return colour_; }
+  const FaceExcluder& faces() const { return faces_; }
 
  private:
   // Hand regions, fingertips and finger names from mask_, in `input`'s pixels.
   void FindHands(const cv::Mat& input, std::vector<Hand>* hands);
   void ToInputCoordinates(Hand* hand) const;
+  // The skin of mask_ that is no hand: the learned still background (when `background`)
+  // and the faces.
+  void RemoveNotHands(bool background);
   // The edge cut (skin.edge_cut_area): mask_ cut along luminance edges, regions larger
   // than `too_big` px dropped, the hands kept grown back to their outline; hands found.
   void CutFromSurroundings(const cv::Mat& input, double too_big, std::vector<Hand>* hands);
@@ -67,11 +80,16 @@ class HandFeatureExtractor {
   HandFeatureParams params_;
   SkinSegmenter segmenter_;
   StillBackground background_;
+  HandColour colour_;
+  FaceExcluder faces_;
   HandExtractor extractor_;
   FingertipDetector fingertips_, gesture_fingertips_;
   FingerIdentifier identifier_;
   LinearUpsampler upsampler_;
   cv::Mat working_, mask_, core_;
+  cv::Mat input_;                 // the last sequence frame's working image (a header)
+  const std::vector<Hand>* hands_ = nullptr;  // its hands, in the input's pixels
+  std::vector<cv::Point> offsets_;            // where their regions lie in input_
   cv::Mat uncut_, grown_storage_, scratch_;  // the edge cut
   double scale_ = 1;
 };

@@ -91,6 +91,12 @@ void SkinSegmenter::Classify(const cv::Mat& bgr, const Box& box, cv::Mat* mask) 
                          : box.cr_min;
       out[x] = (cb >= box.cb_min && cb <= box.cb_max && cr >= lo && cr <= box.cr_max) ? 255 : 0;
     }
+    if (!box.table) continue;
+    for (int x = 0; x < cols; ++x)
+      if (out[x]) {
+        const uint8_t* p = in + 3 * x;
+        out[x] = box.table->at<uint8_t>(ChromaCb(p[0], p[1], p[2]), ChromaCr(p[0], p[1], p[2]));
+      }
   }
 }
 
@@ -180,13 +186,28 @@ void SkinSegmenter::CutEdges(const cv::Mat& bgr, cv::Mat* mask) {
   cv::subtract(*mask, edges_, *mask);
 }
 
+void SkinSegmenter::UseTable(const cv::Mat* table, cv::Vec4i bounds) {
+  CV_Assert(!table || (table->type() == CV_8UC1 && table->rows == 256 && table->cols == 256));
+  table_ = table;
+  table_bounds_ = bounds;
+}
+
+SkinSegmenter::Box SkinSegmenter::SegmentBox() const {
+  if (!table_) return box_;
+  // The table knows the bright and pale levels it has seen: no bright bound beside it.
+  const cv::Vec4i& b = table_bounds_;
+  return {b[0], b[1], b[2], b[3], b[2], box_.bright_luma, table_};
+}
+
 void SkinSegmenter::Process(const cv::Mat& bgr, cv::Mat* mask) {
-  Box box = box_;
+  Box box = SegmentBox();
   if (bright_gated()) box.bright_cr_min = box.cr_min;  // until a pale hand is seen
   Segment(bgr, box, mask);
 }
 
-void SkinSegmenter::ProcessBright(const cv::Mat& bgr, cv::Mat* mask) { Segment(bgr, box_, mask); }
+void SkinSegmenter::ProcessBright(const cv::Mat& bgr, cv::Mat* mask) {
+  Segment(bgr, SegmentBox(), mask);
+}
 
 SkinSegmenter::RegionChroma SkinSegmenter::MeasureRegion(const cv::Mat& bgr, const cv::Mat& region,
                                                          cv::Point offset) const {

@@ -147,6 +147,11 @@ class SkinSegmenter {
   bool GrowPaleHand(const cv::Mat& bgr, const cv::Mat& region, cv::Point offset, cv::Point seed,
                     cv::Rect reach, int near, cv::Mat* mask);
 
+  // A learned table of skin chrominance (vision/hand_colour: 256x256 CV_8UC1, row Cb,
+  // column Cr, 255 on skin) that decides within `bounds` (cb_min, cb_max, cr_min, cr_max)
+  // instead of the box; nullptr: the box again. The table is read, not copied.
+  void UseTable(const cv::Mat* table, cv::Vec4i bounds);
+
   const SkinParams& params() const { return params_; }
   // Mean (Cb, Cr) of the adaptive model and the box in use, for the HUD and tests.
   cv::Vec2d model_mean() const { return mean_; }
@@ -165,7 +170,10 @@ class SkinSegmenter {
   struct Box {
     int cb_min, cb_max, cr_min, cr_max;
     int bright_cr_min, bright_luma;  // Cr from bright_cr_min where Y >= bright_luma
+    const cv::Mat* table = nullptr;  // when set, decides for the pixels in the box
   };
+  // The box of Process(): the table's bounds while a table is in use.
+  Box SegmentBox() const;
   static void Classify(const cv::Mat& bgr, const Box& box, cv::Mat* mask);
   // Classify() with `box`, then CleanUp(): Process() and ProcessBright() differ in the box.
   void Segment(const cv::Mat& bgr, const Box& box, cv::Mat* mask);
@@ -177,6 +185,8 @@ class SkinSegmenter {
 
   SkinParams params_;
   Box box_{};
+  const cv::Mat* table_ = nullptr;
+  cv::Vec4i table_bounds_;
   cv::Mat scratch_;
   cv::Mat luma_, edges_;                                             // the edge cut
   cv::Mat pale_storage_, pale_scratch_storage_, pale_near_storage_;  // views for pale hands

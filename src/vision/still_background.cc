@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "core/image_buffer.h"
+#include "vision/capsule.h"
 #include "vision/ycbcr.h"
 
 namespace handar {
@@ -15,25 +16,6 @@ inline void ToYCrCb(int b, int g, int r, int shift, uint8_t* out) {
   out[0] = static_cast<uint8_t>(ycbcr::Luma(b, g, r, shift));
   out[1] = static_cast<uint8_t>(ycbcr::Cr(b, g, r, shift));
   out[2] = static_cast<uint8_t>(ycbcr::Cb(b, g, r, shift));
-}
-
-// Sets to 255 the pixels of `mask` within `radius` of the segment a-b.
-void FillCapsule(cv::Point2f a, cv::Point2f b, float radius, cv::Mat* mask) {
-  const int x0 = std::max(0, static_cast<int>(std::floor(std::min(a.x, b.x) - radius)));
-  const int x1 = std::min(mask->cols - 1, static_cast<int>(std::ceil(std::max(a.x, b.x) + radius)));
-  const int y0 = std::max(0, static_cast<int>(std::floor(std::min(a.y, b.y) - radius)));
-  const int y1 = std::min(mask->rows - 1, static_cast<int>(std::ceil(std::max(a.y, b.y) + radius)));
-  const cv::Point2f d = b - a;
-  const float length2 = d.dot(d), r2 = radius * radius;
-  for (int y = y0; y <= y1; ++y) {
-    uint8_t* row = mask->ptr<uint8_t>(y);
-    for (int x = x0; x <= x1; ++x) {
-      const cv::Point2f p(x - a.x, y - a.y);
-      const float t = length2 > 0 ? std::clamp(p.dot(d) / length2, 0.0f, 1.0f) : 0.0f;
-      const cv::Point2f q = p - t * d;
-      if (q.dot(q) <= r2) row[x] = 255;
-    }
-  }
 }
 
 }  // namespace
@@ -182,20 +164,10 @@ bool StillBackground::ProtectHand(const Hand& hand, const cv::Mat& region, cv::P
   if (moved < least && kept < least && !startup) return false;
 
   SetZero(&skeleton_);
-  const float s = 1.0f / shrink_;
-  const auto at = [s](cv::Point2f p) { return (p + cv::Point2f(0.5f, 0.5f)) * s - cv::Point2f(0.5f, 0.5f); };
-  const cv::Point2f palm = at(hand.palm_center);
-  FillCapsule(palm, palm, static_cast<float>(params_.protect_palm) * r * s, &skeleton_);
-  for (const Fingertip& tip : hand.fingertips) {
-    const cv::Point2f d = tip.position - hand.palm_center;
-    const float n = std::hypot(d.x, d.y);
-    if (n <= 0) continue;
-    const cv::Point2f beyond = tip.position + d * (static_cast<float>(params_.protect_finger) * r / n);
-    FillCapsule(palm, at(beyond), static_cast<float>(params_.protect_finger) * r * s, &skeleton_);
-  }
-  const cv::Point2f arm =
-      hand.palm_center + hand.wrist_direction * (static_cast<float>(params_.protect_arm_length) * r);
-  FillCapsule(palm, at(arm), static_cast<float>(params_.protect_arm) * r * s, &skeleton_);
+  FillSkeleton(hand,
+               {params_.protect_palm, params_.protect_finger, params_.protect_arm,
+                params_.protect_arm_length},
+               1.0f / shrink_, &skeleton_);
   // The region's pixels near the skeleton.
   visit([&](int y, int x) {
     if (skeleton_.at<uint8_t>(y, x)) protect_.at<uint8_t>(y, x) = 255;

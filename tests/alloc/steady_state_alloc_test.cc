@@ -88,6 +88,14 @@ const std::vector<cv::Mat>& Frames() {
   return frames;
 }
 
+// The chain without the face search: OpenCV's cascade allocates on the frames it runs
+// (every single image, every faces.every_frames-th frame of a sequence; docs/vision.md).
+HandFeatureParams WithoutFaceSearch() {
+  HandFeatureParams params;
+  params.faces.enabled = false;
+  return params;
+}
+
 TEST_F(SteadyStateAllocations, SkinSegmenter) {
   SkinParams params;
   SkinSegmenter segmenter(params);
@@ -96,7 +104,7 @@ TEST_F(SteadyStateAllocations, SkinSegmenter) {
 }
 
 TEST_F(SteadyStateAllocations, AdaptiveSkinSegmenterInTheChain) {
-  HandFeatureParams params;
+  HandFeatureParams params = WithoutFaceSearch();
   params.skin.adaptive = true;
   HandFeatureExtractor extractor(params);
   std::vector<Hand> hands;
@@ -113,7 +121,7 @@ TEST_F(SteadyStateAllocations, HandExtractor) {
 }
 
 TEST_F(SteadyStateAllocations, HandFeatures) {
-  HandFeatureExtractor extractor(HandFeatureParams{});
+  HandFeatureExtractor extractor(WithoutFaceSearch());
   std::vector<Hand> hands;
   EXPECT_EQ(CountSteadyState(8, [&](int i) { extractor.Process(Frames()[i % 8], &hands); }), 0);
 }
@@ -122,7 +130,7 @@ TEST_F(SteadyStateAllocations, HandFeaturesOfAPaleHand) {
   // Pale skin (Cr 135.7, Y 221): every frame is segmented a second time with the bright-skin
   // bound, which must find more skin than the box alone (else the path is not taken).
   const std::vector<cv::Mat> pale = HandFrames(cv::Scalar(204, 219, 232));
-  HandFeatureExtractor extractor(HandFeatureParams{});
+  HandFeatureExtractor extractor(WithoutFaceSearch());
   std::vector<Hand> hands;
   SkinParams box_only;
   box_only.bright_extension = 0;
@@ -140,13 +148,13 @@ TEST_F(SteadyStateAllocations, HandFeaturesOnASmallImage) {
   // 160x120 is upsampled to the working resolution first.
   std::vector<cv::Mat> small(8);
   for (int i = 0; i < 8; ++i) cv::resize(Frames()[i], small[i], {160, 120}, 0, 0, cv::INTER_AREA);
-  HandFeatureExtractor extractor(HandFeatureParams{});
+  HandFeatureExtractor extractor(WithoutFaceSearch());
   std::vector<Hand> hands;
   EXPECT_EQ(CountSteadyState(8, [&](int i) { extractor.Process(small[i % 8], &hands); }), 0);
 }
 
 TEST_F(SteadyStateAllocations, HandTracker) {
-  HandFeatureExtractor extractor(HandFeatureParams{});
+  HandFeatureExtractor extractor(WithoutFaceSearch());
   std::vector<std::vector<Hand>> detected(8);
   for (int i = 0; i < 8; ++i) extractor.Process(Frames()[i], &detected[i]);
   HandTracker tracker(FingertipTrackerParams{});
@@ -168,7 +176,7 @@ TEST_F(SteadyStateAllocations, HandPose) {
   camera.camera_matrix = cv::Matx33d(600, 0, 319.5, 0, 600, 239.5, 0, 0, 1);
   camera.image_size = {640, 480};
   const HandModel model = LoadHandModel(DataPath(kDefaultHandModel));
-  HandFeatureExtractor extractor(HandFeatureParams{});
+  HandFeatureExtractor extractor(WithoutFaceSearch());
   std::vector<PoseObservation> observations;
   std::vector<Hand> hands;
   for (const cv::Mat& frame : Frames()) {
@@ -190,7 +198,7 @@ TEST_F(SteadyStateAllocations, GestureClassifier) {
   const TemplateStore store = TemplateStore::Load(DataPath("templates"));
   HandNormalizer normalizer(store.params());
   GestureClassifier classifier(GestureClassifierParams{}, store);
-  HandFeatureExtractor extractor(HandFeatureParams{});
+  HandFeatureExtractor extractor(WithoutFaceSearch());
   std::vector<std::vector<Hand>> detected(8);
   for (int i = 0; i < 8; ++i) extractor.Process(Frames()[i], &detected[i]);
   cv::Mat normalized;
@@ -294,7 +302,9 @@ TEST_F(SteadyStateAllocations, LivePipelineWithThermalAndEvents) {
 
   ArInputs inputs;
   inputs.widgets = "numpad";
-  const auto pipeline = MakeArPipeline(inputs, Config{}, camera, spec.mm_per_px);
+  Config config;
+  config.features = WithoutFaceSearch();
+  const auto pipeline = MakeArPipeline(inputs, config, camera, spec.mm_per_px);
   pipeline->SetThermal(&feed);
   CountingSink sink;
   Frame frame;

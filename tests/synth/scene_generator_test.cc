@@ -8,8 +8,12 @@
 
 #include <opencv2/aruco.hpp>
 #include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "core/errors.h"
+#include "core/paths.h"
+#include "synth/background_pool.h"
+#include "support/cli_test.h"
 
 namespace handar {
 namespace {
@@ -187,6 +191,76 @@ TEST(SceneGenerator, BadParamsAreInputErrors) {
   p = Scene("smooth");
   p.backgrounds = {"/nonexistent/photo.jpg"};
   EXPECT_THROW(SceneGenerator(p, 1), Error);
+}
+
+}  // namespace
+}  // namespace handar
+
+namespace handar {
+namespace {
+
+using PhotoMapping = test::CliTest;
+
+// A red box on a grey photo lands where PhotoToFrame() says, whatever the run's crop,
+// scale and mirroring: red inside the mapped box, grey just outside it (off the hands).
+TEST_F(PhotoMapping, PhotoBoxesLandWherePhotoToFrameSays) {
+  cv::Mat photo(600, 800, CV_8UC3, cv::Scalar(128, 128, 128));
+  const cv::Rect red(300, 200, 100, 80);
+  photo(red).setTo(cv::Scalar(0, 0, 255));
+  const std::string path = Path("photo.png");
+  ASSERT_TRUE(cv::imwrite(path, photo));
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    SynthParams params;
+    params.sequence = "static";
+    params.backgrounds = {path};
+    SceneGenerator generator(params, seed);
+    EXPECT_EQ(generator.background_photo(), path);
+    cv::Mat bgr, mask;
+    FrameTruth truth;
+    generator.Render(0, &bgr, &mask, &truth);
+    const cv::Rect2d box = generator.PhotoToFrame(red);
+    const auto is_red = [&](int x, int y) {
+      const cv::Vec3b p = bgr.at<cv::Vec3b>(y, x);
+      return p[2] > 150 && p[1] < 100;
+    };
+    int inside = 0, outside = 0, checked_in = 0, checked_out = 0;
+    for (int y = 0; y < bgr.rows; y += 2)
+      for (int x = 0; x < bgr.cols; x += 2) {
+        if (mask.at<uint8_t>(y, x)) continue;
+        const cv::Point2d p(x + 0.5, y + 0.5);
+        const cv::Rect2d in(box.x + 3, box.y + 3, box.width - 6, box.height - 6);
+        const cv::Rect2d out(box.x - 3, box.y - 3, box.width + 6, box.height + 6);
+        if (in.contains(p)) ++checked_in, inside += is_red(x, y);
+        if (!out.contains(p)) ++checked_out, outside += is_red(x, y);
+      }
+    EXPECT_GT(checked_in, 100) << "seed " << seed;
+    EXPECT_EQ(inside, checked_in) << "seed " << seed;
+    EXPECT_EQ(outside, 0) << "seed " << seed;
+  }
+}
+
+// The face labels name photos of the pool, and a malformed line is one clear error.
+TEST_F(PhotoMapping, FaceLabelsNamePoolPhotosAndBadLinesAreErrors) {
+  const auto labels = LoadFaceLabels();
+  EXPECT_GE(labels.size(), 20u);
+  const std::string pool = test::Slurp(DataPath("assets/background_pool.tsv"));
+  for (const auto& [name, faces] : labels) {
+    const size_t split = name.find("__");
+    ASSERT_NE(split, std::string::npos) << name;
+    const std::string package = name.substr(0, split), file = name.substr(split + 2);
+    EXPECT_NE(pool.find("\t" + package + "\t"), std::string::npos) << name;
+    EXPECT_NE(pool.find("/" + file + "\t"), std::string::npos) << name;
+    EXPECT_FALSE(faces.empty()) << name;
+  }
+  test::WriteFile(Path("bad.tsv"), "# header\na.jpg\t1,2,3\n");
+  EXPECT_THROW(LoadFaceLabels(Path("bad.tsv")), Error);
+  test::WriteFile(Path("bad.tsv"), "a.jpg\t1,2,3,0\n");
+  EXPECT_THROW(LoadFaceLabels(Path("bad.tsv")), Error);
+  EXPECT_THROW(LoadFaceLabels(Path("missing.tsv")), Error);
+  test::WriteFile(Path("good.tsv"), "a.jpg\t1,2,3,4 5,6,7,8\n");
+  const auto good = LoadFaceLabels(Path("good.tsv"));
+  ASSERT_EQ(good.at("a.jpg").size(), 2u);
+  EXPECT_EQ(good.at("a.jpg")[1], cv::Rect(5, 6, 7, 8));
 }
 
 }  // namespace
