@@ -72,7 +72,7 @@ backgrounds:
 HANDS_EVAL = $(BUILD)/eval-hands
 eval-hands: build backgrounds
 	$(BUILD)/handar eval-hands --background $(BUILD)/backgrounds/test --seeds 500-519 \
-	  --out $(HANDS_EVAL)/test
+	  --baseline assets/configs/box-only.json --out $(HANDS_EVAL)/test
 	$(BUILD)/handar eval-hands --seeds 500-519 --out $(HANDS_EVAL)/bundled
 
 # The same over the tuning half and the tuning seeds, for choosing settings.

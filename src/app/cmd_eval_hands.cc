@@ -1,8 +1,9 @@
 // `handar eval-hands`: hand extraction and the marker pose on synthetic scenes drawn over a
 // pool of background photos (docs/vision.md, "Evaluation"). Each run is one seed, one
 // sequence kind, one photo of the pool and one skin tone; every frame is rendered in
-// process, so nothing but the results is written: OUT/summary.json, OUT/table.md and
-// OUT/worst.png (the worst frame of each of the worst runs, with the true hand outlined
+// process, so nothing but the results is written: OUT/summary.json, OUT/table.md,
+// OUT/before-after.png with --baseline (a second config's worst frames beside the same
+// frames under the first) and OUT/worst.png (the worst frame of each of the worst runs, with the true hand outlined
 // in green, the labelled faces in magenta and the skin mask tinted red).
 #include <unistd.h>
 
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -39,6 +41,7 @@ struct EvalHandsOptions {
   int frames = 30;
   std::vector<std::string> sequences;
   std::string out, hand_model;
+  std::string baseline;  // a config file to compare with
   int worst = 12;
 };
 
@@ -115,6 +118,7 @@ struct RunResult {
   Tally tally;
   std::array<Tally, kTimeGroups> by_time;
   WorstFrame worst;
+  WorstFrame paired;  // a baseline's worst frame as the config under test saw it
 };
 
 // The labelled faces of the run's photo in the frame: those at least half inside it.
@@ -131,74 +135,98 @@ std::vector<cv::Rect> FacesInView(const SceneGenerator& generator, const FaceLab
   return faces;
 }
 
-RunResult EvaluateRun(const SynthParams& params, uint64_t seed, int frames, const Config& config,
-                      const HandModel& model, const FaceLabels& labels,
-                      const std::string& label) {
+// One frame under one config: its counts, how bad it is, and what the thumbnail shows.
+struct FrameJudgement {
+  Tally tally;
+  double badness = -1;  // -1: the marker hand is out of view
+  std::string flags;
+  cv::Mat skin;  // the chain's skin mask at the frame's size
+};
+
+// Runs `configs` side by side over the same rendered frames (results in that order). With
+// two, result 1 is a baseline, and its worst frame is also kept as config 0 saw it
+// (RunResult::paired).
+std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int frames,
+                                   const std::vector<const Config*>& configs,
+                                   const HandModel& model, const FaceLabels& labels,
+                                   const std::string& label) {
   SceneGenerator generator(params, seed);
   const std::vector<cv::Rect> faces = FacesInView(generator, labels);
   CameraModel camera;
   const CameraIntrinsics& k = generator.camera();
   camera.camera_matrix = cv::Matx33d(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
   camera.image_size = {k.width, k.height};
-  MarkerPosePipeline pipeline(config, model, camera, true);
-  RunResult result;
+  std::vector<std::unique_ptr<MarkerPosePipeline>> pipelines;
+  for (const Config* config : configs)
+    pipelines.push_back(std::make_unique<MarkerPosePipeline>(*config, model, camera, true));
+  std::vector<RunResult> results(configs.size());
   cv::Mat bgr, mask, near_truth;
   FrameTruth truth;
   const cv::Mat grow = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(9, 9));
+  std::vector<FrameJudgement> judged(configs.size());
   for (int i = 0; i < frames; ++i) {
     generator.Render(i, &bgr, &mask, &truth);
-    pipeline.Process(bgr, truth.t, label);
-    const HandTruth& marker = truth.hands.front();
     // A hand reported where no true hand is: its palm centre off every hand's mask.
     cv::dilate(mask, near_truth, grow);
-    bool false_hand = false, on_face = false;
-    for (const Hand& hand : pipeline.hands()) {
-      const cv::Point p(std::clamp(cvRound(hand.palm_center.x), 0, mask.cols - 1),
-                        std::clamp(cvRound(hand.palm_center.y), 0, mask.rows - 1));
-      if (near_truth.at<uint8_t>(p) != 0) continue;
-      false_hand = true;
-      for (const cv::Rect& face : faces) on_face |= face.contains(p);
+    const HandTruth& marker = truth.hands.front();
+    for (size_t c = 0; c < configs.size(); ++c) {
+      MarkerPosePipeline& pipeline = *pipelines[c];
+      pipeline.Process(bgr, truth.t, label);
+      FrameJudgement& j = judged[c];
+      j = FrameJudgement{};
+      Tally& t = j.tally;
+      bool false_hand = false, on_face = false;
+      for (const Hand& hand : pipeline.hands()) {
+        const cv::Point p(std::clamp(cvRound(hand.palm_center.x), 0, mask.cols - 1),
+                          std::clamp(cvRound(hand.palm_center.y), 0, mask.rows - 1));
+        if (near_truth.at<uint8_t>(p) != 0) continue;
+        false_hand = true;
+        for (const cv::Rect& face : faces) on_face |= face.contains(p);
+      }
+      t.false_hand += false_hand;
+      t.face_frames += !faces.empty();
+      t.on_face += on_face;
+      if (marker.in_view) {
+        ++t.frames;
+        const bool tracked = pipeline.pose().tracked;
+        t.tracked += tracked;
+        const FrameScore s = ScoreFrame(pipeline.hands(), marker, truth.intrinsics);
+        t.found += s.hand_found;
+        const bool exact = s.hand_found && s.matched == s.expected && s.spurious == 0;
+        if (s.expected > 0) {
+          ++t.counted;
+          t.count_exact += exact;
+        }
+        t.tip_errors.insert(t.tip_errors.end(), s.tip_errors_px.begin(), s.tip_errors_px.end());
+        // Skin off the hands, as a share of the frame, orders frames of equal failures (the
+        // skin mask is at working resolution: small frames are upsampled).
+        cv::Mat spill;
+        cv::resize(pipeline.extractor().mask(), j.skin, mask.size(), 0, 0, cv::INTER_NEAREST);
+        cv::bitwise_and(j.skin, ~near_truth, spill);
+        j.badness = 2.0 * !tracked + !exact + false_hand + on_face +
+                    static_cast<double>(cv::countNonZero(spill)) / spill.total();
+        j.flags = std::string(tracked ? "" : " lost") + (exact ? "" : " count") +
+                  (false_hand ? " false" : "") + (on_face ? " face" : "");
+      }
+      results[c].tally.Add(t);
+      results[c].by_time[TimeGroup(i)].Add(t);
     }
-    Tally t;  // this frame's counts
-    t.false_hand += false_hand;
-    t.face_frames += !faces.empty();
-    t.on_face += on_face;
-    const auto add = [&] {
-      result.tally.Add(t);
-      result.by_time[TimeGroup(i)].Add(t);
+    const auto thumbnail = [&](size_t c, const std::string& prefix) {
+      return Thumbnail(bgr, mask, judged[c].skin, pipelines[c]->hands(), faces,
+                       prefix + label + " f" + std::to_string(i) + judged[c].flags);
     };
-    if (!marker.in_view) {
-      add();
-      continue;
-    }
-    ++t.frames;
-    const bool tracked = pipeline.pose().tracked;
-    t.tracked += tracked;
-    const FrameScore s = ScoreFrame(pipeline.hands(), marker, truth.intrinsics);
-    t.found += s.hand_found;
-    const bool exact = s.hand_found && s.matched == s.expected && s.spurious == 0;
-    if (s.expected > 0) {
-      ++t.counted;
-      t.count_exact += exact;
-    }
-    t.tip_errors.insert(t.tip_errors.end(), s.tip_errors_px.begin(), s.tip_errors_px.end());
-    add();
-    // Skin off the hands, as a share of the frame, orders frames of equal failures.
-    cv::Mat skin, spill;  // the skin mask is at working resolution (small frames upsampled)
-    cv::resize(pipeline.extractor().mask(), skin, mask.size(), 0, 0, cv::INTER_NEAREST);
-    cv::bitwise_and(skin, ~near_truth, spill);
-    const double badness = 2.0 * !tracked + !exact + false_hand + on_face +
-                           static_cast<double>(cv::countNonZero(spill)) / spill.total();
-    if (badness > result.worst.badness) {
-      result.worst.badness = badness;
-      result.worst.thumbnail =
-          Thumbnail(bgr, mask, skin, pipeline.hands(), faces,
-                    label + " f" + std::to_string(i) + (tracked ? "" : " lost") +
-                        (exact ? "" : " count") + (false_hand ? " false" : "") +
-                        (on_face ? " face" : ""));
+    for (size_t c = 0; c < configs.size(); ++c) {
+      if (judged[c].badness <= results[c].worst.badness) continue;
+      results[c].worst.badness = judged[c].badness;
+      results[c].worst.thumbnail = thumbnail(c, "");
+      if (c == 1) {
+        results[c].worst.thumbnail = thumbnail(1, "before: ");
+        results[c].paired.badness = judged[0].badness;
+        results[c].paired.thumbnail = thumbnail(0, "after: ");
+      }
     }
   }
-  return result;
+  return results;
 }
 
 nlohmann::ordered_json TallyJson(const Tally& t) {
@@ -235,17 +263,31 @@ void TableRows(const std::string& what, const std::map<std::string, Tally>& grou
   }
 }
 
-cv::Mat Mosaic(std::vector<WorstFrame> worst, int count) {
-  std::sort(worst.begin(), worst.end(),
-            [](const WorstFrame& a, const WorstFrame& b) { return a.badness > b.badness; });
-  worst.resize(std::min<size_t>(worst.size(), count));
-  const int columns = 4, rows = std::max<int>(1, (static_cast<int>(worst.size()) + 3) / 4);
+// Thumbnails in rows of four, in order.
+cv::Mat Tile(const std::vector<cv::Mat>& thumbnails) {
+  const int columns = 4, rows = std::max<int>(1, (static_cast<int>(thumbnails.size()) + 3) / 4);
   cv::Mat mosaic(rows * 240, columns * 320, CV_8UC3, cv::Scalar(40, 40, 40));
-  for (size_t i = 0; i < worst.size(); ++i)
-    if (!worst[i].thumbnail.empty())
-      worst[i].thumbnail.copyTo(mosaic(cv::Rect(static_cast<int>(i % columns) * 320,
-                                                static_cast<int>(i / columns) * 240, 320, 240)));
+  for (size_t i = 0; i < thumbnails.size(); ++i)
+    if (!thumbnails[i].empty())
+      thumbnails[i].copyTo(mosaic(cv::Rect(static_cast<int>(i % columns) * 320,
+                                           static_cast<int>(i / columns) * 240, 320, 240)));
   return mosaic;
+}
+
+// The worst frames of the `count` worst runs; with `pairs`, each beside its pair.
+cv::Mat Mosaic(const std::vector<RunResult>& runs, int count, bool pairs) {
+  std::vector<const RunResult*> order;
+  for (const RunResult& r : runs) order.push_back(&r);
+  std::sort(order.begin(), order.end(), [](const RunResult* a, const RunResult* b) {
+    return a->worst.badness > b->worst.badness;
+  });
+  std::vector<cv::Mat> thumbnails;
+  for (const RunResult* r : order) {
+    if (static_cast<int>(thumbnails.size()) >= count) break;
+    thumbnails.push_back(r->worst.thumbnail);
+    if (pairs) thumbnails.push_back(r->paired.thumbnail);
+  }
+  return Tile(thumbnails);
 }
 
 int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
@@ -256,11 +298,17 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
   if (sequences.empty()) sequences.assign(std::begin(kSequences), std::end(kSequences));
   const HandModel model = LoadHandModel(options.hand_model);
   const FaceLabels labels = LoadFaceLabels();
+  std::vector<const Config*> configs = {&config};
+  Config baseline;
+  if (!options.baseline.empty()) {
+    baseline = LoadConfig(options.baseline);
+    configs.push_back(&baseline);
+  }
   CreateOutputDirectory(options.out);
 
   std::map<std::string, Tally> by_photo, by_tone, by_sequence, by_time;
-  Tally all;
-  std::vector<WorstFrame> worst;
+  Tally all, all_baseline;
+  std::vector<RunResult> worst, worst_baseline;
   const bool progress = isatty(STDERR_FILENO) != 0;
   int run = 0;
   const int kinds = static_cast<int>(sequences.size());
@@ -280,13 +328,19 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
       const std::string photo_name = fs::path(photo).filename().string();
       const std::string label = photo_name + " " + sequence + " s" + std::to_string(seed) + " t" +
                                 std::to_string(params.skin_tone);
-      const RunResult r = EvaluateRun(params, seed, options.frames, config, model, labels, label);
-      by_photo[photo_name].Add(r.tally);
-      by_tone["type " + std::to_string(params.skin_tone)].Add(r.tally);
-      by_sequence[sequence].Add(r.tally);
-      for (int g = 0; g < kTimeGroups; ++g) by_time[kTimeGroupNames[g]].Add(r.by_time[g]);
-      all.Add(r.tally);
-      worst.push_back(r.worst);
+      std::vector<RunResult> r =
+          EvaluateRun(params, seed, options.frames, configs, model, labels, label);
+      const RunResult& main = r[0];
+      by_photo[photo_name].Add(main.tally);
+      by_tone["type " + std::to_string(params.skin_tone)].Add(main.tally);
+      by_sequence[sequence].Add(main.tally);
+      for (int g = 0; g < kTimeGroups; ++g) by_time[kTimeGroupNames[g]].Add(main.by_time[g]);
+      all.Add(main.tally);
+      if (r.size() > 1) {
+        all_baseline.Add(r[1].tally);
+        worst_baseline.push_back(std::move(r[1]));
+      }
+      worst.push_back(std::move(r[0]));
       ++run;
       if (progress) std::cerr << "\reval-hands: run " << run << "/" << runs << std::flush;
     }
@@ -297,6 +351,7 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
                                     {"runs", runs},
                                     {"photos", photos.size()}};
   summary["all"] = TallyJson(all);
+  if (!options.baseline.empty()) summary["baseline"] = TallyJson(all_baseline);
   for (const auto& [key, groups] : {std::pair{"by_photo", &by_photo},
                                     {"by_skin_tone", &by_tone},
                                     {"by_sequence", &by_sequence},
@@ -304,13 +359,19 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
     for (const auto& [name, t] : *groups) summary[key][name] = TallyJson(t);
   std::ostringstream table;
   TableRows("all", {{"all runs", all}}, &table);
+  if (!options.baseline.empty())
+    TableRows("baseline", {{fs::path(options.baseline).filename().string(), all_baseline}},
+              &table);
   TableRows("sequence", by_sequence, &table);
   TableRows("since the run began", by_time, &table);
   TableRows("skin tone", by_tone, &table);
   TableRows("background", by_photo, &table);
 
   const fs::path out(options.out);
-  WritePngAtomically(Mosaic(worst, options.worst), (out / "worst.png").string());
+  WritePngAtomically(Mosaic(worst, options.worst, false), (out / "worst.png").string());
+  if (!options.baseline.empty())
+    WritePngAtomically(Mosaic(worst_baseline, options.worst, true),
+                       (out / "before-after.png").string());
   WriteFileAtomically((out / "summary.json").string(), summary.dump(2) + "\n");
   WriteFileAtomically((out / "table.md").string(), table.str());
   std::cout << table.str();
@@ -332,6 +393,10 @@ void AddEvalHandsCommand(CLI::App& app, int* exit_code) {
   command->add_option("--frames", options->frames, "frames per run (default 30)");
   command->add_option("--sequence", options->sequences,
                       "sequence kind(s) (default: smooth static fast flip leave two-hands)");
+  command->add_option("--baseline", options->baseline,
+                      "a config file run side by side: its figures, and OUT/before-after.png "
+                      "(its worst frames beside the same frames under --config)")
+      ->check(CLI::ExistingFile);
   command->add_option("--worst", options->worst,
                       "frames in the mosaic of the worst runs (default 12)");
   command->add_option("--out", options->out, "folder for summary.json, table.md, worst.png")

@@ -92,6 +92,33 @@ TEST_F(PoolCli, EvalHandsCountsTheFramesOfEveryRun) {
   const cv::Mat mosaic = cv::imread((dir_ / "eval" / "worst.png").string());
   EXPECT_EQ(mosaic.cols, 4 * 320);
   EXPECT_EQ(mosaic.rows, 240);
+  EXPECT_FALSE(fs::exists(dir_ / "eval" / "before-after.png"));
+}
+
+// A baseline config runs beside the one under test over the same frames: its figures are
+// those of a run of its own, and its worst frames stand beside the same frames after.
+TEST_F(PoolCli, ABaselineRunsBesideTheConfigUnderTest) {
+  const fs::path pool = Pool();
+  test::WriteFile(dir_ / "loose.json", R"({"skin": {"cr_min": 120}})");
+  const std::string scenes =
+      " --background " + pool.string() + " --seeds 3-3 --sequence static --frames 3";
+  ASSERT_EQ(Run("eval-hands --config " + Path("loose.json") + scenes + " --out " + Path("alone")),
+            0)
+      << err_;
+  ASSERT_EQ(Run("eval-hands --baseline " + Path("loose.json") + scenes + " --out " + Path("both")),
+            0)
+      << err_;
+  const nlohmann::json alone = nlohmann::json::parse(Slurp(dir_ / "alone" / "summary.json"));
+  const nlohmann::json both = nlohmann::json::parse(Slurp(dir_ / "both" / "summary.json"));
+  EXPECT_EQ(both["baseline"], alone["all"]);
+  EXPECT_NE(out_.find("| loose.json | 3 |"), std::string::npos) << out_;
+  const cv::Mat pairs = cv::imread((dir_ / "both" / "before-after.png").string());
+  EXPECT_EQ(pairs.cols, 4 * 320);
+  EXPECT_EQ(pairs.rows, 240);
+  ExpectInputError("eval-hands --baseline " + Path("missing.json") + scenes + " --out " +
+                       Path("bad"),
+                   "missing.json");
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
 }  // namespace
