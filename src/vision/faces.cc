@@ -67,10 +67,10 @@ int FaceExcluder::Observe(const cv::Mat& bgr, bool sequence, const std::vector<H
   for (Face& face : faces_) ++face.age;
   if (frame_++ % params_.every_frames == 0) {
     Detect(bgr, hands);
-    // A face found again replaces the one it overlaps.
+    // A face found again replaces the older ones it overlaps (this search's are of age 0).
     for (const cv::Rect& r : found_) {
       faces_.erase(std::remove_if(faces_.begin(), faces_.end(),
-                                  [&](const Face& f) { return (f.box & r).area() > 0; }),
+                                  [&](const Face& f) { return f.age > 0 && (f.box & r).area() > 0; }),
                    faces_.end());
       faces_.push_back({r, 0});
     }
