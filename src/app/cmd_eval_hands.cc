@@ -2,9 +2,10 @@
 // pool of background photos (docs/vision.md, "Evaluation"). Each run is one seed, one
 // sequence kind, one photo of the pool and one skin tone; every frame is rendered in
 // process, so nothing but the results is written: OUT/summary.json, OUT/table.md,
-// OUT/before-after.png with --baseline (a second config's worst frames beside the same
-// frames under the first) and OUT/worst.png (the worst frame of each of the worst runs, with the true hand outlined
-// in green, the labelled faces in magenta and the skin mask tinted red).
+// OUT/worst.png (the worst frame of each of the worst runs, with the true hand outlined
+// in green, the labelled faces in magenta and the skin mask tinted red) and, with
+// --baseline, OUT/before-after.png (a second config's worst frames beside the same frames
+// under the first).
 #include <unistd.h>
 
 #include <algorithm>
@@ -30,8 +31,6 @@ namespace handar {
 namespace {
 
 namespace fs = std::filesystem;
-
-using FaceLabels = std::map<std::string, std::vector<cv::Rect>>;
 
 const char* const kSequences[] = {"smooth", "static", "fast", "flip", "leave", "two-hands"};
 
@@ -118,7 +117,7 @@ struct RunResult {
   Tally tally;
   std::array<Tally, kTimeGroups> by_time;
   WorstFrame worst;
-  WorstFrame paired;  // a baseline's worst frame as the config under test saw it
+  cv::Mat paired;  // a baseline's worst frame as the config under test saw it
 };
 
 // The labelled faces of the run's photo in the frame: those at least half inside it.
@@ -218,12 +217,8 @@ std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int
     for (size_t c = 0; c < configs.size(); ++c) {
       if (judged[c].badness <= results[c].worst.badness) continue;
       results[c].worst.badness = judged[c].badness;
-      results[c].worst.thumbnail = thumbnail(c, "");
-      if (c == 1) {
-        results[c].worst.thumbnail = thumbnail(1, "before: ");
-        results[c].paired.badness = judged[0].badness;
-        results[c].paired.thumbnail = thumbnail(0, "after: ");
-      }
+      results[c].worst.thumbnail = thumbnail(c, c == 1 ? "before: " : "");
+      if (c == 1) results[c].paired = thumbnail(0, "after: ");
     }
   }
   return results;
@@ -285,7 +280,7 @@ cv::Mat Mosaic(const std::vector<RunResult>& runs, int count, bool pairs) {
   for (const RunResult* r : order) {
     if (static_cast<int>(thumbnails.size()) >= count) break;
     thumbnails.push_back(r->worst.thumbnail);
-    if (pairs) thumbnails.push_back(r->paired.thumbnail);
+    if (pairs) thumbnails.push_back(r->paired);
   }
   return Tile(thumbnails);
 }

@@ -32,11 +32,11 @@ std::vector<std::string> ResolveBackgrounds(const std::vector<std::string>& path
   return photos;
 }
 
-std::map<std::string, std::vector<cv::Rect>> LoadFaceLabels(const std::string& path) {
+FaceLabels LoadFaceLabels(const std::string& path) {
   const std::string file = path.empty() ? DataPath("assets/background_faces.tsv") : path;
   std::ifstream in(file);
   if (!in) throw InputError(file + ": cannot read the face labels");
-  std::map<std::string, std::vector<cv::Rect>> labels;
+  FaceLabels labels;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
     if (line.empty() || line[0] == '#') continue;

@@ -21,6 +21,7 @@ std::vector<std::string> BundledBackgrounds();
 
 // The labelled faces of the pool's photos (assets/background_faces.tsv): boxes in photo
 // pixels by file name. `path`: another table of the same format.
-std::map<std::string, std::vector<cv::Rect>> LoadFaceLabels(const std::string& path = "");
+using FaceLabels = std::map<std::string, std::vector<cv::Rect>>;
+FaceLabels LoadFaceLabels(const std::string& path = "");
 
 }  // namespace handar

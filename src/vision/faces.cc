@@ -65,7 +65,9 @@ int FaceExcluder::Observe(const cv::Mat& bgr, bool sequence, const std::vector<H
     return static_cast<int>(faces_.size());
   }
   for (Face& face : faces_) ++face.age;
-  if (frame_++ % params_.every_frames == 0) {
+  const bool search = SearchDue(true);
+  ++frame_;
+  if (search) {
     Detect(bgr, hands);
     // A face found again replaces the older ones it overlaps (this search's are of age 0).
     for (const cv::Rect& r : found_) {

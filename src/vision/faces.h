@@ -78,6 +78,11 @@ class FaceExcluder {
   // without the faces excluded, bgr's pixels) has hand_tips fingertips or more is that
   // hand. Returns how many faces are in use.
   int Observe(const cv::Mat& bgr, bool sequence, const std::vector<Hand>& hands);
+  // Whether the next Observe() searches (else it only ages the faces it holds, and
+  // `hands` may be empty).
+  bool SearchDue(bool sequence) const {
+    return params_.enabled && (!sequence || frame_ % params_.every_frames == 0);
+  }
   // Zeroes the excluded pixels in `mask` (CV_8UC1, bgr's size).
   void Remove(cv::Mat* mask) const;
 

@@ -45,11 +45,14 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands,
   segmenter_.UseTable(colour && colour_.learned() ? &colour_.table() : nullptr, colour_.bounds());
   if (learn) background_.Observe(*input);
   segmenter_.Process(*input, &mask_);
-  if (learn) background_.Remove(&mask_);
+  // Between searches the faces held leave the mask at once; a search needs the hands
+  // found without them: a face where a hand shows its fingers is that hand (spread fingers
+  // look like a face to the cascade), and the other faces leave the mask after it.
+  const bool search = faces_.SearchDue(sequence);
+  if (!search) faces_.Observe(*input, sequence, {});
+  RemoveNotHands(learn);
   FindHands(*input, hands);
-  // A face where a hand shows its fingers is that hand (spread fingers look like a face to
-  // the cascade); the other faces leave the mask.
-  if (faces_.Observe(*input, sequence, *hands) > 0) {
+  if (search && faces_.Observe(*input, sequence, *hands) > 0) {
     faces_.Remove(&mask_);
     FindHands(*input, hands);
   }

@@ -55,8 +55,8 @@ class HandFeatureExtractor {
   // mask (vision/still_background); false for unrelated images.
   void Process(const cv::Mat& bgr, std::vector<Hand>* hands, bool sequence = false);
 
-  // The hand `index` of the last Process() (a sequence's frame) is confirmed: its
-  // fingertips and palm agree with the hand model. Its colour is learned (vision/hand_colour).
+  // The hand `index` of the last Process() (a sequence's frame) is confirmed: its five
+  // fingertips agree with the hand model. Its colour is learned (vision/hand_colour).
   void ConfirmHand(int index);
 
   const cv::Mat& mask() const { return mask_; }  // skin mask at working resolution

@@ -12,9 +12,9 @@
 // tip, the forearm) never start to count, so a patch of wall joined to the hand farther
 // out is still learned. Only a hand that has moved is protected (a patch of wall shaped
 // like a hand never changes colour), and it stays protected while it is found where it
-// was; a hand held still from the first frame is protected by its fingertips. A pixel that changes starts again; a learned pixel the hand covers
-// keeps its model, and one covered for longer than forget_frames starts again (something
-// was put down there). When most learned pixels change at once (the camera moved, the
+// was; a hand held still from the first frame is protected by its fingertips. A pixel
+// that changes starts again; a learned pixel the hand covers keeps its model, and one
+// covered for longer than forget_frames starts again (something was put down there). When most learned pixels change at once (the camera moved, the
 // exposure jumped) the whole model starts again. The model runs at half resolution on
 // frames at least model_min_cols wide (a 2x2 mean also halves the noise).
 #pragma once
@@ -114,7 +114,6 @@ class StillBackground {
   const StillBackgroundParams& params() const { return params_; }
 
  private:
-
   // The observed frame at model resolution, in YCrCb: 2x2 means when shrink_ is 2.
   void Shrink(const cv::Mat& bgr);
 
