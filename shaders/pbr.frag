@@ -30,6 +30,7 @@ uniform sampler2D u_occlusion_texture;
 uniform sampler2D u_emissive_texture;    // sRGB
 uniform int u_alpha_mode;                // 0 opaque, 1 mask, 2 blend
 uniform float u_alpha_cutoff;
+uniform float u_opacity;                 // the whole model's, 1 unless it fades
 
 uniform vec3 u_light_direction;  // eye space, from the surface toward the light
 uniform vec3 u_light_radiance;
@@ -112,5 +113,5 @@ void main() {
   vec3 emissive = u_emissive_factor;
   if (u_has_emissive_texture) emissive *= texture(u_emissive_texture, v_uv0).rgb;
   vec3 color = Aces((direct + ambient + emissive) * u_exposure);
-  frag_color = vec4(EncodeSrgb(color), alpha);
+  frag_color = vec4(EncodeSrgb(color), alpha * u_opacity);
 }

@@ -178,6 +178,9 @@ add_library(handar_app STATIC
   app/cmd_replay.cc
   app/cmd_eval_pose.cc
   app/cmd_eval_hands.cc
+  app/pool_runs.cc
+  app/eval_pose_pool.cc
+  app/pose_tally.cc
   app/cmd_touch.cc
   app/cmd_synth_thermal.cc
   app/cmd_calibrate_thermal.cc

@@ -214,11 +214,13 @@ void PrintReplaySummary(const ReplayOutcome& outcome, std::ostream& out) {
     for (const std::string& name : names) text += (text.empty() ? "" : " ") + name;
     return text.empty() ? std::string() : " (" + text + ")";
   };
-  char tracked[64];
+  char tracked[64], held[64];
   std::snprintf(tracked, sizeof tracked, "%.1f %%",
                 c.frames > 0 ? 100.0 * c.tracked / c.frames : 0.0);
+  std::snprintf(held, sizeof held, "%.1f %%", c.frames > 0 ? 100.0 * c.held / c.frames : 0.0);
   out << "frames: " << c.frames << "\n"
       << "tracked: " << c.tracked << " (" << tracked << ")\n"
+      << "held: " << c.held << " (" << held << ")\n"
       << "gestures: " << c.gestures << list(c.gesture_names) << "\n"
       << "touches: " << c.touches << "\n"
       << "presses: " << c.presses << list(c.press_widgets) << "\n"

@@ -7,7 +7,8 @@
 namespace handar {
 namespace {
 
-const cv::Scalar kGreen(0, 255, 0), kRed(0, 0, 255), kYellow(0, 255, 255), kWhite(255, 255, 255);
+const cv::Scalar kGreen(0, 255, 0), kRed(0, 0, 255), kYellow(0, 255, 255), kWhite(255, 255, 255),
+    kAmber(0, 200, 255);
 
 }  // namespace
 
@@ -57,11 +58,12 @@ void ArView::Draw(const cv::Mat& frame, const ArPipeline& pipeline, const ViewOp
   }
   renderer_.BeginFrame(*background);
   const HandPose& pose = pipeline.pose();
-  if (pose.tracked) {
+  if (pose.drawn() && pose.opacity > 0) {  // a held pose fades out across the hold
     const LoadedModel& m = models_[current_];
     renderer_.DrawModel(*m.gpu, *m.pose,
                         PoseMatrix(pose.rvec, pose.tvec) * pipeline.model_transform().Matrix() *
-                            m.on_palm);
+                            m.on_palm,
+                        static_cast<float>(pose.opacity));
   }
   overlay_.Clear();
   AddHandOverlays(pipeline, options);
@@ -89,7 +91,7 @@ void ArView::AddHandOverlays(const ArPipeline& pipeline, const ViewOptions& opti
     }
   }
   const HandPose& pose = pipeline.pose();
-  if (options.axes && pose.tracked) overlay_.AddAxes(intrinsics_, pose.rvec, pose.tvec, 40, 2);
+  if (options.axes && pose.drawn()) overlay_.AddAxes(intrinsics_, pose.rvec, pose.tvec, 40, 2);
 }
 
 void ArView::AddHud(const ArPipeline& pipeline, const HudFigures& hud) {
@@ -98,8 +100,12 @@ void ArView::AddHud(const ArPipeline& pipeline, const HudFigures& hud) {
                 hud.processing_ms, hud.latency_ms);
   hud_line_ = text_;  // into a string that keeps its capacity: no allocation per frame
   overlay_.AddText({8, 20}, hud_line_, 16, kWhite);
-  hud_line_ = pose.tracked ? std::string_view("tracked") : PoseStatusName(pose.status);
-  overlay_.AddText({8, 40}, hud_line_, 16, pose.tracked ? kGreen : kRed);
+  const std::string_view status = pose.tracked ? "tracked" : PoseStatusName(pose.status);
+  std::snprintf(text_, sizeof text_, "%s%.*s", pose.state == PoseState::kHeld ? "held: " : "",
+                static_cast<int>(status.size()), status.data());
+  hud_line_ = text_;
+  overlay_.AddText({8, 40}, hud_line_, 16,
+                   pose.tracked ? kGreen : pose.drawn() ? kAmber : kRed);
   const auto& active = pipeline.active_gesture();
   std::snprintf(text_, sizeof text_, "gesture: %s  scale %.2f  model %s",
                 active ? active->c_str() : "-", pipeline.model_transform().scale,

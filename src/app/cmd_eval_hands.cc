@@ -20,6 +20,7 @@
 
 #include "app/cli_common.h"
 #include "app/json_out.h"
+#include "app/pool_runs.h"
 #include "app/pose_pipeline.h"
 #include "core/atomic_file.h"
 #include "render/snapshots.h"
@@ -31,8 +32,6 @@ namespace handar {
 namespace {
 
 namespace fs = std::filesystem;
-
-const char* const kSequences[] = {"smooth", "static", "fast", "flip", "leave", "two-hands"};
 
 struct EvalHandsOptions {
   std::vector<std::string> backgrounds;
@@ -63,20 +62,6 @@ struct Tally {
     tip_errors.insert(tip_errors.end(), t.tip_errors.begin(), t.tip_errors.end());
   }
 };
-
-double Percent(int part, int whole) { return whole > 0 ? 100.0 * part / whole : 0.0; }
-
-std::pair<uint64_t, uint64_t> ParseSeeds(const std::string& text) {
-  std::istringstream in(text);
-  uint64_t first = 0, last = 0;
-  char dash = 0, rest = 0;
-  if (!(in >> first))
-    throw InputError("eval-hands: --seeds must be N or FIRST-LAST (got '" + text + "')");
-  if (!(in >> dash)) return {first, first};
-  if (dash != '-' || !(in >> last) || in >> rest || last < first)
-    throw InputError("eval-hands: --seeds must be N or FIRST-LAST (got '" + text + "')");
-  return {first, last};
-}
 
 // The worst frame of a run, kept for the mosaic.
 struct WorstFrame {
@@ -151,10 +136,7 @@ std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int
                                    const std::string& label) {
   SceneGenerator generator(params, seed);
   const std::vector<cv::Rect> faces = FacesInView(generator, labels);
-  CameraModel camera;
-  const CameraIntrinsics& k = generator.camera();
-  camera.camera_matrix = cv::Matx33d(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
-  camera.image_size = {k.width, k.height};
+  const CameraModel camera = CameraOf(generator.camera());
   std::vector<std::unique_ptr<MarkerPosePipeline>> pipelines;
   for (const Config* config : configs)
     pipelines.push_back(std::make_unique<MarkerPosePipeline>(*config, model, camera, true));
@@ -287,10 +269,8 @@ cv::Mat Mosaic(const std::vector<RunResult>& runs, int count, bool pairs) {
 
 int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
   const std::vector<std::string> photos = ResolveBackgrounds(options.backgrounds);
-  const auto [first_seed, last_seed] = ParseSeeds(options.seeds);
+  const auto [first_seed, last_seed] = ParseSeedRange(options.seeds, "eval-hands");
   if (options.frames < 1) throw InputError("eval-hands: --frames must be at least 1");
-  std::vector<std::string> sequences = options.sequences;
-  if (sequences.empty()) sequences.assign(std::begin(kSequences), std::end(kSequences));
   const HandModel model = LoadHandModel(options.hand_model);
   const FaceLabels labels = LoadFaceLabels();
   std::vector<const Config*> configs = {&config};
@@ -305,40 +285,25 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
   Tally all, all_baseline;
   std::vector<RunResult> worst, worst_baseline;
   const bool progress = isatty(STDERR_FILENO) != 0;
-  int run = 0;
-  const int kinds = static_cast<int>(sequences.size());
-  const int runs = static_cast<int>(last_seed - first_seed + 1) * kinds;
-  for (uint64_t seed = first_seed; seed <= last_seed; ++seed)
-    for (int kind = 0; kind < kinds; ++kind) {
-      const std::string& sequence = sequences[kind];
-      SynthParams params = config.synth;
-      params.sequence = sequence;
-      params.gesture.clear();
-      // Every photo in turn; the skin tones turn once per seed and are shifted by one from
-      // seed to seed, so that no tone stays with one sequence kind.
-      const int n = static_cast<int>(photos.size());
-      const std::string& photo = photos[run % n];
-      params.skin_tone = 1 + (run / kinds + kind) % 6;
-      params.backgrounds = {photo};
-      const std::string photo_name = fs::path(photo).filename().string();
-      const std::string label = photo_name + " " + sequence + " s" + std::to_string(seed) + " t" +
-                                std::to_string(params.skin_tone);
-      std::vector<RunResult> r =
-          EvaluateRun(params, seed, options.frames, configs, model, labels, label);
-      const RunResult& main = r[0];
-      by_photo[photo_name].Add(main.tally);
-      by_tone["type " + std::to_string(params.skin_tone)].Add(main.tally);
-      by_sequence[sequence].Add(main.tally);
-      for (int g = 0; g < kTimeGroups; ++g) by_time[kTimeGroupNames[g]].Add(main.by_time[g]);
-      all.Add(main.tally);
-      if (r.size() > 1) {
-        all_baseline.Add(r[1].tally);
-        worst_baseline.push_back(std::move(r[1]));
-      }
-      worst.push_back(std::move(r[0]));
-      ++run;
-      if (progress) std::cerr << "\reval-hands: run " << run << "/" << runs << std::flush;
+  const std::vector<PoolRun> pool = PoolRuns(photos, first_seed, last_seed, options.sequences);
+  const int runs = static_cast<int>(pool.size());
+  int done = 0;
+  for (const PoolRun& run : pool) {
+    std::vector<RunResult> r = EvaluateRun(PoolRunParams(config.synth, run), run.seed,
+                                           options.frames, configs, model, labels, run.label);
+    const RunResult& main = r[0];
+    by_photo[run.photo_name].Add(main.tally);
+    by_tone["type " + std::to_string(run.skin_tone)].Add(main.tally);
+    by_sequence[run.sequence].Add(main.tally);
+    for (int g = 0; g < kTimeGroups; ++g) by_time[kTimeGroupNames[g]].Add(main.by_time[g]);
+    all.Add(main.tally);
+    if (r.size() > 1) {
+      all_baseline.Add(r[1].tally);
+      worst_baseline.push_back(std::move(r[1]));
     }
+    worst.push_back(std::move(r[0]));
+    if (progress) std::cerr << "\reval-hands: run " << ++done << "/" << runs << std::flush;
+  }
   if (progress) std::cerr << "\n";
 
   nlohmann::ordered_json summary = {{"seeds", options.seeds},

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <opencv2/aruco.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -14,7 +15,9 @@
 #include <sstream>
 
 #include "app/cli_common.h"
+#include "app/eval_pose_pool.h"
 #include "app/json_out.h"
+#include "app/pose_tally.h"
 #include "app/pose_pipeline.h"
 #include "core/atomic_file.h"
 #include "io/image_io.h"
@@ -114,7 +117,7 @@ cv::Mat PlotTrajectories(const std::vector<FrameResult>& frames) {
 // Appends the results of the frames of `scenes` (one `handar synth` folder).
 void EvaluateScenes(const std::string& scenes, int scene_index, const Config& config,
                     const HandModel& model, const EvalOptions& options,
-                    std::vector<FrameResult>* results) {
+                    std::vector<FrameResult>* results, std::vector<PoseFrame>* judged) {
   const std::string gt_path = (fs::path(scenes) / "gt.jsonl").string();
   std::ifstream gt(gt_path);
   if (!gt) throw InputError(gt_path + ": no ground truth (make scenes with `handar synth`)");
@@ -147,6 +150,15 @@ void EvaluateScenes(const std::string& scenes, int scene_index, const Config& co
     ++evaluated;
     pipeline->Process(image, t, image_path);
     const HandPose& pose = pipeline->pose();
+    PoseTruth pose_truth;
+    pose_truth.rvec = Vec3(truth["rvec"]);
+    pose_truth.tvec = Vec3(truth["tvec"]);
+    pose_truth.palm_2d = {truth["palm_2d"][0].get<double>(), truth["palm_2d"][1].get<double>()};
+    for (int f = 0; f < 5; ++f)
+      pose_truth.fingertips_2d[f] = {truth["fingertips_2d"][f][0].get<double>(),
+                                     truth["fingertips_2d"][f][1].get<double>()};
+    pose_truth.in_view = truth.value("in_view", true);
+    judged->push_back(JudgePose(pose, pose_truth, camera));
     FrameResult r;
     r.scene = scene_index;
     r.frame = truth["frame"].get<int>();
@@ -223,8 +235,16 @@ nlohmann::ordered_json SceneSummary(const std::vector<FrameResult>& results, int
 int RunEvalPose(const EvalOptions& options, const Config& config) {
   const HandModel model = LoadHandModel(options.hand_model);
   std::vector<FrameResult> results;
+  std::map<std::string, PoseTally> by_scene;
+  PoseTally all_scenes;
   for (size_t i = 0; i < options.scenes.size(); ++i) try {
-      EvaluateScenes(options.scenes[i], static_cast<int>(i), config, model, options, &results);
+      std::vector<PoseFrame> judged;
+      EvaluateScenes(options.scenes[i], static_cast<int>(i), config, model, options, &results,
+                     &judged);
+      const PoseTally tally = TallyRun(judged);
+      by_scene[std::to_string(i + 1) + ". " + fs::path(options.scenes[i]).filename().string()]
+          .Add(tally);
+      all_scenes.Add(tally);
     } catch (const nlohmann::json::exception& e) {  // a field missing or of the wrong type
       throw InputError((fs::path(options.scenes[i]) / "gt.jsonl").string() +
                        ": malformed ground truth (" + e.what() + ")");
@@ -266,6 +286,7 @@ int RunEvalPose(const EvalOptions& options, const Config& config) {
   const nlohmann::ordered_json all = SceneSummary(results, -1);
   summary["median_rotation_deg_unfiltered"] = all["median_rotation_deg_unfiltered"];
   summary["median_anchor_px_unfiltered"] = all["median_anchor_px_unfiltered"];
+  summary["state"] = PoseTallyJson(all_scenes);
   summary["scenes"] = nlohmann::ordered_json::array();
   for (size_t i = 0; i < options.scenes.size(); ++i) {
     nlohmann::ordered_json scene = {{"scenes", options.scenes[i]}};
@@ -331,6 +352,9 @@ int RunEvalPose(const EvalOptions& options, const Config& config) {
           << scene["median_anchor_px_unfiltered"] << " | - |\n";
   if (summary.contains("jitter_rms_px"))
     table << "| static-hand anchor jitter, RMS (px) | " << summary["jitter_rms_px"] << " | - |\n";
+  // Tracked and held frames, flips and percentiles, per scene folder (one run each).
+  PoseTableRows("all", {{"all scenes", all_scenes}}, &table);
+  PoseTableRows("scenes", by_scene, &table);
   WriteFileAtomically((out / "table.md").string(), table.str());
   if (with_marker) {
     std::vector<uchar> png;
@@ -349,11 +373,30 @@ int RunEvalPose(const EvalOptions& options, const Config& config) {
 void AddEvalPoseCommand(CLI::App& app, int* exit_code) {
   auto common = std::make_shared<CommonOptions>();
   auto options = std::make_shared<EvalOptions>();
+  auto pool = std::make_shared<PosePoolOptions>();
   CLI::App* command = AddCommand(
       app, "eval-pose", "hand pose (and the ArUco marker) against synthetic ground truth", common,
-      exit_code, [options](const Config& config) { return RunEvalPose(*options, config); });
-  command->add_option("--scenes", options->scenes, "folder(s) written by `handar synth`")
-      ->required();
+      exit_code, [options, pool](const Config& config) {
+        if (options->scenes.empty() == pool->seeds.empty())
+          throw InputError("eval-pose: give either --scenes or --seeds");
+        if (!options->scenes.empty()) return RunEvalPose(*options, config);
+        pool->out = options->out;
+        pool->hand_model = options->hand_model;
+        return RunEvalPosePool(*pool, config);
+      });
+  command->add_option("--scenes", options->scenes, "folder(s) written by `handar synth`");
+  command->add_option("--seeds", pool->seeds,
+                      "seed or FIRST-LAST: render runs over a pool of photos instead of --scenes");
+  command->add_option("--background", pool->backgrounds,
+                      "with --seeds: photo(s) or folder(s) of photos (default: assets/backgrounds)");
+  command->add_option("--frames", pool->frames, "with --seeds: frames per run (default 150)");
+  command->add_option("--sequence", pool->sequences,
+                      "with --seeds: sequence kind(s) (default: smooth static fast flip leave "
+                      "two-hands)");
+  command->add_option("--baseline", pool->baseline,
+                      "with --seeds: a config file run side by side (its figures, and the "
+                      "worst run's plot before and after)")
+      ->check(CLI::ExistingFile);
   command->add_option("--out", options->out, "folder for the summary, table and plot")->required();
   command->add_option("--max-frames", options->max_frames, "evaluate at most this many frames");
   command->add_flag("--static", options->is_static, "the hand holds still: report anchor jitter");

@@ -18,10 +18,11 @@ struct PoseOptions {
 
 void PrintPoseSummary(int64_t frame, const HandPose& pose) {
   std::cout << "frame " << frame << ": ";
-  if (!pose.tracked) {
+  if (!pose.drawn()) {
     std::cout << "not tracked (" << PoseStatusName(pose.status) << ")\n";
     return;
   }
+  if (!pose.tracked) std::cout << "held (" << PoseStatusName(pose.status) << "), ";
   std::cout << "tvec (" << RoundTo(pose.tvec[0], 0.1) << ", " << RoundTo(pose.tvec[1], 0.1) << ", "
             << RoundTo(pose.tvec[2], 0.1) << ") mm, " << (pose.palm_faces_camera ? "palm" : "back")
             << " toward the camera, " << pose.inliers << " points, "

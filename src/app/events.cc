@@ -191,13 +191,17 @@ class EventLine {
 const std::string& PoseLine(const HandPose& pose, const Hand* hand, const Frame& frame,
                             EventLine* line) {
   line->Begin("pose", frame.t, frame.index);
-  line->Key("tracked").Bool(pose.tracked);
-  if (pose.tracked) {
+  line->Key("tracked").Bool(pose.tracked).Key("state").String(PoseStateName(pose.state));
+  line->Key("confidence").Number(RoundTo(pose.confidence, 0.001));
+  if (pose.drawn())
     line->Key("rvec").Vec3(pose.rvec, 1e-5).Key("tvec").Vec3(pose.tvec, 0.01);
-    line->Key("reproj_px").Number(RoundTo(pose.reproj_px, 0.001));
-  } else {
-    line->Key("rvec").Null().Key("tvec").Null().Key("reproj_px").Null();
-  }
+  else
+    line->Key("rvec").Null().Key("tvec").Null();
+  line->Key("reproj_px");
+  if (pose.tracked)
+    line->Number(RoundTo(pose.reproj_px, 0.001));
+  else
+    line->Null();
   line->Key("fingertips").Raw("[");
   if (hand)
     for (size_t i = 0; i < hand->fingertips.size(); ++i) {
@@ -205,7 +209,7 @@ const std::string& PoseLine(const HandPose& pose, const Hand* hand, const Frame&
       line->Pair(hand->fingertips[i].position.x, hand->fingertips[i].position.y);
     }
   line->Raw("]").Key("palm_faces_camera");
-  if (pose.tracked)
+  if (pose.drawn())
     line->Bool(pose.palm_faces_camera);
   else
     line->Null();
@@ -240,7 +244,7 @@ void WriteFrameEvents(const ArPipeline& pipeline, const Frame& frame, EventSink*
   const HandPose& pose = pipeline.pose();
   if (pose.found) sink->Write(line.Begin("found", frame.t, frame.index).End());
   if (pose.lost) sink->Write(line.Begin("lost", frame.t, frame.index).End());
-  if (pose.tracked) sink->Write(PoseLine(pose, pipeline.marker_hand(), frame, &line));
+  if (pose.drawn()) sink->Write(PoseLine(pose, pipeline.marker_hand(), frame, &line));
   const GestureDebouncer::Change& change = pipeline.gesture_change();
   if (change.ended)
     sink->Write(
@@ -274,6 +278,7 @@ void WriteFrameEvents(const ArPipeline& pipeline, const Frame& frame, EventSink*
   if (!counts) return;
   ++counts->frames;
   counts->tracked += pose.tracked;
+  counts->held += pose.state == PoseState::kHeld;
   counts->touches += static_cast<int64_t>(pipeline.touches().size());
   counts->presses += static_cast<int64_t>(pipeline.presses().size());
   if (change.started) {

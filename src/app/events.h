@@ -37,13 +37,14 @@ class EventFanout : public EventSink {
 
 // Counts of what a run produced, for summaries.
 struct EventCounts {
-  int64_t frames = 0, tracked = 0, touches = 0, presses = 0, gestures = 0;
+  int64_t frames = 0, tracked = 0, held = 0, touches = 0, presses = 0, gestures = 0;
   std::vector<std::string> gesture_names;  // every gesture_start, in order
   std::vector<std::string> press_widgets;  // every press, in order
 };
 
-// The events of the pipeline's last frame, in order: found/lost, pose (when tracked),
-// gesture_end, gesture_start, touch, press. Updates `counts` when given.
+// The events of the pipeline's last frame, in order: found/lost, pose (when a pose is
+// drawn: tracked or held), gesture_end, gesture_start, touch, press. Updates `counts`
+// when given.
 // The "pose" event of a frame: the fields of PoseJson (src/app/pose_pipeline.h), the line of
 // `handar pose`, after "event":"pose". Valid until the next call on this thread.
 const std::string& PoseEventLine(const HandPose& pose, const Hand* hand, const Frame& frame);

@@ -21,6 +21,14 @@ double Median(std::vector<double> values) {
   return values[values.size() / 2];
 }
 
+double Percentile(std::vector<double> values, double q) {
+  if (values.empty()) return std::nan("");
+  const double rank = std::ceil(q * static_cast<double>(values.size()));
+  const size_t k = static_cast<size_t>(std::clamp(rank, 1.0, static_cast<double>(values.size()))) - 1;
+  std::nth_element(values.begin(), values.begin() + k, values.end());
+  return values[k];
+}
+
 nlohmann::ordered_json PointJson(cv::Point2f p) { return {RoundTo(p.x), RoundTo(p.y)}; }
 
 nlohmann::ordered_json HandJson(const Hand& hand) {

@@ -16,6 +16,10 @@ nlohmann::ordered_json PointJson(cv::Point2f p);
 // The median of `values` (the upper one of an even count), NaN when there are none: the
 // figure the evaluation summaries report.
 double Median(std::vector<double> values);
+// part / whole in percent, 0 when whole is 0.
+inline double Percent(int part, int whole) { return whole > 0 ? 100.0 * part / whole : 0.0; }
+// The nearest-rank percentile of `values` (q in (0, 1]), NaN when there are none.
+double Percentile(std::vector<double> values, double q);
 
 // One hand of the detect line: side, area, bbox, palm, palm_radius, fingertips
 // (thumb→little), plus the finger names and track ids where known.

@@ -61,15 +61,17 @@ nlohmann::ordered_json PoseJson(int64_t frame, double t, const HandPose& pose, c
   nlohmann::ordered_json tips = nlohmann::ordered_json::array();
   if (hand)
     for (const Fingertip& tip : hand->fingertips) tips.push_back(PointJson(tip.position));
-  nlohmann::ordered_json line = {
-      {"frame", frame}, {"t", RoundTo(t, 0.0001)}, {"tracked", pose.tracked}};
-  line["rvec"] = pose.tracked ? vec(pose.rvec, 1e-5) : nlohmann::ordered_json(nullptr);
-  line["tvec"] = pose.tracked ? vec(pose.tvec, 0.01) : nlohmann::ordered_json(nullptr);
-  line["reproj_px"] = pose.tracked ? nlohmann::ordered_json(RoundTo(pose.reproj_px, 0.001))
-                                   : nlohmann::ordered_json(nullptr);
+  nlohmann::ordered_json line = {{"frame", frame},
+                                 {"t", RoundTo(t, 0.0001)},
+                                 {"tracked", pose.tracked},
+                                 {"state", std::string(PoseStateName(pose.state))},
+                                 {"confidence", RoundTo(pose.confidence, 0.001)}};
+  const nlohmann::ordered_json null(nullptr);
+  line["rvec"] = pose.drawn() ? vec(pose.rvec, 1e-5) : null;
+  line["tvec"] = pose.drawn() ? vec(pose.tvec, 0.01) : null;
+  line["reproj_px"] = pose.tracked ? nlohmann::ordered_json(RoundTo(pose.reproj_px, 0.001)) : null;
   line["fingertips"] = tips;
-  line["palm_faces_camera"] = pose.tracked ? nlohmann::ordered_json(pose.palm_faces_camera)
-                                           : nlohmann::ordered_json(nullptr);
+  line["palm_faces_camera"] = pose.drawn() ? nlohmann::ordered_json(pose.palm_faces_camera) : null;
   line["inliers"] = pose.inliers;
   line["status"] = std::string(PoseStatusName(pose.status));
   return line;

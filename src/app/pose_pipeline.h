@@ -51,8 +51,9 @@ const Hand* FindMarkerHand(const std::vector<Hand>& hands, HandSide marker_side)
 const Hand* FollowMarkerHand(const std::vector<Hand>& hands, cv::Point2f last_palm,
                              float last_radius);
 
-// {"frame","t","tracked","rvec","tvec","reproj_px","fingertips"} plus "palm_faces_camera",
-// "inliers" and "status"; rvec/tvec/reproj_px are null when not tracked.
+// {"frame","t","tracked","state","confidence","rvec","tvec","reproj_px","fingertips",
+// "palm_faces_camera","inliers","status"}: rvec, tvec and palm_faces_camera are those of
+// the drawn pose (tracked or held), null when lost; reproj_px is null when not tracked.
 nlohmann::ordered_json PoseJson(int64_t frame, double t, const HandPose& pose, const Hand* hand);
 
 }  // namespace handar

@@ -34,6 +34,7 @@ struct DrawItem {
   std::vector<glm::mat4> joints;  // empty: not skinned
   float eye_depth;                // -z of the bounds centre, for sorting blended items
   bool blend, double_sided;
+  float opacity;
 };
 
 }  // namespace
@@ -127,7 +128,7 @@ void Renderer::BeginFrame(const cv::Mat& background) {
 }
 
 void Renderer::DrawModel(const GpuModel& gpu, const ModelPose& pose,
-                         const cv::Matx44d& model_to_camera) {
+                         const cv::Matx44d& model_to_camera, float opacity) {
   const GltfModel& model = gpu.model();
   const glm::mat4 view = OpenCvToGlCamera() * ToGlm(model_to_camera);
   for (int node : gpu.drawn_nodes()) {
@@ -138,7 +139,7 @@ void Renderer::DrawModel(const GpuModel& gpu, const ModelPose& pose,
       const GltfPrimitive& p = mesh.primitives[k];
       DrawItem item{
           &gpu,  n.mesh, static_cast<int>(k), p.material, view * pose.NodeTransform(node), {}, 0.0f,
-          false, false};
+          false, false, std::clamp(opacity, 0.0f, 1.0f)};
       if (n.skin >= 0 && !p.joints.empty()) item.joints = pose.JointMatrices(n.skin, node);
       const glm::vec4 centre = item.model_view * glm::vec4(0.5f * (p.min + p.max), 1.0f);
       item.eye_depth = -centre.z;
@@ -147,6 +148,7 @@ void Renderer::DrawModel(const GpuModel& gpu, const ModelPose& pose,
         item.blend = m.alpha_mode == AlphaMode::kBlend;
         item.double_sided = m.double_sided;
       }
+      item.blend = item.blend || item.opacity < 1.0f;
       impl_->items.push_back(std::move(item));
     }
   }
@@ -194,6 +196,7 @@ void Renderer::Impl::DrawItems() {
     pbr.Set("u_model_view", item.model_view);
     pbr.Set("u_normal_matrix", glm::transpose(glm::inverse(glm::mat3(item.model_view))));
     pbr.Set("u_skinned", item.joints.empty() ? 0 : 1);
+    pbr.Set("u_opacity", item.opacity);
     if (!item.joints.empty())
       pbr.Set("u_joints", item.joints.data(), static_cast<int>(item.joints.size()));
     const GlMesh& mesh = item.model->mesh(item.mesh, item.primitive);

@@ -54,8 +54,10 @@ class Renderer {
   void BeginFrame(const cv::Mat& background);
   // Queues `model` in `pose`, placed by `model_to_camera` (model units to the OpenCV
   // camera frame). Opaque and masked primitives are drawn first, then blended ones
-  // from back to front, at EndFrame.
-  void DrawModel(const GpuModel& model, const ModelPose& pose, const cv::Matx44d& model_to_camera);
+  // from back to front, at EndFrame. `opacity` below 1 blends the whole model over what is
+  // behind it (a model fading out).
+  void DrawModel(const GpuModel& model, const ModelPose& pose, const cv::Matx44d& model_to_camera,
+                 float opacity = 1.0f);
   // Queues widgets (with depth) and image-space overlays (on top) of `overlay`.
   void DrawOverlay(const Overlay& overlay);
   // Draws what was queued; the frame can then be read or presented.

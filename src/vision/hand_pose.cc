@@ -108,8 +108,36 @@ std::string_view PoseStatusName(PoseStatus status) {
       return "poor fit";
     case PoseStatus::kOutOfRange:
       return "out of range";
+    case PoseStatus::kTooFast:
+      return "turns faster than a hand";
+    case PoseStatus::kUnconfirmed:
+      return "too few points to start from";
+    case PoseStatus::kOffPalm:
+      return "palm off the hand";
   }
   return "unknown";
+}
+
+std::string_view PoseStateName(PoseState state) {
+  switch (state) {
+    case PoseState::kTracked:
+      return "tracked";
+    case PoseState::kHeld:
+      return "held";
+    case PoseState::kLost:
+      return "lost";
+  }
+  return "unknown";
+}
+
+double RotationBetweenDeg(const cv::Vec3d& rvec_a, const cv::Vec3d& rvec_b) {
+  const auto quaternion = [](const cv::Vec3d& r) {
+    const Eigen::Vector3d w(r[0], r[1], r[2]);
+    const double angle = w.norm();
+    return angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, w / angle))
+                     : Eigen::Quaterniond::Identity();
+  };
+  return quaternion(rvec_a).angularDistance(quaternion(rvec_b)) * 180 / M_PI;
 }
 
 void HandPoseParams::CheckConsistency(const std::string& section) const {
@@ -139,6 +167,7 @@ PoseObservation ObservationFromHand(const Hand& hand, HandSide marker_side,
   if (hand.palm_radius > 0) {
     obs.points[kPalmPoint] = hand.palm_center;
     obs.present[kPalmPoint] = true;
+    obs.palm_radius_px = hand.palm_radius;
   }
   if (hand.side != HandSide::kUnknown && hand.side_confidence > 0) {
     const bool as_marker = hand.side == marker_side;
@@ -163,9 +192,14 @@ HandPoseEstimator::HandPoseEstimator(const HandPoseParams& params, const HandMod
 }
 
 void HandPoseEstimator::Reset() {
+  ResetMotion();
+  has_anchor_ = false;
+  was_drawn_ = false;
+}
+
+void HandPoseEstimator::ResetMotion() {
   has_prior_ = false;
   lost_frames_ = 0;
-  was_tracked_ = false;
   filter_.Reset();
 }
 
@@ -195,6 +229,13 @@ void HandPoseEstimator::Score(Candidate* c) const {
     c->cost += std::min(e2, cap);  // MSAC: an outlier costs the same however far it is
   }
   c->rms_px = c->inliers > 0 ? std::sqrt(sum / c->inliers) : 1e300;
+  c->on_palm = true;
+  if (palm_check_px_ > 0) {
+    const Eigen::Vector3d x = c->rotation * model_points_[kPalmPoint] + c->translation;
+    const double dx = (x.x() / x.z() - normalized_[kPalmPoint].x()) * camera_.fx();
+    const double dy = (x.y() / x.z() - normalized_[kPalmPoint].y()) * camera_.fy();
+    c->on_palm = x.z() > 1e-6 && dx * dx + dy * dy <= palm_check_px_ * palm_check_px_;
+  }
   const double distance = c->translation.norm();
   c->valid = c->translation.z() > 0 && distance >= params_.min_distance_mm &&
              distance <= params_.max_distance_mm;
@@ -202,6 +243,7 @@ void HandPoseEstimator::Score(Candidate* c) const {
 
 bool HandPoseEstimator::Better(const Candidate& a, const Candidate& b) const {
   if (a.valid != b.valid) return a.valid;
+  if (a.on_palm != b.on_palm) return a.on_palm;
   const double low = std::min(a.cost, b.cost), high = std::max(a.cost, b.cost);
   // Within the ambiguity (or both near exact) the previous pose decides.
   if (has_prior_ && a.inliers == b.inliers && high <= params_.ambiguity_ratio * low + 1.0) {
@@ -239,17 +281,22 @@ bool HandPoseEstimator::SolveSubset(const std::array<bool, kPosePoints>& use, Ca
   }
   std::array<PlanarPose, 2> planar;
   const int solutions = SolvePlanarPose(on_plane.data(), seen.data(), m, &planar);
-  bool any = false;
+  std::array<Candidate, 2> c;
   for (int s = 0; s < solutions; ++s) {
-    Candidate c;
-    c.rotation = planar[s].rotation * to_plane;
-    c.translation = planar[s].translation - c.rotation * centroid;
-    RefinePoseLM(object.data(), seen.data(), m, 20, &c.rotation, &c.translation);
-    Score(&c);
-    if (!any || Better(c, *best)) *best = c;
-    any = true;
+    c[s].rotation = planar[s].rotation * to_plane;
+    c[s].translation = planar[s].translation - c[s].rotation * centroid;
+    RefinePoseLM(object.data(), seen.data(), m, 20, &c[s].rotation, &c[s].translation);
+    Score(&c[s]);
   }
-  return any;
+  if (solutions == 0) return false;
+  const int pick = solutions == 2 && Better(c[1], c[0]) ? 1 : 0;
+  *best = c[pick];
+  if (solutions == 2) {
+    best->mirror_cost = c[1 - pick].cost;
+    best->mirror_angle =
+        AngleBetween(Eigen::Quaterniond(c[0].rotation), Eigen::Quaterniond(c[1].rotation));
+  }
+  return true;
 }
 
 bool HandPoseEstimator::SolveWithOutliers(Candidate* result) {
@@ -285,8 +332,6 @@ bool HandPoseEstimator::SolveWithOutliers(Candidate* result) {
 }
 
 void HandPoseEstimator::Filter(double t, const Candidate& c, HandPose* pose) {
-  pose->raw_rvec = RvecFromRotation(c.rotation);
-  pose->raw_tvec = ToCv(c.translation);
   if (!params_.smooth) {
     pose->rvec = pose->raw_rvec;
     pose->tvec = pose->raw_tvec;
@@ -415,6 +460,9 @@ void HandPoseEstimator::Process(double t, const PoseObservation& observation, Ha
   }
   int n = 0;
   for (bool p : present_) n += p;
+  palm_check_px_ = observation.present[kPalmPoint] && observation.palm_radius_px > 0
+                       ? params_.palm_check_radii * observation.palm_radius_px
+                       : 0;
 
   Candidate best;
   const bool solved = n >= 4 && SolveOrderings(observation, tips, &best);
@@ -425,28 +473,73 @@ void HandPoseEstimator::Process(double t, const PoseObservation& observation, Ha
     pose->status = PoseStatus::kOutOfRange;
   else if (best.inliers < 4 || best.rms_px > params_.max_rms_px)
     pose->status = PoseStatus::kPoorFit;
+  else if (!best.on_palm)
+    pose->status = PoseStatus::kOffPalm;
   else
     pose->status = PoseStatus::kTracked;
+  if (solved) {
+    pose->raw_rvec = RvecFromRotation(best.rotation);
+    pose->raw_tvec = ToCv(best.translation);
+    pose->inliers = best.inliers;
+    pose->reproj_px = best.rms_px;
+    pose->mirror_ratio = (best.cost + 1) / (std::min(best.mirror_cost, 1e30) + 1);
+    pose->mirror_deg = best.mirror_angle * 180 / M_PI;
+  }
+  // The gate: a recent drawn pose is where the hand can have turned from since.
+  const bool recent = has_anchor_ && t - anchor_t_ <= params_.hold_s;
+  if (pose->status == PoseStatus::kTracked && params_.gate) {
+    if (recent) {
+      const double turn = AngleBetween(Eigen::Quaterniond(best.rotation), anchor_rotation_);
+      const double allowed =
+          params_.turn_slack_deg + params_.max_turn_deg_per_s * std::max(t - anchor_t_, 0.0);
+      if (turn * 180 / M_PI > allowed) pose->status = PoseStatus::kTooFast;
+    } else if (best.inliers < params_.acquire_inliers ||
+               (pose->mirror_ratio > params_.acquire_mirror_ratio &&
+                pose->mirror_deg > params_.acquire_mirror_deg)) {
+      pose->status = PoseStatus::kUnconfirmed;
+    }
+  }
   pose->tracked = pose->status == PoseStatus::kTracked;
 
   if (!pose->tracked) {
-    pose->lost = was_tracked_;
-    was_tracked_ = false;
-    if (++lost_frames_ > params_.max_lost_frames) Reset();
+    if (++lost_frames_ > params_.max_lost_frames) ResetMotion();
+    if (recent) {  // the last drawn pose stands in, less trusted as it ages
+      pose->state = PoseState::kHeld;
+      pose->rvec = anchor_rvec_;
+      pose->tvec = anchor_tvec_;
+      pose->palm_faces_camera = anchor_palm_faces_camera_;
+      pose->opacity = 1 - (t - anchor_t_) / std::max(params_.hold_s, 1e-9);
+      pose->confidence = anchor_confidence_ * pose->opacity;
+    } else {
+      has_anchor_ = false;
+    }
+    pose->lost = was_drawn_ && !pose->drawn();
+    pose->found = !was_drawn_ && pose->drawn();
+    was_drawn_ = pose->drawn();
     return;
   }
-  if (lost_frames_ > params_.max_lost_frames) Reset();
-  pose->found = !was_tracked_;
-  was_tracked_ = true;
+  if (lost_frames_ > params_.max_lost_frames) ResetMotion();
+  pose->state = PoseState::kTracked;
+  pose->opacity = 1;
+  pose->found = !was_drawn_;
+  was_drawn_ = true;
   lost_frames_ = 0;
   has_prior_ = true;
   prior_rotation_ = Eigen::Quaterniond(best.rotation);
-  pose->reproj_px = best.rms_px;
-  pose->inliers = best.inliers;
   for (int i = 0; i < kPosePoints; ++i)
     pose->inlier[i] = present_[i] && best.error_px[i] <= params_.inlier_px;
   pose->palm_faces_camera = PalmFacesCamera(best.rotation);
+  // Five or more points that fit well are a sure pose; four, or a loose fit, less so.
+  pose->confidence = (best.inliers >= 5 ? 1.0 : 0.6) *
+                     std::clamp(1 - best.rms_px / (2 * params_.max_rms_px), 0.0, 1.0);
   Filter(t, best, pose);
+  has_anchor_ = true;
+  anchor_t_ = t;
+  anchor_rotation_ = Eigen::Quaterniond(best.rotation);
+  anchor_rvec_ = pose->rvec;
+  anchor_tvec_ = pose->tvec;
+  anchor_palm_faces_camera_ = pose->palm_faces_camera;
+  anchor_confidence_ = pose->confidence;
 }
 
 void HandPoseEstimator::Project(const cv::Vec3d& rvec, const cv::Vec3d& tvec,

@@ -52,6 +52,19 @@ struct HandPoseParams {
   double min_distance_mm = 80;    // hand closer than this to the camera: not a pose
   double max_distance_mm = 5000;  // ... or farther than this
   int max_lost_frames = 5;        // frames without a pose before filter and prior reset
+  // The anchor that never flips: while a drawn pose is recent, a measured pose that turns
+  // from it faster than a hand turns is not drawn; the last drawn pose is held instead for
+  // at most hold_s. With no recent pose, one is drawn only from acquire_inliers points.
+  bool gate = true;
+  double max_turn_deg_per_s = 180;  // fastest turn drawn (synthetic sequences: at most 162)
+  double turn_slack_deg = 8;        // a turn any frame may show (detector scatter)
+  double hold_s = 0.3;              // the last drawn pose is held this long, s
+  int acquire_inliers = 5;          // points a pose needs with no recent pose to follow
+  double acquire_mirror_ratio = 0.1;  // ... and at most this mirror_ratio (HandPose) when
+  double acquire_mirror_deg = 10;     // the mirrored pose turns more than this from it
+  // The palm check: the model's palm centre, projected, within this many palm radii of the
+  // observed palm centre (0: no check). A pose fitted to wrong tips puts it elsewhere.
+  double palm_check_radii = 0.5;
   bool smooth = true;             // PoseFilter on the output pose
   // Measured on synthetic scenes (make eval-pose and the static sequence): the still hand's
   // anchor within 0.3 px RMS, a steadily moving one predicted rather than trailed.
@@ -81,6 +94,22 @@ struct HandPoseParams {
       "farthest hand distance that is a pose, mm");
     v("max_lost_frames", self.max_lost_frames, IntRange{0, 100000},
       "frames without a pose before the filter and the prior reset");
+    v("gate", self.gate,
+      "a pose that turns faster than a hand from the recent one is not drawn (it is held)");
+    v("max_turn_deg_per_s", self.max_turn_deg_per_s, RealRange{1, 100000},
+      "fastest rotation a drawn pose may follow, deg/s");
+    v("turn_slack_deg", self.turn_slack_deg, RealRange{0, 180},
+      "rotation allowed on top of the rate limit between any two frames, deg");
+    v("hold_s", self.hold_s, RealRange{0, 60},
+      "how long the last drawn pose is held when no trusted pose comes, s");
+    v("palm_check_radii", self.palm_check_radii, RealRange{0, 100},
+      "the projected palm centre lies within this many palm radii of the seen one (0: off)");
+    v("acquire_inliers", self.acquire_inliers, IntRange{4, 6},
+      "inlier points a pose needs when no recent pose is held (first sight, after a loss)");
+    v("acquire_mirror_ratio", self.acquire_mirror_ratio, RealRange{0, 1},
+      "largest cost ratio to the mirrored solution for a pose with no recent pose held");
+    v("acquire_mirror_deg", self.acquire_mirror_deg, RealRange{0, 180},
+      "a mirrored solution closer than this to the pose is no ambiguity, deg");
     v("smooth", self.smooth, "filter the output pose over frames");
     v("filter_min_cutoff_hz", self.filter_min_cutoff_hz, RealRange{0.01, 1000},
       "pose filter cut-off when the prediction explains the measured pose, Hz");
@@ -103,6 +132,7 @@ struct PoseObservation {
   std::array<bool, kPosePoints> present{};
   // False when four or five tips are in angular order (slots 0..n-1) but unnamed.
   bool order_known = true;
+  float palm_radius_px = 0;  // the palm's inscribed radius (0: unknown)
   int facing_hint = 0;  // +1 palm toward the camera, -1 back, 0 unknown (identity stage)
 };
 
@@ -121,20 +151,45 @@ PoseObservation ObservationFromHand(const Hand& hand, HandSide marker_side,
 double RefinePoseLM(const Eigen::Vector3d* object, const Eigen::Vector2d* image, int n,
                     int max_iterations, Eigen::Matrix3d* rotation, Eigen::Vector3d* translation);
 
-enum class PoseStatus { kTracked, kTooFewPoints, kPoorFit, kOutOfRange };
+enum class PoseStatus {
+  kTracked,
+  kTooFewPoints,
+  kPoorFit,
+  kOutOfRange,
+  kTooFast,      // turns from the recent pose faster than a hand turns
+  kUnconfirmed,  // too few inliers to start from, with no recent pose
+  kOffPalm,      // the pose puts the palm away from the seen palm
+};
 std::string_view PoseStatusName(PoseStatus status);
 
+// What a frame's pose is to its user: measured and drawn (tracked); the last good pose
+// drawn on while this frame's is missing or not trusted (held); nothing (lost).
+enum class PoseState { kTracked, kHeld, kLost };
+std::string_view PoseStateName(PoseState state);
+
+// The angle between two rotations given as rotation vectors, degrees (0-180).
+double RotationBetweenDeg(const cv::Vec3d& rvec_a, const cv::Vec3d& rvec_b);
+
 struct HandPose {
-  bool tracked = false;
-  PoseStatus status = PoseStatus::kTooFewPoints;
-  cv::Vec3d rvec, tvec;          // hand frame (mm) → camera, filtered
-  cv::Vec3d raw_rvec, raw_tvec;  // this frame's solution before the filter
+  bool tracked = false;  // this frame's measured pose is drawn (state kTracked)
+  PoseState state = PoseState::kLost;
+  PoseStatus status = PoseStatus::kTooFewPoints;  // of this frame's measurement
+  double confidence = 0;  // 0-1: how far the drawn pose is to be trusted (0 when lost)
+  double opacity = 0;     // how solidly a view draws it: 1 tracked, to 0 across the hold
+  cv::Vec3d rvec, tvec;          // hand frame (mm) → camera, filtered; when drawn()
+  cv::Vec3d raw_rvec, raw_tvec;  // this frame's solution before the filter (and the gate)
   double reproj_px = 0;          // RMS reprojection error of the inliers (raw pose), px
   int inliers = 0;
+  // The planar ambiguity: this pose's MSAC cost over the mirrored solution's (both + 1 px²)
+  // on the same points; near 1 the two fit alike and only the motion tells them apart.
+  double mirror_ratio = 0;
+  double mirror_deg = 0;  // the mirrored solution's rotation from this one
   std::array<bool, kPosePoints> inlier{};
   bool palm_faces_camera = false;  // the hand frame's z points toward the camera
-  bool found = false;              // first tracked frame after a loss (or the first ever)
-  bool lost = false;               // first untracked frame after tracking
+  bool found = false;              // first drawn frame after a loss (or the first ever)
+  bool lost = false;               // first frame with nothing drawn after a drawn one
+
+  bool drawn() const { return state != PoseState::kLost; }  // tracked or held
 };
 
 class HandPoseEstimator {
@@ -160,6 +215,9 @@ class HandPoseEstimator {
     double rms_px = 1e300;                       // over inliers
     double cost = 1e300;  // sum of squared errors, each capped at inlier_px^2 (MSAC)
     bool valid = false;
+    bool on_palm = true;  // the palm check holds (or there is none)
+    double mirror_cost = 1e300;  // the other planar solution's cost on the same points
+    double mirror_angle = 0;     // and its rotation's angle from this one, rad
   };
   // Solves with the points of `use`; fills the best of the two planar solutions.
   bool SolveSubset(const std::array<bool, kPosePoints>& use, Candidate* best);
@@ -170,6 +228,7 @@ class HandPoseEstimator {
   // orderings of the tips along the hand; the chosen one is left in present_/normalized_.
   bool SolveOrderings(const PoseObservation& observation, int tips, Candidate* best);
   void Filter(double t, const Candidate& c, HandPose* pose);
+  void ResetMotion();  // the filter and the prior of the ambiguity start afresh
 
   HandPoseParams params_;
   std::array<Eigen::Vector3d, kPosePoints> model_points_;
@@ -177,6 +236,7 @@ class HandPoseEstimator {
   // This frame's normalised (undistorted) observations.
   std::array<Eigen::Vector2d, kPosePoints> normalized_{};
   std::array<bool, kPosePoints> present_{};
+  double palm_check_px_ = 0;  // this frame's palm check distance (0: none)
   std::vector<cv::Point2f> pixel_buffer_, undistorted_buffer_;
   bool has_distortion_ = false;
   cv::Matx33d inverse_camera_matrix_;
@@ -184,8 +244,14 @@ class HandPoseEstimator {
   bool has_prior_ = false;
   Eigen::Quaterniond prior_rotation_;
   int lost_frames_ = 0;
-  bool was_tracked_ = false;
+  bool was_drawn_ = false;
   PoseFilter filter_;
+  // The last drawn measured pose (filtered), when and how confidently it was drawn.
+  bool has_anchor_ = false;
+  double anchor_t_ = 0, anchor_confidence_ = 0;
+  Eigen::Quaterniond anchor_rotation_;
+  cv::Vec3d anchor_rvec_, anchor_tvec_;
+  bool anchor_palm_faces_camera_ = false;
 };
 
 }  // namespace handar

@@ -22,6 +22,14 @@ HandPoseParams Unsmoothed() {
   return params;
 }
 
+// One frame's solution alone: no filter, and no gate (which draws no pose from four
+// points, or from an ambiguous view, without a track to follow).
+HandPoseParams SolverAlone() {
+  HandPoseParams params = Unsmoothed();
+  params.gate = false;
+  return params;
+}
+
 double Median(std::vector<double> v) {
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
   return v[v.size() / 2];
@@ -51,7 +59,7 @@ TEST(HandPose, OnePixelNoiseStaysWithinTwoDegreesAndTwoPercent) {
   std::mt19937 rng(2);
   std::vector<double> rotation, translation;
   for (int i = 0; i < 300; ++i) {
-    HandPoseEstimator estimator(Unsmoothed(), model, camera);
+    HandPoseEstimator estimator(SolverAlone(), model, camera);
     cv::Vec3d rvec, tvec;
     RandomPose(&rng, 45, 400, true, &rvec, &tvec);
     HandPose pose;
@@ -75,7 +83,7 @@ TEST(HandPose, AWrongFingertipIsLeftOut) {
   int left_out = 0, accurate = 0;
   const int trials = 60;
   for (int i = 0; i < trials; ++i) {
-    HandPoseEstimator estimator(Unsmoothed(), model, camera);
+    HandPoseEstimator estimator(SolverAlone(), model, camera);
     cv::Vec3d rvec, tvec;
     RandomPose(&rng, 40, 450, true, &rvec, &tvec);
     PoseObservation obs = Observe(model, camera, rvec, tvec, 0.5, &rng);
@@ -99,7 +107,7 @@ TEST(HandPose, AWrongPointAmongFourTipsAndThePalmIsLeftOut) {
   std::mt19937 rng(4);
   int good = 0;
   for (int i = 0; i < 30; ++i) {
-    HandPoseEstimator estimator(Unsmoothed(), model, camera);
+    HandPoseEstimator estimator(SolverAlone(), model, camera);
     cv::Vec3d rvec, tvec;
     RandomPose(&rng, 30, 450, true, &rvec, &tvec);
     PoseObservation obs = Observe(model, camera, rvec, tvec, 0.3, &rng);
@@ -134,7 +142,7 @@ TEST(HandPose, RandomPointsAreNeverAWildPose) {
   const CameraModel camera = TestCamera();
   std::mt19937 rng(6);
   std::uniform_real_distribution<float> x(0, 640), y(0, 480);
-  HandPoseParams params = Unsmoothed();
+  HandPoseParams params = SolverAlone();
   int tracked = 0;
   for (int i = 0; i < 300; ++i) {
     HandPoseEstimator estimator(params, model, camera);
@@ -158,7 +166,7 @@ TEST(HandPose, UnnamedTipsOfABackFacingHandGetTheTruePose) {
   std::mt19937 rng(7);
   int close = 0;
   for (int i = 0; i < 200; ++i) {
-    HandPoseEstimator estimator(Unsmoothed(), model, camera);
+    HandPoseEstimator estimator(SolverAlone(), model, camera);
     cv::Vec3d rvec, tvec;
     const bool palm = i % 2 == 0;
     RandomPose(&rng, 35, 450, palm, &rvec, &tvec);
@@ -242,6 +250,7 @@ TEST(HandPose, LossAndReacquisition) {
   RandomPose(&rng, 20, 400, true, &rvec, &tvec);
   HandPoseParams params;
   params.max_lost_frames = 3;
+  params.hold_s = 0.1;
   HandPoseEstimator estimator(params, model, camera);
   PoseObservation none;
   HandPose pose;
@@ -250,20 +259,142 @@ TEST(HandPose, LossAndReacquisition) {
   estimator.Process(0.033, Observe(model, camera, rvec, tvec, 0, &rng), &pose);
   EXPECT_TRUE(pose.tracked);
   EXPECT_FALSE(pose.found);
+  const cv::Vec3d drawn = pose.tvec;
+  // The hand vanishes: its last pose is held for hold_s, fading, then let go.
   estimator.Process(0.066, none, &pose);
   EXPECT_FALSE(pose.tracked);
+  EXPECT_EQ(pose.state, PoseState::kHeld);
+  EXPECT_FALSE(pose.lost);
+  EXPECT_EQ(pose.tvec, drawn);
+  EXPECT_NEAR(pose.opacity, 1 - 0.033 / 0.1, 1e-9);
+  estimator.Process(0.099, none, &pose);
+  EXPECT_EQ(pose.state, PoseState::kHeld);
+  EXPECT_LT(pose.opacity, 0.4);
+  estimator.Process(0.15, none, &pose);
+  EXPECT_EQ(pose.state, PoseState::kLost);
   EXPECT_TRUE(pose.lost);
-  for (int f = 3; f < 10; ++f) {
+  EXPECT_EQ(pose.confidence, 0);
+  for (int f = 5; f < 10; ++f) {
     estimator.Process(f * 0.033, none, &pose);
     EXPECT_FALSE(pose.lost);
+    EXPECT_FALSE(pose.drawn());
   }
   // Back after a long loss at a new place: the filter starts afresh there, no drift from
-  // the old pose.
+  // the old pose, and five tips are drawn in the first frame.
   const cv::Vec3d moved = tvec + cv::Vec3d(120, -40, 100);
   estimator.Process(0.33, Observe(model, camera, rvec, moved, 0, &rng), &pose);
   EXPECT_TRUE(pose.tracked);
   EXPECT_TRUE(pose.found);
   EXPECT_LT(cv::norm(pose.tvec - moved), 1e-3);
+}
+
+// The gate: the pose of a frame that turns further from the drawn one than a hand can
+// turn is not drawn; the drawn pose is held, and the track goes on when the tips agree
+// with it again.
+TEST(HandPoseGate, ATurnNoHandMakesIsHeldNotDrawn) {
+  const HandModel model = DefaultModel();
+  const CameraModel camera = TestCamera();
+  std::mt19937 rng(11);
+  cv::Vec3d rvec, tvec;
+  RandomPose(&rng, 20, 420, true, &rvec, &tvec);
+  HandPoseEstimator estimator(HandPoseParams{}, model, camera);
+  HandPose pose;
+  for (int f = 0; f < 10; ++f)
+    estimator.Process(f / 30.0, Observe(model, camera, rvec, tvec, 0.3, &rng), &pose);
+  ASSERT_TRUE(pose.tracked);
+  const cv::Vec3d drawn = pose.rvec;
+  // The same hand turned by 60 degrees about its finger axis in one frame.
+  cv::Matx33d r, turn;
+  cv::Rodrigues(rvec, r);
+  cv::Rodrigues(cv::Vec3d(0, 60 * M_PI / 180, 0), turn);
+  cv::Vec3d turned;
+  cv::Rodrigues(r * turn, turned);
+  for (int f = 10; f < 13; ++f) {
+    estimator.Process(f / 30.0, Observe(model, camera, turned, tvec, 0.3, &rng), &pose);
+    EXPECT_FALSE(pose.tracked) << f;
+    EXPECT_EQ(pose.state, PoseState::kHeld) << f;
+    EXPECT_EQ(pose.status, PoseStatus::kTooFast) << f;
+    EXPECT_EQ(pose.rvec, drawn) << f;
+    EXPECT_LT(pose.confidence, 1.0);
+  }
+  estimator.Process(13 / 30.0, Observe(model, camera, rvec, tvec, 0.3, &rng), &pose);
+  EXPECT_TRUE(pose.tracked);
+  EXPECT_LT(RotationErrorDeg(pose.rvec, rvec), 2.0);
+}
+
+// A hand turning steadily at 150 deg/s (the synthetic flip sequence turns at up to 151) is
+// followed frame by frame.
+TEST(HandPoseGate, ASteadyTurnIsFollowed) {
+  const HandModel model = DefaultModel();
+  const CameraModel camera = TestCamera();
+  std::mt19937 rng(12);
+  cv::Vec3d rvec, tvec;
+  RandomPose(&rng, 10, 450, true, &rvec, &tvec);
+  cv::Matx33d start;
+  cv::Rodrigues(rvec, start);
+  HandPoseParams params;
+  params.smooth = false;
+  HandPoseEstimator estimator(params, model, camera);
+  for (int f = 0; f < 12; ++f) {
+    cv::Matx33d turn;
+    cv::Rodrigues(cv::Vec3d(0, 150.0 / 30 * f * M_PI / 180, 0), turn);
+    cv::Vec3d now;
+    cv::Rodrigues(start * turn, now);
+    HandPose pose;
+    estimator.Process(f / 30.0, Observe(model, camera, now, tvec, 0.3, &rng), &pose);
+    ASSERT_TRUE(pose.tracked) << f << " " << PoseStatusName(pose.status);
+    EXPECT_LT(RotationErrorDeg(pose.rvec, now), 3.0) << f;
+  }
+}
+
+// Four points start no track (their pose is the wrong one about as often as the right one
+// on the pool's frames, docs/pose.md); once five have started it, four carry it on.
+TEST(HandPoseGate, FourPointsCarryATrackButStartNone) {
+  const HandModel model = DefaultModel();
+  const CameraModel camera = TestCamera();
+  std::mt19937 rng(13);
+  cv::Vec3d rvec, tvec;
+  RandomPose(&rng, 25, 450, true, &rvec, &tvec);
+  HandPoseEstimator estimator(HandPoseParams{}, model, camera);
+  const auto four = [&] {
+    PoseObservation obs = Observe(model, camera, rvec, tvec, 0.3, &rng);
+    obs.present[0] = false;  // the thumb hidden
+    obs.present[kPalmPoint] = false;
+    return obs;
+  };
+  HandPose pose;
+  estimator.Process(0, four(), &pose);
+  EXPECT_EQ(pose.status, PoseStatus::kUnconfirmed);
+  EXPECT_FALSE(pose.drawn());
+  estimator.Process(1 / 30.0, Observe(model, camera, rvec, tvec, 0.3, &rng), &pose);
+  EXPECT_TRUE(pose.tracked);
+  for (int f = 2; f < 6; ++f) {
+    estimator.Process(f / 30.0, four(), &pose);
+    EXPECT_TRUE(pose.tracked) << f;
+    EXPECT_EQ(pose.inliers, 4);
+    EXPECT_LT(pose.confidence, 0.8);
+  }
+}
+
+// The palm check: tips that fit a pose putting the palm centre a palm radius away from
+// the seen palm are no pose.
+TEST(HandPoseGate, APalmAwayFromTheFittedOneIsNoPose) {
+  const HandModel model = DefaultModel();
+  const CameraModel camera = TestCamera();
+  std::mt19937 rng(14);
+  cv::Vec3d rvec, tvec;
+  RandomPose(&rng, 20, 450, true, &rvec, &tvec);
+  PoseObservation obs = Observe(model, camera, rvec, tvec, 0.3, &rng);
+  obs.palm_radius_px = 30;
+  HandPoseEstimator estimator(HandPoseParams{}, model, camera);
+  HandPose pose;
+  estimator.Process(0, obs, &pose);
+  EXPECT_TRUE(pose.tracked);
+  obs.points[kPalmPoint] += cv::Point2f(30, 0);
+  estimator.Reset();
+  estimator.Process(0, obs, &pose);
+  EXPECT_EQ(pose.status, PoseStatus::kOffPalm);
+  EXPECT_FALSE(pose.drawn());
 }
 
 TEST(HandPose, ParamsAreValidated) {
