@@ -7,7 +7,7 @@ export CCACHE_BASEDIR ?= $(CURDIR)
 export CCACHE_NOHASHDIR ?= 1
 
 .PHONY: all deps configure build demo demo-strip test bench soak eval eval-gestures eval-synth eval-pose eval-thermal eval-numpad eval-contacts clean
-.PHONY: backgrounds eval-hands eval-hands-tune
+.PHONY: backgrounds eval-hands eval-hands-tune eval-pose-pool eval-pose-pool-tune
 .PHONY: test-asan fuzz tidy
 
 all: build
@@ -79,6 +79,19 @@ eval-hands: build backgrounds
 eval-hands-tune: build backgrounds
 	$(BUILD)/handar eval-hands --background $(BUILD)/backgrounds/tune --seeds 100-119 \
 	  --out $(HANDS_EVAL)/tune
+
+# The marker pose over the pool's test half (150 frames a run: a turn of the flip
+# sequence, a leave and return), beside the pose without gate, palm check and hold
+# (docs/pose.md, "Evaluation over the pool"); the bundled demo's pose against its truth.
+eval-pose-pool: build backgrounds
+	$(BUILD)/handar eval-pose --background $(BUILD)/backgrounds/test --seeds 500-519 \
+	  --baseline assets/configs/pose-ungated.json --out $(POSE_EVAL)/pool-test
+	$(BUILD)/handar eval-pose --scenes assets/demo --out $(POSE_EVAL)/demo
+
+# The same over the tuning half and the tuning seeds, for choosing settings.
+eval-pose-pool-tune: build backgrounds
+	$(BUILD)/handar eval-pose --background $(BUILD)/backgrounds/tune --seeds 100-119 \
+	  --baseline assets/configs/pose-ungated.json --out $(POSE_EVAL)/pool-tune
 
 # Thermal touch: Kurz's Table 1 protocol on simulated sequences, ours vs the 4.2 baseline.
 eval-thermal: build

@@ -162,6 +162,11 @@ int RunEvalPosePool(const PosePoolOptions& options, const Config& config) {
   PoseTableRows("sequence", by_sequence, &table);
   PoseTableRows("skin tone", by_tone, &table);
   PoseTableRows("background", by_photo, &table);
+  if (by_sequence.count("static"))
+    table << "\nstill hand (static runs with 10 or more tracked frames): RMS anchor motion, "
+             "median over "
+          << by_sequence["static"].anchor_motion.size() << " runs: "
+          << RoundTo(Median(by_sequence["static"].anchor_motion), 0.001) << " px\n";
   table << "\nworst run (most flips): " << worst_label << "\n";
 
   const fs::path out(options.out);

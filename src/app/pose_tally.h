@@ -27,6 +27,7 @@ struct PoseFrame {
   double rotation_deg = -1;  // of the drawn pose (tracked or held); -1: none
   double translation_rel = 0;  // translation error / camera distance
   double anchor_px = 0;        // the hand frame's origin, projected, from the true one
+  cv::Point2d anchor;          // ... and where it is drawn
 };
 
 // The true pose of the marker hand in a frame, and how much of it is in view.
@@ -50,7 +51,14 @@ struct PoseTally {
   int held_flips = 0;  // held frames more than kFlipDeg off
   int drawn_out = 0;   // a pose drawn with the hand out of view
   int events = 0;      // lost and found events after the first acquisition
+  // Spells of the hand fully in view that begin without a tracked pose (the hand comes
+  // back into view, or starts a run), and those of them tracked within their first three
+  // frames.
+  int comebacks = 0, quick_comebacks = 0;
   std::vector<double> rotation, translation, anchor;  // tracked frames in view
+  // Per run of at least 10 tracked frames in view: the RMS motion of the drawn anchor about
+  // its mean, px (for a still hand, its jitter).
+  std::vector<double> anchor_motion;
 
   void Add(const PoseTally& o);
 };

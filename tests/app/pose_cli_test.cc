@@ -157,9 +157,12 @@ TEST_F(SilhouetteRecording, PoseFollowsTheDrawnHand) {
   for (size_t f = 0; f < run.json_lines.size(); ++f) {
     const auto& line = run.json_lines[f];
     EXPECT_EQ(line["frame"], f);
-    for (const char* key : {"t", "tracked", "rvec", "tvec", "reproj_px", "fingertips"})
+    for (const char* key :
+         {"t", "tracked", "state", "confidence", "rvec", "tvec", "reproj_px", "fingertips"})
       EXPECT_TRUE(line.contains(key)) << key;
     ASSERT_TRUE(line["tracked"].get<bool>()) << line;
+    EXPECT_EQ(line["state"], "tracked");
+    EXPECT_GT(line["confidence"].get<double>(), 0.5) << line;
     EXPECT_TRUE(line["palm_faces_camera"].get<bool>());
     EXPECT_EQ(line["fingertips"].size(), 5u);
     EXPECT_LT(line["reproj_px"].get<double>(), 3.0) << line;

@@ -1,6 +1,7 @@
 // Background pools as a user gives them (`handar synth --background DIR`) and `handar
-// eval-hands` over one: a folder is its photos in name order, a bad folder or photo is one
-// error line before anything is written, and the evaluation's tables count the frames.
+// eval-hands` and `eval-pose --seeds` over one: a folder is its photos in name order, a bad
+// folder or photo is one error line before anything is written, and the evaluations'
+// tables count the frames.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -55,7 +56,8 @@ TEST_F(PoolCli, BadPoolsAreOneErrorLineAndWriteNothing) {
   const std::pair<const char*, const char*> cases[] = {
       {"empty", "no image files"}, {"fake", "photo.jpg"}, {"tiny", "too small"}};
   for (const auto& [folder, mentions] : cases)
-    for (const std::string command : {"synth --frames 1", "eval-hands --frames 1 --seeds 1"}) {
+    for (const std::string command :
+         {"synth --frames 1", "eval-hands --frames 1 --seeds 1", "eval-pose --frames 1 --seeds 1"}) {
       const fs::path out = dir_ / (std::string("out_") + folder);
       ExpectInputError(
           command + " --out " + out.string() + " --background " + (dir_ / folder).string(),
@@ -63,6 +65,10 @@ TEST_F(PoolCli, BadPoolsAreOneErrorLineAndWriteNothing) {
       EXPECT_FALSE(fs::exists(out)) << command << " " << folder;
     }
   ExpectInputError("eval-hands --seeds 9-3 --out " + Path("out_seeds"), "--seeds");
+  ExpectInputError("eval-pose --seeds 9-3 --out " + Path("out_seeds"), "--seeds");
+  ExpectInputError("eval-pose --out " + Path("out_seeds"), "either --scenes or --seeds");
+  ExpectInputError("eval-pose --seeds 3 --scenes " + Path("x") + " --out " + Path("out_seeds"),
+                   "either --scenes or --seeds");
   EXPECT_FALSE(fs::exists(dir_ / "out_seeds"));
 }
 
@@ -119,6 +125,37 @@ TEST_F(PoolCli, ABaselineRunsBesideTheConfigUnderTest) {
                        Path("bad"),
                    "missing.json");
   EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
+// The pose over the same kind of runs: every frame counted once per group, and over two
+// plain photos the hand is followed without a flip. The baseline (the pose without gate,
+// palm check and hold) holds no pose, and the worst run is plotted before and after.
+TEST_F(PoolCli, EvalPoseCountsTheFramesAndFlipsOfEveryRun) {
+  const fs::path pool = Pool();
+  ASSERT_EQ(Run("eval-pose --background " + pool.string() +
+                " --seeds 3-4 --sequence static --sequence smooth --frames 12 --baseline " +
+                DataPath("assets/configs/pose-ungated.json") + " --out " + Path("pose")),
+            0)
+      << err_;
+  const nlohmann::json summary = nlohmann::json::parse(Slurp(dir_ / "pose" / "summary.json"));
+  EXPECT_EQ(summary["runs"], 4);
+  EXPECT_EQ(summary["all"]["frames_in_view"], 48);
+  EXPECT_EQ(summary["by_photo"]["board.jpg"]["frames_in_view"], 24);
+  EXPECT_EQ(summary["by_sequence"]["smooth"]["runs"], 2);
+  EXPECT_EQ(summary["by_skin_tone"]["type 2"]["frames_in_view"], 24);
+  EXPECT_EQ(summary["all"]["flips"], 0);
+  EXPECT_GE(summary["all"]["tracked"].get<int>(), 40);
+  EXPECT_LT(summary["all"]["median_rotation_deg"].get<double>(), 5.0);
+  EXPECT_GE(summary["all"]["p99_rotation_deg"].get<double>(),
+            summary["all"]["p90_rotation_deg"].get<double>());
+  EXPECT_EQ(summary["baseline"]["held"], 0);
+  EXPECT_EQ(summary["baseline"]["frames_in_view"], 48);
+  EXPECT_NE(out_.find("| all runs | 4 | 48 |"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("| pose-ungated.json | 4 | 48 |"), std::string::npos) << out_;
+  EXPECT_EQ(Slurp(dir_ / "pose" / "table.md"), out_);
+  const cv::Mat plot = cv::imread((dir_ / "pose" / "worst-run.png").string());
+  EXPECT_EQ(plot.cols, 900);
+  EXPECT_EQ(plot.rows, 2 * (220 + 50) + 40);  // two panels: before and after
 }
 
 }  // namespace
