@@ -25,8 +25,10 @@ void PrintPoseSummary(int64_t frame, const HandPose& pose) {
   if (!pose.tracked) std::cout << "held (" << PoseStatusName(pose.status) << "), ";
   std::cout << "tvec (" << RoundTo(pose.tvec[0], 0.1) << ", " << RoundTo(pose.tvec[1], 0.1) << ", "
             << RoundTo(pose.tvec[2], 0.1) << ") mm, " << (pose.palm_faces_camera ? "palm" : "back")
-            << " toward the camera, " << pose.inliers << " points, "
-            << RoundTo(pose.reproj_px, 0.01) << " px\n";
+            << " toward the camera";
+  if (pose.tracked)
+    std::cout << ", " << pose.inliers << " points, " << RoundTo(pose.reproj_px, 0.01) << " px";
+  std::cout << "\n";
 }
 
 int RunPose(const PoseOptions& options, const Config& config) {
