@@ -489,7 +489,9 @@ void HandPoseEstimator::Process(double t, const PoseObservation& observation, Ha
   const bool recent = has_anchor_ && t - anchor_t_ <= params_.hold_s;
   if (pose->status == PoseStatus::kTracked && params_.gate) {
     if (recent) {
-      const double turn = AngleBetween(Eigen::Quaterniond(best.rotation), anchor_rotation_);
+      Eigen::Quaterniond from = anchor_rotation_;
+      if (params_.gate_predict && params_.smooth) filter_.PredictRotation(t, &from);
+      const double turn = AngleBetween(Eigen::Quaterniond(best.rotation), from);
       const double allowed =
           params_.turn_slack_deg + params_.max_turn_deg_per_s * std::max(t - anchor_t_, 0.0);
       if (turn * 180 / M_PI > allowed) pose->status = PoseStatus::kTooFast;

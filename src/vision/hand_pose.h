@@ -56,9 +56,10 @@ struct HandPoseParams {
   // from it faster than a hand turns is not drawn; the last drawn pose is held instead for
   // at most hold_s. With no recent pose, one is drawn only from acquire_inliers points.
   bool gate = true;
-  double max_turn_deg_per_s = 180;  // fastest turn drawn (synthetic sequences: at most 162)
-  double turn_slack_deg = 8;        // a turn any frame may show (detector scatter)
+  double max_turn_deg_per_s = 120;  // turn beyond the predicted one (sequences: at most 162)
+  double turn_slack_deg = 6;        // a turn any frame may show (detector scatter)
   double hold_s = 0.3;              // the last drawn pose is held this long, s
+  bool gate_predict = true;         // the gate measures the turn from the predicted rotation
   int acquire_inliers = 5;          // points a pose needs with no recent pose to follow
   double acquire_mirror_ratio = 0.1;  // ... and at most this mirror_ratio (HandPose) when
   double acquire_mirror_deg = 10;     // the mirrored pose turns more than this from it
@@ -97,13 +98,15 @@ struct HandPoseParams {
     v("gate", self.gate,
       "a pose that turns faster than a hand from the recent one is not drawn (it is held)");
     v("max_turn_deg_per_s", self.max_turn_deg_per_s, RealRange{1, 100000},
-      "fastest rotation a drawn pose may follow, deg/s");
+      "fastest rotation a drawn pose may follow beyond the predicted one, deg/s");
     v("turn_slack_deg", self.turn_slack_deg, RealRange{0, 180},
       "rotation allowed on top of the rate limit between any two frames, deg");
     v("hold_s", self.hold_s, RealRange{0, 60},
       "how long the last drawn pose is held when no trusted pose comes, s");
     v("palm_check_radii", self.palm_check_radii, RealRange{0, 100},
       "the projected palm centre lies within this many palm radii of the seen one (0: off)");
+    v("gate_predict", self.gate_predict,
+      "the gate measures a turn from the rotation the filter predicts, not the last drawn one");
     v("acquire_inliers", self.acquire_inliers, IntRange{4, 6},
       "inlier points a pose needs when no recent pose is held (first sight, after a loss)");
     v("acquire_mirror_ratio", self.acquire_mirror_ratio, RealRange{0, 1},

@@ -35,6 +35,13 @@ double PoseFilter::Discrepancy(const Eigen::Matrix3d& ra, const Eigen::Vector3d&
   return focal_px_ * std::sqrt(sum / kPoints);
 }
 
+bool PoseFilter::PredictRotation(double t, Eigen::Quaterniond* rotation) const {
+  if (!started_) return false;
+  *rotation = rotation_;
+  if (params_.predict && t > t_) *rotation = (Exp(angular_velocity_ * (t - t_)) * rotation_).normalized();
+  return true;
+}
+
 void PoseFilter::Filter(double t, const Eigen::Matrix3d& rotation,
                         const Eigen::Vector3d& translation, Eigen::Matrix3d* filtered_rotation,
                         Eigen::Vector3d* filtered_translation) {

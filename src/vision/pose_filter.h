@@ -38,6 +38,10 @@ class PoseFilter {
 
   double last_discrepancy_px() const { return discrepancy_px_; }
 
+  // The filtered rotation carried forward to time t by its angular velocity (as it stands
+  // without prediction); false before the first pose.
+  bool PredictRotation(double t, Eigen::Quaterniond* rotation) const;
+
  private:
   double Discrepancy(const Eigen::Matrix3d& ra, const Eigen::Vector3d& ta,
                      const Eigen::Matrix3d& rb, const Eigen::Vector3d& tb) const;
