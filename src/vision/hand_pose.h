@@ -21,6 +21,13 @@
 // The palm centre only stands in for a missing fingertip: the distance-transform centre
 // drifts from the projection of the model's palm centre as the hand tilts.
 //
+// The anchor that never flips (docs/pose.md, steps 3-6): a candidate whose projected palm
+// centre lies off the seen palm loses (the palm check); a measured pose that turns from
+// the predicted rotation faster than a hand turns is not drawn, and with no recent pose a
+// track starts only from five points whose mirrored solution fits clearly worse. A frame
+// without a drawn measurement holds the last drawn pose for hold_s (state kHeld, fading),
+// then lets go (kLost).
+//
 // The output pose passes PoseFilter (constant-velocity prediction, gain driven by the
 // pixel discrepancy of prediction and measurement), reset after a loss of more than
 // max_lost_frames.
