@@ -139,7 +139,7 @@ int Run(const SoakOptions& o) {
     view.ReadColor(&drawn);
     const auto done = Clock::now();
     const double cpu_done = ProcessCpuMs();
-    tracked += pipeline->pose().tracked;
+    tracked += pipeline->pose().tracked();
     const double scale = pipeline->model_transform().scale;
     scale_sum += scale, scale_max = std::max(scale_max, scale);
     if (i >= warmup) {

@@ -100,12 +100,12 @@ void ArView::AddHud(const ArPipeline& pipeline, const HudFigures& hud) {
                 hud.processing_ms, hud.latency_ms);
   hud_line_ = text_;  // into a string that keeps its capacity: no allocation per frame
   overlay_.AddText({8, 20}, hud_line_, 16, kWhite);
-  const std::string_view status = pose.tracked ? "tracked" : PoseStatusName(pose.status);
+  const std::string_view status = pose.tracked() ? "tracked" : PoseStatusName(pose.status);
   std::snprintf(text_, sizeof text_, "%s%.*s", pose.state == PoseState::kHeld ? "held: " : "",
                 static_cast<int>(status.size()), status.data());
   hud_line_ = text_;
   overlay_.AddText({8, 40}, hud_line_, 16,
-                   pose.tracked ? kGreen : pose.drawn() ? kAmber : kRed);
+                   pose.tracked() ? kGreen : pose.drawn() ? kAmber : kRed);
   const auto& active = pipeline.active_gesture();
   std::snprintf(text_, sizeof text_, "gesture: %s  scale %.2f  model %s",
                 active ? active->c_str() : "-", pipeline.model_transform().scale,

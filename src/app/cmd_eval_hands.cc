@@ -169,7 +169,7 @@ std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int
       t.on_face += on_face;
       if (marker.in_view) {
         ++t.frames;
-        const bool tracked = pipeline.pose().tracked;
+        const bool tracked = pipeline.pose().tracked();
         t.tracked += tracked;
         const FrameScore s = ScoreFrame(pipeline.hands(), marker, truth.intrinsics);
         t.found += s.hand_found;

@@ -47,11 +47,6 @@ struct Rigid {
   Rigid Inverse() const { return {r.t(), -(r.t() * t)}; }
 };
 
-double RotationErrorDeg(const cv::Matx33d& a, const cv::Matx33d& b) {
-  const double c = std::clamp((cv::trace(a.t() * b) - 1) / 2, -1.0, 1.0);
-  return std::acos(c) * 180 / M_PI;
-}
-
 cv::Vec3d Vec3(const nlohmann::json& j) {
   return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
 }
@@ -163,31 +158,27 @@ void EvaluateScenes(const std::string& scenes, int scene_index, const Config& co
     r.scene = scene_index;
     r.frame = truth["frame"].get<int>();
     r.in_view = truth.value("in_view", true);
-    r.tracked = pose.tracked;
-    const Rigid hand_truth = Rigid::From(Vec3(truth["rvec"]), Vec3(truth["tvec"]));
-    const Rigid hand_est = Rigid::From(pose.rvec, pose.tvec);
-    if (pose.tracked) {
-      r.rotation_deg = RotationErrorDeg(hand_est.r, hand_truth.r);
-      r.translation_rel = cv::norm(hand_est.t - hand_truth.t) / cv::norm(hand_truth.t);
-      r.raw_rotation_deg =
-          RotationErrorDeg(Rigid::From(pose.raw_rvec, pose.raw_tvec).r, hand_truth.r);
-      // The anchor is the hand frame's origin, projected.
-      const std::vector<cv::Point3d> origin = {{0, 0, 0}};
-      std::vector<cv::Point2d> anchor, raw_anchor;
-      cv::projectPoints(origin, pose.rvec, pose.tvec, camera.camera_matrix, camera.distortion,
-                        anchor);
-      cv::projectPoints(origin, pose.raw_rvec, pose.raw_tvec, camera.camera_matrix,
-                        camera.distortion, raw_anchor);
-      r.anchor = anchor[0];
-      const cv::Point2d palm(truth["palm_2d"][0].get<double>(), truth["palm_2d"][1].get<double>());
-      r.anchor_px = cv::norm(anchor[0] - palm);
-      r.raw_anchor_px = cv::norm(raw_anchor[0] - palm);
+    r.tracked = pose.tracked();
+    if (pose.tracked()) {
+      const PoseFrame& drawn = judged->back();
+      r.rotation_deg = drawn.rotation_deg;
+      r.translation_rel = drawn.translation_rel;
+      r.anchor = drawn.anchor;
+      r.anchor_px = drawn.anchor_px;
+      // The same for this frame's solution before the filter.
+      r.raw_rotation_deg = RotationBetweenDeg(pose.raw_rvec, pose_truth.rvec);
+      std::vector<cv::Point2d> raw_anchor;
+      cv::projectPoints(std::vector<cv::Point3d>{{0, 0, 0}}, pose.raw_rvec, pose.raw_tvec,
+                        camera.camera_matrix, camera.distortion, raw_anchor);
+      r.raw_anchor_px = cv::norm(raw_anchor[0] - pose_truth.palm_2d);
     }
     if (truth.contains("marker") && truth["marker"].is_object()) {
       const auto& m = truth["marker"];
       const Rigid marker_truth = Rigid::From(Vec3(m["rvec"]), Vec3(m["tvec"]));
       r.marker_truth = marker_truth.t;
-      if (pose.tracked) r.marker_hand = (hand_est * hand_truth.Inverse() * marker_truth).t;
+      const Rigid hand_truth = Rigid::From(pose_truth.rvec, pose_truth.tvec);
+      const Rigid hand_est = Rigid::From(pose.rvec, pose.tvec);
+      if (pose.tracked()) r.marker_hand = (hand_est * hand_truth.Inverse() * marker_truth).t;
       std::vector<std::vector<cv::Point2f>> corners;
       std::vector<int> ids;
       cv::aruco::detectMarkers(image, dictionary, corners, ids);
@@ -199,7 +190,7 @@ void EvaluateScenes(const std::string& scenes, int scene_index, const Config& co
                                              camera.distortion, rvecs, tvecs);
         const Rigid aruco = Rigid::From(rvecs[0], tvecs[0]);
         r.marker_aruco = aruco.t;
-        r.aruco_rotation_deg = RotationErrorDeg(aruco.r, marker_truth.r);
+        r.aruco_rotation_deg = RotationBetweenDeg(rvecs[0], Vec3(m["rvec"]));
         r.aruco_translation_rel = cv::norm(aruco.t - marker_truth.t) / cv::norm(marker_truth.t);
       }
     }

@@ -22,11 +22,11 @@ void PrintPoseSummary(int64_t frame, const HandPose& pose) {
     std::cout << "not tracked (" << PoseStatusName(pose.status) << ")\n";
     return;
   }
-  if (!pose.tracked) std::cout << "held (" << PoseStatusName(pose.status) << "), ";
+  if (!pose.tracked()) std::cout << "held (" << PoseStatusName(pose.status) << "), ";
   std::cout << "tvec (" << RoundTo(pose.tvec[0], 0.1) << ", " << RoundTo(pose.tvec[1], 0.1) << ", "
             << RoundTo(pose.tvec[2], 0.1) << ") mm, " << (pose.palm_faces_camera ? "palm" : "back")
             << " toward the camera";
-  if (pose.tracked)
+  if (pose.tracked())
     std::cout << ", " << pose.inliers << " points, " << RoundTo(pose.reproj_px, 0.01) << " px";
   std::cout << "\n";
 }

@@ -191,14 +191,14 @@ class EventLine {
 const std::string& PoseLine(const HandPose& pose, const Hand* hand, const Frame& frame,
                             EventLine* line) {
   line->Begin("pose", frame.t, frame.index);
-  line->Key("tracked").Bool(pose.tracked).Key("state").String(PoseStateName(pose.state));
+  line->Key("tracked").Bool(pose.tracked()).Key("state").String(PoseStateName(pose.state));
   line->Key("confidence").Number(RoundTo(pose.confidence, 0.001));
   if (pose.drawn())
     line->Key("rvec").Vec3(pose.rvec, 1e-5).Key("tvec").Vec3(pose.tvec, 0.01);
   else
     line->Key("rvec").Null().Key("tvec").Null();
   line->Key("reproj_px");
-  if (pose.tracked)
+  if (pose.tracked())
     line->Number(RoundTo(pose.reproj_px, 0.001));
   else
     line->Null();
@@ -277,7 +277,7 @@ void WriteFrameEvents(const ArPipeline& pipeline, const Frame& frame, EventSink*
   }
   if (!counts) return;
   ++counts->frames;
-  counts->tracked += pose.tracked;
+  counts->tracked += pose.tracked();
   counts->held += pose.state == PoseState::kHeld;
   counts->touches += static_cast<int64_t>(pipeline.touches().size());
   counts->presses += static_cast<int64_t>(pipeline.presses().size());

@@ -49,7 +49,7 @@ void MarkerPosePipeline::Process(const cv::Mat& frame, double t, const std::stri
         ObservationFromHand(*marker_, marker_side_, config_.features.identity.palm_faces_camera);
   estimator_.Process(t, observation, &pose_);
   // Five fingertips that fit the hand model at once: this hand's colour is learned.
-  bool five = pose_.tracked && pose_.reproj_px <= config_.features.colour.confirm_rms_px;
+  bool five = pose_.tracked() && pose_.reproj_px <= config_.features.colour.confirm_rms_px;
   for (int i = 0; i < 5; ++i) five = five && pose_.inlier[i];
   if (track_ && marker_ && five) extractor_.ConfirmHand(static_cast<int>(marker_ - hands_.data()));
 }
@@ -63,13 +63,13 @@ nlohmann::ordered_json PoseJson(int64_t frame, double t, const HandPose& pose, c
     for (const Fingertip& tip : hand->fingertips) tips.push_back(PointJson(tip.position));
   nlohmann::ordered_json line = {{"frame", frame},
                                  {"t", RoundTo(t, 0.0001)},
-                                 {"tracked", pose.tracked},
+                                 {"tracked", pose.tracked()},
                                  {"state", std::string(PoseStateName(pose.state))},
                                  {"confidence", RoundTo(pose.confidence, 0.001)}};
   const nlohmann::ordered_json null(nullptr);
   line["rvec"] = pose.drawn() ? vec(pose.rvec, 1e-5) : null;
   line["tvec"] = pose.drawn() ? vec(pose.tvec, 0.01) : null;
-  line["reproj_px"] = pose.tracked ? nlohmann::ordered_json(RoundTo(pose.reproj_px, 0.001)) : null;
+  line["reproj_px"] = pose.tracked() ? nlohmann::ordered_json(RoundTo(pose.reproj_px, 0.001)) : null;
   line["fingertips"] = tips;
   line["palm_faces_camera"] = pose.drawn() ? nlohmann::ordered_json(pose.palm_faces_camera) : null;
   line["inliers"] = pose.inliers;

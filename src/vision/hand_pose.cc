@@ -501,9 +501,7 @@ void HandPoseEstimator::Process(double t, const PoseObservation& observation, Ha
       pose->status = PoseStatus::kUnconfirmed;
     }
   }
-  pose->tracked = pose->status == PoseStatus::kTracked;
-
-  if (!pose->tracked) {
+  if (pose->status != PoseStatus::kTracked) {
     if (++lost_frames_ > params_.max_lost_frames) ResetMotion();
     if (recent) {  // the last drawn pose stands in, less trusted as it ages
       pose->state = PoseState::kHeld;

@@ -181,7 +181,6 @@ std::string_view PoseStateName(PoseState state);
 double RotationBetweenDeg(const cv::Vec3d& rvec_a, const cv::Vec3d& rvec_b);
 
 struct HandPose {
-  bool tracked = false;  // this frame's measured pose is drawn (state kTracked)
   PoseState state = PoseState::kLost;
   PoseStatus status = PoseStatus::kTooFewPoints;  // of this frame's measurement
   double confidence = 0;  // 0-1: how far the drawn pose is to be trusted (0 when lost)
@@ -199,7 +198,8 @@ struct HandPose {
   bool found = false;              // first drawn frame after a loss (or the first ever)
   bool lost = false;               // first frame with nothing drawn after a drawn one
 
-  bool drawn() const { return state != PoseState::kLost; }  // tracked or held
+  bool tracked() const { return state == PoseState::kTracked; }  // this frame's pose drawn
+  bool drawn() const { return state != PoseState::kLost; }        // tracked or held
 };
 
 class HandPoseEstimator {

@@ -316,7 +316,7 @@ TEST_F(SteadyStateAllocations, LivePipelineWithThermalAndEvents) {
     frame.index = i;
     pipeline->Process(frame);
     WriteFrameEvents(*pipeline, frame, &sink);
-    tracked += pipeline->pose().tracked;
+    tracked += pipeline->pose().tracked();
   });
   // The run did the work counted: poses and their event lines. (These 120
   // thermal frames, cycled, complete no touch here, so presses are not exercised.)

@@ -24,7 +24,7 @@ void ExpectSameLine(const HandPose& pose, const Hand* hand) {
 
 TEST(PoseLine, TheEventAndThePoseCommandWriteTheSameFields) {
   HandPose pose;
-  pose.tracked = true;
+  pose.state = PoseState::kTracked;
   pose.status = PoseStatus::kTracked;
   pose.rvec = {0.1234567, -2.7654321, 0.5};
   pose.tvec = {-12.3456, 45.6789, 412.0049};

@@ -45,7 +45,7 @@ TEST(HandPose, ExactCorrespondencesGiveTheExactPose) {
     RandomPose(&rng, 50, 300 + 4 * i, i % 3 != 0, &rvec, &tvec);
     HandPose pose;
     estimator.Process(0, Observe(model, camera, rvec, tvec, 0, &rng), &pose);
-    ASSERT_TRUE(pose.tracked) << i;
+    ASSERT_TRUE(pose.tracked()) << i;
     EXPECT_LT(RotationErrorDeg(pose.rvec, rvec), 1e-3) << i;
     EXPECT_LT(cv::norm(pose.tvec - tvec), 1e-3) << i;
     EXPECT_EQ(pose.inliers, 5);  // five tips: the palm centre is not needed
@@ -64,7 +64,7 @@ TEST(HandPose, OnePixelNoiseStaysWithinTwoDegreesAndTwoPercent) {
     RandomPose(&rng, 45, 400, true, &rvec, &tvec);
     HandPose pose;
     estimator.Process(0, Observe(model, camera, rvec, tvec, 1.0, &rng), &pose);
-    ASSERT_TRUE(pose.tracked);
+    ASSERT_TRUE(pose.tracked());
     rotation.push_back(RotationErrorDeg(pose.rvec, rvec));
     translation.push_back(cv::norm(pose.tvec - tvec) / cv::norm(tvec));
   }
@@ -91,7 +91,7 @@ TEST(HandPose, AWrongFingertipIsLeftOut) {
     obs.points[wrong] += cv::Point2f(35.f, -30.f);
     HandPose pose;
     estimator.Process(0, obs, &pose);
-    if (!pose.tracked) continue;
+    if (!pose.tracked()) continue;
     left_out += !pose.inlier[wrong];
     accurate += RotationErrorDeg(pose.rvec, rvec) < 8.0 &&
                 cv::norm(pose.tvec - tvec) < 0.03 * cv::norm(tvec);
@@ -116,7 +116,7 @@ TEST(HandPose, AWrongPointAmongFourTipsAndThePalmIsLeftOut) {
     obs.points[wrong] += cv::Point2f(30.f, 25.f);
     HandPose pose;
     estimator.Process(0, obs, &pose);
-    good += pose.tracked && pose.inliers == 4 && !pose.inlier[wrong] &&
+    good += pose.tracked() && pose.inliers == 4 && !pose.inlier[wrong] &&
             RotationErrorDeg(pose.rvec, rvec) < 8;
   }
   EXPECT_GE(good, 27);
@@ -133,7 +133,7 @@ TEST(HandPose, FewerThanFourPointsAreNotTracked) {
   obs.present = {true, false, true, false, false, true};
   HandPose pose;
   estimator.Process(0, obs, &pose);
-  EXPECT_FALSE(pose.tracked);
+  EXPECT_FALSE(pose.tracked());
   EXPECT_EQ(pose.status, PoseStatus::kTooFewPoints);
 }
 
@@ -150,7 +150,7 @@ TEST(HandPose, RandomPointsAreNeverAWildPose) {
     for (int k = 0; k < kPosePoints; ++k) obs.points[k] = {x(rng), y(rng)}, obs.present[k] = true;
     HandPose pose;
     estimator.Process(0, obs, &pose);
-    if (!pose.tracked) continue;
+    if (!pose.tracked()) continue;
     ++tracked;
     EXPECT_LE(pose.reproj_px, params.max_rms_px);
     EXPECT_GE(pose.inliers, 4);
@@ -179,7 +179,7 @@ TEST(HandPose, UnnamedTipsOfABackFacingHandGetTheTruePose) {
     obs.order_known = false;
     HandPose pose;
     estimator.Process(0, obs, &pose);
-    ASSERT_TRUE(pose.tracked) << i;
+    ASSERT_TRUE(pose.tracked()) << i;
     EXPECT_EQ(pose.palm_faces_camera, palm) << i;
     // The true pose, not its mirror: a mirrored solution is off by 20° and more, a single
     // unsmoothed frame with 0.5 px noise on five near-coplanar points by up to ~7°.
@@ -203,7 +203,7 @@ TEST(HandPose, FilterHoldsAStillHandWithinHalfAPixel) {
   for (int f = 0; f < 150; ++f) {
     HandPose pose;
     estimator.Process(f / 30.0, Observe(model, camera, rvec, tvec, 0.7, &rng), &pose);
-    ASSERT_TRUE(pose.tracked);
+    ASSERT_TRUE(pose.tracked());
     if (f < 30) continue;  // settling
     std::array<cv::Point2f, kPosePoints> px;
     estimator.Project(pose.rvec, pose.tvec, &px);
@@ -236,7 +236,7 @@ TEST(HandPose, FilterLagsAMovingHandByLittle) {
     const cv::Vec3d moving = tvec + cv::Vec3d(-200 + 300.0 * f / 30.0, 0, 0);
     HandPose pose;
     estimator.Process(f / 30.0, Observe(model, camera, rvec, moving, 0.3, &rng), &pose);
-    ASSERT_TRUE(pose.tracked);
+    ASSERT_TRUE(pose.tracked());
     if (f >= 15) worst = std::max(worst, cv::norm(pose.tvec - moving));
   }
   EXPECT_LT(worst, 12.0);  // mm: 10 mm of motion per frame
@@ -257,12 +257,12 @@ TEST(HandPose, LossAndReacquisition) {
   estimator.Process(0.0, Observe(model, camera, rvec, tvec, 0, &rng), &pose);
   EXPECT_TRUE(pose.found);
   estimator.Process(0.033, Observe(model, camera, rvec, tvec, 0, &rng), &pose);
-  EXPECT_TRUE(pose.tracked);
+  EXPECT_TRUE(pose.tracked());
   EXPECT_FALSE(pose.found);
   const cv::Vec3d drawn = pose.tvec;
   // The hand vanishes: its last pose is held for hold_s, fading, then let go.
   estimator.Process(0.066, none, &pose);
-  EXPECT_FALSE(pose.tracked);
+  EXPECT_FALSE(pose.tracked());
   EXPECT_EQ(pose.state, PoseState::kHeld);
   EXPECT_FALSE(pose.lost);
   EXPECT_EQ(pose.tvec, drawn);
@@ -283,7 +283,7 @@ TEST(HandPose, LossAndReacquisition) {
   // the old pose, and five tips are drawn in the first frame.
   const cv::Vec3d moved = tvec + cv::Vec3d(120, -40, 100);
   estimator.Process(0.33, Observe(model, camera, rvec, moved, 0, &rng), &pose);
-  EXPECT_TRUE(pose.tracked);
+  EXPECT_TRUE(pose.tracked());
   EXPECT_TRUE(pose.found);
   EXPECT_LT(cv::norm(pose.tvec - moved), 1e-3);
 }
@@ -301,7 +301,7 @@ TEST(HandPoseGate, ATurnNoHandMakesIsHeldNotDrawn) {
   HandPose pose;
   for (int f = 0; f < 10; ++f)
     estimator.Process(f / 30.0, Observe(model, camera, rvec, tvec, 0.3, &rng), &pose);
-  ASSERT_TRUE(pose.tracked);
+  ASSERT_TRUE(pose.tracked());
   const cv::Vec3d drawn = pose.rvec;
   // The same hand turned by 60 degrees about its finger axis in one frame.
   cv::Matx33d r, turn;
@@ -311,14 +311,14 @@ TEST(HandPoseGate, ATurnNoHandMakesIsHeldNotDrawn) {
   cv::Rodrigues(r * turn, turned);
   for (int f = 10; f < 13; ++f) {
     estimator.Process(f / 30.0, Observe(model, camera, turned, tvec, 0.3, &rng), &pose);
-    EXPECT_FALSE(pose.tracked) << f;
+    EXPECT_FALSE(pose.tracked()) << f;
     EXPECT_EQ(pose.state, PoseState::kHeld) << f;
     EXPECT_EQ(pose.status, PoseStatus::kTooFast) << f;
     EXPECT_EQ(pose.rvec, drawn) << f;
     EXPECT_LT(pose.confidence, 1.0);
   }
   estimator.Process(13 / 30.0, Observe(model, camera, rvec, tvec, 0.3, &rng), &pose);
-  EXPECT_TRUE(pose.tracked);
+  EXPECT_TRUE(pose.tracked());
   EXPECT_LT(RotationErrorDeg(pose.rvec, rvec), 2.0);
 }
 
@@ -342,7 +342,7 @@ TEST(HandPoseGate, ASteadyTurnIsFollowed) {
     cv::Rodrigues(start * turn, now);
     HandPose pose;
     estimator.Process(f / 30.0, Observe(model, camera, now, tvec, 0.3, &rng), &pose);
-    ASSERT_TRUE(pose.tracked) << f << " " << PoseStatusName(pose.status);
+    ASSERT_TRUE(pose.tracked()) << f << " " << PoseStatusName(pose.status);
     EXPECT_LT(RotationErrorDeg(pose.rvec, now), 3.0) << f;
   }
 }
@@ -367,10 +367,10 @@ TEST(HandPoseGate, FourPointsCarryATrackButStartNone) {
   EXPECT_EQ(pose.status, PoseStatus::kUnconfirmed);
   EXPECT_FALSE(pose.drawn());
   estimator.Process(1 / 30.0, Observe(model, camera, rvec, tvec, 0.3, &rng), &pose);
-  EXPECT_TRUE(pose.tracked);
+  EXPECT_TRUE(pose.tracked());
   for (int f = 2; f < 6; ++f) {
     estimator.Process(f / 30.0, four(), &pose);
-    EXPECT_TRUE(pose.tracked) << f;
+    EXPECT_TRUE(pose.tracked()) << f;
     EXPECT_EQ(pose.inliers, 4);
     EXPECT_LT(pose.confidence, 0.8);
   }
@@ -389,7 +389,7 @@ TEST(HandPoseGate, APalmAwayFromTheFittedOneIsNoPose) {
   HandPoseEstimator estimator(HandPoseParams{}, model, camera);
   HandPose pose;
   estimator.Process(0, obs, &pose);
-  EXPECT_TRUE(pose.tracked);
+  EXPECT_TRUE(pose.tracked());
   obs.points[kPalmPoint] += cv::Point2f(30, 0);
   estimator.Reset();
   estimator.Process(0, obs, &pose);
