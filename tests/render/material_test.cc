@@ -1,6 +1,6 @@
 // Materials as drawn: every alpha mode (opaque ignores alpha, mask cuts at the cutoff,
-// blend composites back to front whatever the queue order), single- and double-sided
-// faces, vertex colours and indexed vs non-indexed geometry.
+// blend composites back to front whatever the queue order), a whole model's opacity,
+// single- and double-sided faces, vertex colours and indexed vs non-indexed geometry.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
@@ -21,13 +21,14 @@ class MaterialTest : public ::testing::Test {
  protected:
   MaterialTest() : offscreen_({160, 120}) { offscreen_.renderer->SetCamera(kCamera, 0.05, 10); }
 
-  // Renders the models at their poses over a grey background.
-  cv::Mat Render(const std::vector<std::pair<const GltfModel*, cv::Matx44d>>& models) {
+  // Renders the models at their poses over a grey background, at `opacity`.
+  cv::Mat Render(const std::vector<std::pair<const GltfModel*, cv::Matx44d>>& models,
+                 float opacity = 1.0f) {
     std::vector<std::shared_ptr<GpuModel>> gpus;
     offscreen_.renderer->BeginFrame(cv::Mat(120, 160, CV_8UC3, kGrey));
     for (const auto& [model, pose] : models) {
       gpus.push_back(offscreen_.renderer->Upload(*model));
-      offscreen_.renderer->DrawModel(*gpus.back(), ModelPose(*model), pose);
+      offscreen_.renderer->DrawModel(*gpus.back(), ModelPose(*model), pose, opacity);
     }
     offscreen_.renderer->EndFrame();
     cv::Mat frame;
@@ -53,6 +54,18 @@ TEST_F(MaterialTest, OpaqueIgnoresAlpha) {
   EXPECT_NEAR(At(frame, 80, 60)[2], kLit, 2);
   EXPECT_EQ(At(frame, 80, 60)[0], 0);
   EXPECT_EQ(At(frame, 2, 2), cv::Vec3b(128, 128, 128));
+}
+
+// A model fading out (a held pose, docs/pose.md): an opaque material blended over the
+// background by the model's opacity, in the encoded values the framebuffer holds.
+TEST_F(MaterialTest, AWholeModelFadesWithItsOpacity) {
+  const GltfModel model = SquareModel(0.3, EmissiveMaterial({1, 0, 0}, AlphaMode::kOpaque));
+  for (float opacity : {0.25f, 0.5f}) {
+    const cv::Mat frame = Render({{&model, PoseMatrix({0, 0, 0}, {0, 0, 1})}}, opacity);
+    EXPECT_NEAR(At(frame, 80, 60)[2], opacity * kLit + (1 - opacity) * 128, 3) << opacity;
+    EXPECT_NEAR(At(frame, 80, 60)[0], (1 - opacity) * 128, 3) << opacity;
+    EXPECT_EQ(At(frame, 2, 2), cv::Vec3b(128, 128, 128));
+  }
 }
 
 TEST_F(MaterialTest, MaskCutsAtTheCutoff) {
