@@ -139,6 +139,7 @@ target_link_libraries(handar_models PUBLIC handar_render)
 # aruco for the marker card.
 add_library(handar_scenes STATIC
   synth/background_pool.cc
+  synth/hand_composite.cc
   synth/hand_pose.cc
   synth/scene_generator.cc
   synth/scene_models.cc

@@ -23,9 +23,13 @@
 #include "app/pool_runs.h"
 #include "app/pose_pipeline.h"
 #include "core/atomic_file.h"
+#include "core/paths.h"
+#include "io/image_io.h"
 #include "render/snapshots.h"
 #include "synth/background_pool.h"
 #include "synth/detection_score.h"
+#include "synth/hand_composite.h"
+#include "synth/scene_random.h"
 #include "synth/scene_generator.h"
 
 namespace handar {
@@ -41,6 +45,8 @@ struct EvalHandsOptions {
   std::string out, hand_model;
   std::string baseline;  // a config file to compare with
   int worst = 12;
+  std::string hands;    // sign-digit photos to cut hands from (default tests/data/sign-digits)
+  int composites = -1;  // real-hand composites; -1: each usable hand once
 };
 
 // Counts of one group of frames (a photo, a skin tone, a sequence kind, or all).
@@ -107,16 +113,8 @@ struct RunResult {
 
 // The labelled faces of the run's photo in the frame: those at least half inside it.
 std::vector<cv::Rect> FacesInView(const SceneGenerator& generator, const FaceLabels& labels) {
-  std::vector<cv::Rect> faces;
   const auto it = labels.find(fs::path(generator.background_photo()).filename().string());
-  if (it == labels.end()) return faces;
-  const cv::Rect2d frame(0, 0, generator.params().width, generator.params().height);
-  for (const cv::Rect& face : it->second) {
-    const cv::Rect2d box = generator.PhotoToFrame(face);
-    const cv::Rect2d inside = box & frame;
-    if (inside.area() >= 0.5 * box.area()) faces.push_back(inside);
-  }
-  return faces;
+  return it == labels.end() ? std::vector<cv::Rect>() : generator.PhotoBoxesInFrame(it->second);
 }
 
 // One frame under one config: its counts, how bad it is, and what the thumbnail shows.
@@ -267,10 +265,120 @@ cv::Mat Mosaic(const std::vector<RunResult>& runs, int count, bool pairs) {
   return Tile(thumbnails);
 }
 
+// Real hands over the pool (synth/hand_composite): single images, so the chain runs as
+// for a photo (no background model, faces searched on each).
+struct CompositeTally {
+  int frames = 0, found = 0, exact = 0, false_hand = 0, face_frames = 0, on_face = 0;
+  void Add(const CompositeTally& t) {
+    frames += t.frames, found += t.found, exact += t.exact, false_hand += t.false_hand;
+    face_frames += t.face_frames, on_face += t.on_face;
+  }
+};
+
+struct CompositeResults {
+  CompositeTally all;
+  std::map<std::string, CompositeTally> by_fingers;
+  std::vector<RunResult> worst;  // one "run" per composite, for the mosaic
+};
+
+// Composite i pastes hand i (of `hands`, in turn) over photo i (in turn), its draws from
+// the seed; each config in `configs` judges the same composites.
+std::vector<CompositeResults> EvaluateComposites(const std::vector<HandCutout>& hands,
+                                                 const std::vector<std::string>& photos,
+                                                 const FaceLabels& labels, uint64_t seed,
+                                                 int count,
+                                                 const std::vector<const Config*>& configs) {
+  std::vector<cv::Mat> images(photos.size());
+  std::vector<CompositeResults> results(configs.size());
+  std::vector<std::unique_ptr<HandFeatureExtractor>> extractors;
+  for (const Config* config : configs)
+    extractors.push_back(std::make_unique<HandFeatureExtractor>(config->features));
+  const cv::Mat grow = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(9, 9));
+  std::vector<Hand> found;
+  cv::Mat near_truth, skin;
+  for (int i = 0; i < count; ++i) {
+    const size_t p = static_cast<size_t>(i) % photos.size();
+    if (images[p].empty()) images[p] = LoadBgrImage(photos[p]);
+    const std::string photo_name = fs::path(photos[p]).filename().string();
+    const auto faces = labels.find(photo_name);
+    const HandCutout& hand = hands[static_cast<size_t>(i) % hands.size()];
+    const HandComposite composite = ComposeHand(
+        hand, images[p], faces == labels.end() ? std::vector<cv::Rect>() : faces->second,
+        CompositeParams(), synth_random::Hash(seed, 0x636f6d70u, static_cast<uint64_t>(i)));
+    cv::dilate(composite.mask, near_truth, grow);
+    for (size_t c = 0; c < configs.size(); ++c) {
+      extractors[c]->Process(composite.bgr, &found, false);
+      CompositeTally t;
+      t.frames = 1;
+      t.face_frames = !composite.faces.empty();
+      const Hand* on_hand = nullptr;
+      for (const Hand& h : found) {
+        const cv::Point at(std::clamp(cvRound(h.palm_center.x), 0, near_truth.cols - 1),
+                           std::clamp(cvRound(h.palm_center.y), 0, near_truth.rows - 1));
+        if (composite.mask.at<uint8_t>(at) != 0 && !on_hand) on_hand = &h;
+        if (near_truth.at<uint8_t>(at) != 0) continue;
+        t.false_hand = 1;
+        for (const cv::Rect& face : composite.faces) t.on_face |= face.contains(at);
+      }
+      t.found = on_hand != nullptr;
+      t.exact = on_hand && static_cast<int>(on_hand->fingertips.size()) == composite.fingers;
+      CompositeResults& r = results[c];
+      r.all.Add(t);
+      r.by_fingers[std::to_string(composite.fingers) + " fingers"].Add(t);
+      RunResult frame;
+      frame.worst.badness = 2.0 * !t.found + !t.exact + t.false_hand + t.on_face;
+      if (frame.worst.badness > 0) {
+        cv::resize(extractors[c]->mask(), skin, composite.mask.size(), 0, 0, cv::INTER_NEAREST);
+        const std::string label = photo_name + " " + fs::path(hand.name).parent_path().filename().string() +
+                                  "/" + fs::path(hand.name).filename().string() + " found " +
+                                  std::to_string(on_hand ? on_hand->fingertips.size() : 0) + "/" +
+                                  std::to_string(composite.fingers);
+        frame.worst.thumbnail = Thumbnail(composite.bgr, composite.mask, skin, found,
+                                          composite.faces, label);
+        r.worst.push_back(std::move(frame));
+      }
+    }
+  }
+  return results;
+}
+
+nlohmann::ordered_json CompositeJson(const CompositeTally& t) {
+  return {{"composites", t.frames},
+          {"hand_found", RoundTo(Percent(t.found, t.frames) / 100, 0.0001)},
+          {"count_exact", RoundTo(Percent(t.exact, t.frames) / 100, 0.0001)},
+          {"false_hand_frames", t.false_hand},
+          {"face_frames", t.face_frames},
+          {"hand_on_face_frames", t.on_face}};
+}
+
+void CompositeRows(const std::string& what, const std::map<std::string, CompositeTally>& groups,
+                   std::ostringstream* table) {
+  *table << "\n| " << what
+         << " | composites | hand found | exact count | frames with a false hand | "
+            "frames with a face | hand on a face |\n|---|---|---|---|---|---|---|\n";
+  char line[256], on_face[32];
+  for (const auto& [name, t] : groups) {
+    std::snprintf(on_face, sizeof on_face, "%.1f %%", Percent(t.on_face, t.face_frames));
+    if (t.face_frames == 0) std::snprintf(on_face, sizeof on_face, "-");
+    std::snprintf(line, sizeof line, "| %s | %d | %.1f %% | %.1f %% | %d | %d | %s |\n",
+                  name.c_str(), t.frames, Percent(t.found, t.frames), Percent(t.exact, t.frames),
+                  t.false_hand, t.face_frames, on_face);
+    *table << line;
+  }
+}
+
 int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
   const std::vector<std::string> photos = ResolveBackgrounds(options.backgrounds);
   const auto [first_seed, last_seed] = ParseSeedRange(options.seeds, "eval-hands");
   if (options.frames < 1) throw InputError("eval-hands: --frames must be at least 1");
+  if (options.composites < -1)
+    throw InputError("eval-hands: --composites must be 0 or more");
+  std::vector<HandCutout> cutouts;
+  if (options.composites != 0) {
+    cutouts = LoadSignDigitHands(options.hands.empty() ? DataPath("tests/data/sign-digits")
+                                                       : options.hands);
+    if (cutouts.empty()) throw InputError(options.hands + ": no hand cuts out of these photos");
+  }
   const HandModel model = LoadHandModel(options.hand_model);
   const FaceLabels labels = LoadFaceLabels();
   std::vector<const Config*> configs = {&config};
@@ -305,6 +413,11 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
     if (progress) std::cerr << "\reval-hands: run " << ++done << "/" << runs << std::flush;
   }
   if (progress) std::cerr << "\n";
+  const int composite_count =
+      options.composites < 0 ? static_cast<int>(cutouts.size()) : options.composites;
+  std::vector<CompositeResults> composites;
+  if (composite_count > 0)
+    composites = EvaluateComposites(cutouts, photos, labels, first_seed, composite_count, configs);
 
   nlohmann::ordered_json summary = {{"seeds", options.seeds},
                                     {"frames_per_run", options.frames},
@@ -326,12 +439,26 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
   TableRows("since the run began", by_time, &table);
   TableRows("skin tone", by_tone, &table);
   TableRows("background", by_photo, &table);
+  if (!composites.empty()) {
+    summary["composites"] = CompositeJson(composites[0].all);
+    if (composites.size() > 1) summary["composites_baseline"] = CompositeJson(composites[1].all);
+    for (const auto& [name, t] : composites[0].by_fingers)
+      summary["composites_by_fingers"][name] = CompositeJson(t);
+    std::map<std::string, CompositeTally> overall = {{"real hands", composites[0].all}};
+    if (composites.size() > 1)
+      overall[fs::path(options.baseline).filename().string()] = composites[1].all;
+    CompositeRows("real-hand composites", overall, &table);
+    CompositeRows("composite fingers", composites[0].by_fingers, &table);
+  }
 
   const fs::path out(options.out);
   WritePngAtomically(Mosaic(worst, options.worst, false), (out / "worst.png").string());
   if (!options.baseline.empty())
     WritePngAtomically(Mosaic(worst_baseline, options.worst, true),
                        (out / "before-after.png").string());
+  if (!composites.empty())
+    WritePngAtomically(Mosaic(composites[0].worst, options.worst, false),
+                       (out / "composites-worst.png").string());
   WriteFileAtomically((out / "summary.json").string(), summary.dump(2) + "\n");
   WriteFileAtomically((out / "table.md").string(), table.str());
   std::cout << table.str();
@@ -361,6 +488,11 @@ void AddEvalHandsCommand(CLI::App& app, int* exit_code) {
                       "frames in the mosaic of the worst runs (default 12)");
   command->add_option("--out", options->out, "folder for summary.json, table.md, worst.png")
       ->required();
+  command->add_option("--hands", options->hands,
+                      "sign-digit photos (<digit>/ folders) whose hands are pasted over the "
+                      "pool (default: tests/data/sign-digits)");
+  command->add_option("--composites", options->composites,
+                      "real-hand composites (default: each hand once; 0: none)");
   AddHandModelOption(command, &options->hand_model);
 }
 

@@ -16,6 +16,22 @@ namespace handar {
 // file that is not a colour image, or a photo smaller than 64 px on a side.
 std::vector<std::string> ResolveBackgrounds(const std::vector<std::string>& paths);
 
+// A photo seen as a frame of `size`: a crop at `zoom` (at least 1) times the scale that
+// just covers the frame, placed at (`fx`, `fy`) in [0, 1) of the room left on each axis,
+// resized to `size` and, when `mirrored`, flipped left to right.
+struct PhotoView {
+  cv::Mat image;
+  cv::Rect crop;  // of the photo
+  bool mirrored = false;
+
+  // A box of photo pixels in the view's pixels.
+  cv::Rect2d PhotoToView(const cv::Rect2d& box) const;
+  // Boxes of photo pixels (faces) in the view, those at least half inside it, clipped.
+  std::vector<cv::Rect> BoxesInView(const std::vector<cv::Rect>& boxes) const;
+};
+PhotoView ViewPhoto(const cv::Mat& photo, cv::Size size, double zoom, double fx, double fy,
+                    bool mirrored);
+
 // The bundled photos of assets/backgrounds (paths), without checking them.
 std::vector<std::string> BundledBackgrounds();
 

@@ -88,8 +88,7 @@ struct SceneGenerator::Impl {
   CameraIntrinsics camera;
   cv::Mat background;
   std::string photo_path;
-  cv::Rect photo_crop;  // of the photo, resized to the frame
-  bool photo_mirrored = false;
+  PhotoView photo_view;  // the photo as the frame shows it
   int skin_tone = 1;
   LightParams light;
   double noise_sigma = 0;
@@ -165,19 +164,12 @@ void SceneGenerator::Impl::DrawRunConstants() {
   photo_path = files[Hash(seed, kBackground, 0) % static_cast<uint64_t>(files.size())];
   const cv::Mat photo = LoadBgrImage(photo_path);
   // A random crop of 1-1.6 times the frame's scale, mirrored half of the time.
-  const double cover = std::max(w / photo.cols, h / photo.rows);
-  const double zoom = cover * Uniform(Hash(seed, kBackground, 1), 1.0, 1.6);
-  const double crop_w = w / zoom, crop_h = h / zoom;
-  const double x0 = Uniform(Hash(seed, kBackground, 2), 0, std::max(0.0, photo.cols - crop_w));
-  const double y0 = Uniform(Hash(seed, kBackground, 3), 0, std::max(0.0, photo.rows - crop_h));
-  const cv::Rect crop(static_cast<int>(x0), static_cast<int>(y0),
-                      std::min(photo.cols, static_cast<int>(std::ceil(crop_w))),
-                      std::min(photo.rows, static_cast<int>(std::ceil(crop_h))));
-  photo_crop = crop & cv::Rect(0, 0, photo.cols, photo.rows);
-  cv::resize(photo(photo_crop), background, cv::Size(params.width, params.height), 0, 0,
-             cv::INTER_AREA);
-  photo_mirrored = (Hash(seed, kBackground, 4) & 1) != 0;
-  if (photo_mirrored) cv::flip(background, background, 1);
+  photo_view = ViewPhoto(photo, cv::Size(params.width, params.height),
+                         Uniform(Hash(seed, kBackground, 1), 1.0, 1.6),
+                         Uniform(Hash(seed, kBackground, 2), 0, 1),
+                         Uniform(Hash(seed, kBackground, 3), 0, 1),
+                         (Hash(seed, kBackground, 4) & 1) != 0);
+  background = photo_view.image;
 
   skin_tone =
       params.skin_tone > 0 ? params.skin_tone : 1 + static_cast<int>(Hash(seed, kSkin, 0) % 6);
@@ -380,17 +372,11 @@ const SynthParams& SceneGenerator::params() const { return impl_->params; }
 const std::string& SceneGenerator::background_photo() const { return impl_->photo_path; }
 
 cv::Rect2d SceneGenerator::PhotoToFrame(const cv::Rect2d& box) const {
-  const Impl& m = *impl_;
-  // Edges of pixels scale with the resize: x -> (x - crop.x) * width / crop.width.
-  const double sx = static_cast<double>(m.params.width) / m.photo_crop.width;
-  const double sy = static_cast<double>(m.params.height) / m.photo_crop.height;
-  double x0 = (box.x - m.photo_crop.x) * sx, x1 = (box.x + box.width - m.photo_crop.x) * sx;
-  const double y0 = (box.y - m.photo_crop.y) * sy;
-  if (m.photo_mirrored) {
-    const double w = m.params.width;
-    std::tie(x0, x1) = std::pair(w - x1, w - x0);
-  }
-  return {x0, y0, x1 - x0, box.height * sy};
+  return impl_->photo_view.PhotoToView(box);
+}
+
+std::vector<cv::Rect> SceneGenerator::PhotoBoxesInFrame(const std::vector<cv::Rect>& boxes) const {
+  return impl_->photo_view.BoxesInView(boxes);
 }
 
 void SceneGenerator::Render(int frame, cv::Mat* bgr, cv::Mat* mask, FrameTruth* truth) {

@@ -146,6 +146,8 @@ class SceneGenerator {
   // run's crop, scale and mirroring).
   const std::string& background_photo() const;
   cv::Rect2d PhotoToFrame(const cv::Rect2d& box) const;
+  // Boxes of photo pixels at least half inside the frame, in the frame, clipped.
+  std::vector<cv::Rect> PhotoBoxesInFrame(const std::vector<cv::Rect>& boxes) const;
   const SynthParams& params() const;
 
  private:

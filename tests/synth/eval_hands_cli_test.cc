@@ -78,7 +78,8 @@ TEST_F(PoolCli, EvalHandsCountsTheFramesOfEveryRun) {
   // seed 3 are types 1 and 2, those of seed 4 shifted by one, types 2 and 3.
   ASSERT_EQ(
       Run("eval-hands --background " + pool.string() +
-          " --seeds 3-4 --sequence static --sequence smooth --frames 3 --out " + Path("eval")),
+          " --seeds 3-4 --sequence static --sequence smooth --frames 3 --composites 0 --out " +
+          Path("eval")),
       0)
       << err_;
   const nlohmann::json summary = nlohmann::json::parse(Slurp(dir_ / "eval" / "summary.json"));
@@ -99,6 +100,40 @@ TEST_F(PoolCli, EvalHandsCountsTheFramesOfEveryRun) {
   EXPECT_EQ(mosaic.cols, 4 * 320);
   EXPECT_EQ(mosaic.rows, 240);
   EXPECT_FALSE(fs::exists(dir_ / "eval" / "before-after.png"));
+  EXPECT_FALSE(summary.contains("composites"));
+  EXPECT_FALSE(fs::exists(dir_ / "eval" / "composites-worst.png"));
+}
+
+// Real hands pasted over the pool: each composite counted once overall and once by its
+// finger count, judged by both configs; bad counts and hand folders are one error line.
+TEST_F(PoolCli, EvalHandsPastesRealHandsOverThePool) {
+  const fs::path pool = Pool();
+  test::WriteFile(dir_ / "loose.json", R"({"skin": {"cr_min": 120}})");
+  ASSERT_EQ(Run("eval-hands --background " + pool.string() +
+                " --seeds 3 --sequence static --frames 1 --composites 40 --baseline " +
+                Path("loose.json") + " --out " + Path("eval")),
+            0)
+      << err_;
+  const nlohmann::json summary = nlohmann::json::parse(Slurp(dir_ / "eval" / "summary.json"));
+  EXPECT_EQ(summary["composites"]["composites"], 40);
+  EXPECT_EQ(summary["composites_baseline"]["composites"], 40);
+  int sum = 0;
+  for (const auto& [name, t] : summary["composites_by_fingers"].items())
+    sum += t["composites"].get<int>();
+  EXPECT_EQ(sum, 40);
+  // Hands 0-39 in name order are digits 0 and 1 (32 and 31 photos): no finger, then one.
+  EXPECT_EQ(summary["composites_by_fingers"]["0 fingers"]["composites"], 32);
+  EXPECT_EQ(summary["composites_by_fingers"]["1 fingers"]["composites"], 8);
+  // Over two photos without skin-coloured regions, and without faces (34 of 40 found).
+  EXPECT_GE(summary["composites"]["hand_found"].get<double>(), 0.8);
+  EXPECT_EQ(summary["composites"]["face_frames"], 0);
+  EXPECT_NE(out_.find("| real hands | 40 |"), std::string::npos) << out_;
+  const std::string scenes = " --background " + pool.string() + " --seeds 3 --frames 1";
+  ExpectInputError("eval-hands --composites -3 --out " + Path("bad") + scenes, "--composites");
+  fs::create_directories(dir_ / "no_digits");
+  ExpectInputError("eval-hands --hands " + Path("no_digits") + " --out " + Path("bad") + scenes,
+                   "no_digits");
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
 // A baseline config runs beside the one under test over the same frames: its figures are
@@ -106,8 +141,8 @@ TEST_F(PoolCli, EvalHandsCountsTheFramesOfEveryRun) {
 TEST_F(PoolCli, ABaselineRunsBesideTheConfigUnderTest) {
   const fs::path pool = Pool();
   test::WriteFile(dir_ / "loose.json", R"({"skin": {"cr_min": 120}})");
-  const std::string scenes =
-      " --background " + pool.string() + " --seeds 3-3 --sequence static --frames 3";
+  const std::string scenes = " --background " + pool.string() +
+                             " --seeds 3-3 --sequence static --frames 3 --composites 0";
   ASSERT_EQ(Run("eval-hands --config " + Path("loose.json") + scenes + " --out " + Path("alone")),
             0)
       << err_;
