@@ -178,6 +178,7 @@ add_library(handar_app STATIC
   app/cmd_calibrate.cc
   app/cmd_replay.cc
   app/cmd_eval_pose.cc
+  app/cmd_eval_gestures.cc
   app/cmd_eval_hands.cc
   app/pool_runs.cc
   app/eval_pose_pool.cc
@@ -197,6 +198,7 @@ add_library(handar_app STATIC
   app/events.cc
   app/ar_session.cc
   app/live_loop.cc
+  app/live_recording.cc
   app/cmd_run.cc
   app/cmd_demo.cc
   app/surface_file.cc

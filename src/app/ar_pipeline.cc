@@ -31,11 +31,20 @@ ArPipeline::ArPipeline(const Config& config, const HandModel& hand_model, const 
                        const TemplateStore& templates, double thermal_mm_per_px)
     : pose_pipeline_(config, hand_model, camera, /*track=*/true),
       normalizer_(templates.params()),
+      classifier_params_(config.classifier),
+      templates_(templates.templates()),
       smoother_(config.classifier),
       debouncer_(config.classifier),
       mapper_(config.commands),
       touch_detector_(config.touch, thermal_mm_per_px) {
   if (!templates.templates().empty()) classifier_.emplace(config.classifier, templates);
+}
+
+void ArPipeline::AddTemplates(const std::vector<GestureTemplate>& more) {
+  if (more.empty()) return;
+  templates_.insert(templates_.end(), more.begin(), more.end());
+  classifier_.emplace(classifier_params_, templates_);
+  smoother_.Reset();  // the commands may have changed
 }
 
 void ArPipeline::SetSurface(const SurfaceMapping& surface) {

@@ -76,6 +76,9 @@ class ArPipeline {
 
   void Process(const Frame& frame);
   void ResetModel() { mapper_.Reset(); }
+  // Templates recorded while running (app/live_recording) join the store's from the next
+  // frame; they must be of the store's size.
+  void AddTemplates(const std::vector<GestureTemplate>& more);
 
   // Results of the last Process.
   const HandPose& pose() const { return pose_pipeline_.pose(); }
@@ -104,6 +107,8 @@ class ArPipeline {
 
   MarkerPosePipeline pose_pipeline_;
   HandNormalizer normalizer_;
+  GestureClassifierParams classifier_params_;
+  std::vector<GestureTemplate> templates_;       // the store's, and any recorded since
   std::optional<GestureClassifier> classifier_;  // none without templates
   GestureSmoother smoother_;                     // the scores over the gesture hand's frames
   GestureDebouncer debouncer_;

@@ -88,6 +88,14 @@ CameraModel CameraForFrames(const std::string& intrinsics, cv::Size frame_size) 
   return camera;
 }
 
+std::string GestureStoreNote(const ArInputs& inputs) {
+  const std::string store =
+      inputs.templates.empty() ? "the shipped store " + DataPath("templates") : inputs.templates;
+  return "gestures from " + store +
+         "; to record your own, press t in `handar run` (or start it with --record-gesture "
+         "NAME) and pass --templates my-templates";
+}
+
 std::unique_ptr<ArPipeline> MakeArPipeline(const ArInputs& inputs, const Config& config,
                                            const CameraModel& camera, double thermal_mm_per_px) {
   const HandModel hand_model =

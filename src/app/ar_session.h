@@ -32,6 +32,10 @@ void AddArInputOptions(CLI::App* command, ArInputs* inputs);
 // camera (60 degrees across, centred, no distortion) with a note on stderr.
 CameraModel CameraForFrames(const std::string& intrinsics, cv::Size frame_size);
 
+// Which gesture store `inputs` use and how to record one's own: the line `run` and `demo`
+// print first.
+std::string GestureStoreNote(const ArInputs& inputs);
+
 // The pipeline with the inputs' hand model, templates and widgets.
 std::unique_ptr<ArPipeline> MakeArPipeline(const ArInputs& inputs, const Config& config,
                                            const CameraModel& camera, double thermal_mm_per_px);

@@ -118,7 +118,11 @@ void ArView::AddHud(const ArPipeline& pipeline, const HudFigures& hud) {
                      widget_view_.on_surface() ? kWhite : kYellow);
     y += 20;
   }
-  if (!hud.note.empty()) overlay_.AddText({8, y}, hud.note, 16, kYellow);
+  if (!hud.note.empty()) {
+    overlay_.AddText({8, y}, hud.note, 16, kYellow);
+    y += 20;
+  }
+  if (!hud.recording.empty()) overlay_.AddText({8, y}, hud.recording, 16, kAmber);
 }
 
 }  // namespace handar

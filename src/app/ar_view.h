@@ -22,7 +22,8 @@ struct ViewOptions {
 // The HUD's figures, measured by the caller (the view reads no clock).
 struct HudFigures {
   double fps = 0, processing_ms = 0, latency_ms = 0;
-  std::string note;  // e.g. the last action of a key
+  std::string note;       // e.g. the last action of a key
+  std::string recording;  // the live recording's status (app/live_recording)
 };
 
 // Model units → hand frame (mm): the model's +y (glTF up) along the palm normal, its base

@@ -52,6 +52,7 @@ void AddPoseCommand(CLI::App& app, int* exit_code);
 void AddReplayCommand(CLI::App& app, int* exit_code);
 void AddEvalPoseCommand(CLI::App& app, int* exit_code);
 void AddEvalHandsCommand(CLI::App& app, int* exit_code);
+void AddEvalGesturesCommand(CLI::App& app, int* exit_code);
 
 // --hand-model FILE, defaulting to the bundled hand model.
 void AddHandModelOption(CLI::App* command, std::string* path);

@@ -31,6 +31,7 @@ int RunDemo(const DemoOptions& options, const Config& config) {
   live.headless = options.headless;
   live.max_frames = options.frames;
   ReplayOutcome outcome;
+  std::cout << "demo: " << GestureStoreNote(live.inputs) << "\n";
   if (!live.camera.empty()) {
     std::cout << "demo: live from " << live.camera << " (q or Esc quits)\n";
     outcome = RunLive(live, config);

@@ -10,9 +10,14 @@ namespace handar {
 void AddRunCommand(CLI::App& app, int* exit_code) {
   auto common = std::make_shared<CommonOptions>();
   auto options = std::make_shared<LiveOptions>();
+  auto record_gesture = std::make_shared<std::string>();
   CLI::App* command = AddCommand(
       app, "run", "live AR: the model on the left hand, gestures, touches, in a window", common,
-      exit_code, [options](const Config& config) {
+      exit_code, [options, record_gesture](const Config& config) {
+        if (!record_gesture->empty()) {
+          options->record_name = *record_gesture;
+          options->record_at_start = true;
+        }
         RunLive(*options, config);
         return 0;
       });
@@ -31,6 +36,13 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
                       "template store the t key adds to (default my-templates)");
   command->add_option("--record-name", options->record_name,
                       "gesture name the t key records (default custom)");
+  command->add_option("--record-gesture", *record_gesture,
+                      "record this gesture from the first frame (a 3 s countdown, then 30 "
+                      "usable frames, five templates) into --record-templates")
+      ->excludes("--record-name");
+  command->add_option("--record-countdown", options->record_countdown_s,
+                      "seconds shown before a recording takes frames (default 3)")
+      ->check(CLI::Range(0.0, 60.0));
   command->add_flag("--headless", options->headless, "render off-screen even with a display");
 }
 

@@ -56,7 +56,8 @@ void ShowSynthProgress(int done, int total, double seconds) {
 SynthParams Params(const SynthOptions& o, const Config& config) {
   SynthParams p = config.synth;
   if (!o.gesture.empty()) {
-    if (o.gesture != "none") PoseForGesture(o.gesture);  // InputError naming the choices
+    if (o.gesture != "none" && o.gesture != "cycle")
+      PoseForGesture(o.gesture);  // InputError naming the choices
     p.gesture = o.gesture;
   }
   if (!o.sequence.empty()) p.sequence = o.sequence;
@@ -122,8 +123,9 @@ void AddSynthCommand(CLI::App& app, int* exit_code) {
   command->add_option("--frames", options->frames, "number of frames (default 100)");
   command->add_option("--seed", options->seed, "seed of every random choice (default 1)");
   command->add_option("--gesture", options->gesture,
-                      "right hand showing zoom_in|zoom_out|rotate_x|rotate_y|rotate_z, or none "
-                      "(no-command shapes, labelled null); default: the left marker hand");
+                      "right hand showing zoom_in|zoom_out|rotate_x|rotate_y|rotate_z, none "
+                      "(no-command shapes, labelled null) or cycle (one command after another "
+                      "every 1.5 s); default: the left marker hand");
   command->add_option("--sequence", options->sequence,
                       "smooth|static|fast|flip|leave|two-hands (default smooth)");
   command->add_option(

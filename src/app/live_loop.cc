@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "app/ar_view.h"
+#include "app/live_recording.h"
 #include "core/paths.h"
 #include "io/camera_source.h"
 #include "io/capture_params.h"
@@ -96,7 +97,7 @@ struct KeyState {
 
 // One key of the bindings in live_loop.h.
 void HandleKey(int key, const LiveOptions& options, const cv::Mat& drawn, ArPipeline* pipeline,
-               ArView* view, KeyState* state) {
+               ArView* view, LiveGestureRecording* recording, KeyState* state) {
   switch (key) {
     case 'm':
       state->view.mask = !state->view.mask;
@@ -130,20 +131,9 @@ void HandleKey(int key, const LiveOptions& options, const cv::Mat& drawn, ArPipe
       std::cerr << "handar: " << state->note << "\n";
       break;
     }
-    case 't': {
-      if (pipeline->normalized_hand().empty() || !pipeline->gesture_hand()) {
-        state->note = "no gesture hand to record";
-        break;
-      }
-      TemplateStore store =
-          TemplateStore::LoadOrEmpty(options.record_dir, pipeline->template_params());
-      TemplateAverager one_frame;  // count, thumb and solidity recorded as record-templates does
-      one_frame.Add(pipeline->gesture_input());
-      const std::string file = store.Add(one_frame.Make(options.record_name));
-      state->note = "template " + options.record_name + " -> " + options.record_dir + "/" + file;
-      std::cerr << "handar: " << state->note << "\n";
+    case 't':
+      recording->Start(pipeline->frame_t());
       break;
-    }
     case 'q':
     case 27:
       state->quit = true;
@@ -151,6 +141,17 @@ void HandleKey(int key, const LiveOptions& options, const cv::Mat& drawn, ArPipe
     default:
       break;
   }
+}
+
+// Templates recorded live: into the user's store (written at once) and the classifier.
+void SaveRecorded(const std::vector<GestureTemplate>& made, const std::string& dir,
+                  ArPipeline* pipeline) {
+  TemplateStore store = TemplateStore::LoadOrEmpty(dir, pipeline->template_params());
+  std::string files;
+  for (const GestureTemplate& t : made) files += " " + store.Add(t);
+  pipeline->AddTemplates(made);
+  std::cerr << "handar: " << made.size() << " template(s) of " << made.front().name << " -> "
+            << dir << ":" << files << "\n";
 }
 
 }  // namespace
@@ -233,6 +234,12 @@ ReplayOutcome RunLive(const LiveOptions& options, const Config& config) {
   }
   if (!options.inputs.events.empty()) events.Add(OpenEventSink(options.inputs.events));
 
+  std::cerr << "handar: " << GestureStoreNote(options.inputs) << "\n";
+  LiveRecordingParams recording_params;
+  recording_params.name = options.record_name;
+  recording_params.countdown_s = options.record_countdown_s;
+  LiveGestureRecording recording(recording_params);
+  if (options.record_at_start) recording.Start(frame.t);
   const auto script = ParseKeyScript(options.script);
   size_t next_scripted = 0;
   KeyState state;
@@ -253,6 +260,12 @@ ReplayOutcome RunLive(const LiveOptions& options, const Config& config) {
       const auto began = Clock::now();
       pipeline->Process(frame);
       hud.processing_ms = MsSince(began);
+      const std::vector<GestureTemplate> made =
+          recording.Process(*pipeline, frame.image.size(), frame.t);
+      if (!made.empty()) SaveRecorded(made, options.record_dir, pipeline.get());
+      hud.recording = recording.status();
+      if (recording.recording() || !recording.last_template().empty())
+        DrawTemplateThumbnail(recording.last_template(), 96, &frame.image);
       view.Draw(frame.image, *pipeline, state.view, hud);
       view.ReadColor(&drawn);
       context->Present();
@@ -267,7 +280,8 @@ ReplayOutcome RunLive(const LiveOptions& options, const Config& config) {
       context->TakeKeys(&keys);
       while (next_scripted < script.size() && script[next_scripted].first <= outcome.counts.frames)
         keys.push_back(script[next_scripted++].second);
-      for (int key : keys) HandleKey(key, options, drawn, pipeline.get(), &view, &state);
+      for (int key : keys)
+        HandleKey(key, options, drawn, pipeline.get(), &view, &recording, &state);
       hud.note = state.note;
       if (state.quit || !context->IsOpen()) break;
       if (options.max_frames > 0 && outcome.counts.frames >= options.max_frames) break;

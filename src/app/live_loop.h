@@ -3,7 +3,7 @@
 // through the pipeline and is drawn into a GLFW window (or off-screen without a display),
 // with the HUD and the key bindings:
 //   m mask   c contour   f fingertips   a axes   h HUD   n next model   r reset model
-//   s screenshot   t record a gesture template from the live view   q / Esc quit
+//   s screenshot   t record a gesture from the live view (app/live_recording)   q / Esc quit
 // A script of keys at frame numbers ("30:m,90:q") drives the same bindings in tests.
 #pragma once
 
@@ -25,6 +25,8 @@ struct LiveOptions {
   std::string script;  // "FRAME:KEY,..." keys pressed after those frames
   int64_t max_frames = 0;  // stop after this many frames (0: until the input ends or q)
   std::string record_dir = "my-templates", record_name = "custom";  // the t key
+  bool record_at_start = false;  // --record-gesture: record record_name from the first frame
+  double record_countdown_s = 3;  // before the t key's (or --record-gesture's) frames
   bool headless = false;  // off-screen even with a display
 };
 

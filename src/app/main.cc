@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   handar::AddReplayCommand(app, &exit_code);
   handar::AddEvalPoseCommand(app, &exit_code);
   handar::AddEvalHandsCommand(app, &exit_code);
+  handar::AddEvalGesturesCommand(app, &exit_code);
   handar::AddTouchCommand(app, &exit_code);
   handar::AddSynthThermalCommand(app, &exit_code);
   handar::AddCalibrateThermalCommand(app, &exit_code);

@@ -10,7 +10,10 @@ namespace handar {
 const Hand* FindMarkerHand(const std::vector<Hand>& hands, HandSide marker_side) {
   for (const Hand& hand : hands)
     if (hand.side == marker_side) return &hand;
-  return hands.size() == 1 ? &hands.front() : nullptr;
+  // A lone hand whose side is unknown is the marker only if it could start a pose (its
+  // five fingertips out); one of fewer fingers is the other hand making a gesture.
+  if (hands.size() != 1 || hands.front().side != HandSide::kUnknown) return nullptr;
+  return hands.front().fingertips.size() >= 5 ? &hands.front() : nullptr;
 }
 
 const Hand* FollowMarkerHand(const std::vector<Hand>& hands, cv::Point2f last_palm,
@@ -40,6 +43,11 @@ void MarkerPosePipeline::Process(const cv::Mat& frame, double t, const std::stri
   // The estimator filters the pose itself, so the tips go in unfiltered (one lag, not two).
   if (!track_) estimator_.Reset();
   marker_ = track_ && had_marker_ ? FollowMarkerHand(hands_, last_palm_, last_radius_) : nullptr;
+  // A followed hand keeps its role while its pose is drawn; until then, a hand whose thumb
+  // shows it to be the other side gives the role up.
+  if (marker_ && !pose_.drawn() && marker_->side != HandSide::kUnknown &&
+      marker_->side != marker_side_ && marker_->side_confidence >= 1)
+    marker_ = nullptr;
   if (!marker_) marker_ = FindMarkerHand(hands_, marker_side_);
   had_marker_ = marker_ != nullptr;
   if (marker_) last_palm_ = marker_->palm_center, last_radius_ = marker_->palm_radius;

@@ -223,7 +223,8 @@ void SceneGenerator::Impl::Shape(HandSide side, double s, HandState* state) cons
     state->shape = FindNamedPose(state->pose).shape;
     return;
   }
-  const bool cycle = params.gesture.empty() || params.gesture == "none";
+  const bool cycle =
+      params.gesture.empty() || params.gesture == "none" || params.gesture == "cycle";
   if (!cycle) {
     const NamedPose& named = PoseForGesture(params.gesture);
     state->pose = named.name;
@@ -238,8 +239,15 @@ void SceneGenerator::Impl::Shape(HandSide side, double s, HandState* state) cons
     else
       for (const std::string& g : GestureNames()) choices.push_back(&PoseForGesture(g));
     const int segment = static_cast<int>(std::floor(s / kShapeHoldS));
+    const auto draw = [&](int seg) {
+      return Hash(seed, kShape, static_cast<uint64_t>(seg) + 1000000);
+    };
     const auto pick = [&](int seg) {
-      return choices[Hash(seed, kShape, static_cast<uint64_t>(seg) + 1000000) % choices.size()];
+      if (params.gesture != "cycle") return choices[draw(seg) % choices.size()];
+      // Each shape another than the one before: a step of 1 to n-1 places from it.
+      size_t k = draw(0) % choices.size();
+      for (int i = 1; i <= seg; ++i) k = (k + 1 + draw(i) % (choices.size() - 1)) % choices.size();
+      return choices[k];
     };
     const NamedPose* now = pick(segment);
     const NamedPose* before = pick(segment - 1);

@@ -18,7 +18,8 @@
 // gesture = a command name (zoom_in, zoom_out, rotate_x, rotate_y, rotate_z) it is the
 // RIGHT hand in that shape; with gesture = "none" the right hand changes every 1.5 s
 // between shapes that are no command (relaxed, four_fingers, thumb_up, little_finger),
-// labelled null.
+// labelled null; with gesture = "cycle" it changes every 1.5 s from one command's shape to
+// another's (never the same twice in a row), labelled once the 0.3 s blend is done.
 #pragma once
 
 #include <array>
@@ -64,8 +65,9 @@ struct SynthParams {
     v("sequence", self.sequence, Choices{"smooth", "static", "fast", "flip", "leave", "two-hands"},
       "kind of motion");
     v("gesture", self.gesture,
-      Choices{"", "none", "zoom_in", "zoom_out", "rotate_x", "rotate_y", "rotate_z"},
-      "right-hand gesture to show; empty: the outstretched left marker hand");
+      Choices{"", "none", "cycle", "zoom_in", "zoom_out", "rotate_x", "rotate_y", "rotate_z"},
+      "right-hand gesture to show (cycle: one command after another); empty: the "
+      "outstretched left marker hand");
     v("marker", self.marker, "add an ArUco marker fixed in the left hand's frame");
     v("skin_tone", self.skin_tone, IntRange{0, 6}, "Fitzpatrick type 1-6, 0: from the seed");
     v("distance_min_mm", self.distance_min_mm, RealRange{50, 5000}, "nearest palm distance, mm");

@@ -226,6 +226,26 @@ TEST(MarkerHand, TheHandFoundAgainNearItsLastPalmStaysTheMarkerWhateverItsSide) 
   EXPECT_EQ(FollowMarkerHand(hands, {100, 100}, 60), nullptr);    // nothing where it was
 }
 
+// A lone hand is the marker when its thumb calls it left, or when its side is unknown and
+// it shows the five fingertips a pose starts from; a lone right hand, or one holding out
+// fewer fingers, is the gesture hand.
+TEST(MarkerHand, ALoneHandIsTheMarkerOnlyWhenItCanBeTheLeftHand) {
+  std::vector<Hand> lone(1);
+  lone[0].palm_center = {300, 300}, lone[0].palm_radius = 60;
+  lone[0].fingertips.resize(5);
+  for (const HandSide side : {HandSide::kLeft, HandSide::kUnknown}) {
+    lone[0].side = side;
+    EXPECT_EQ(FindMarkerHand(lone, HandSide::kLeft), &lone[0]);
+  }
+  lone[0].side = HandSide::kRight;
+  EXPECT_EQ(FindMarkerHand(lone, HandSide::kLeft), nullptr);
+  lone[0].side = HandSide::kUnknown;
+  lone[0].fingertips.resize(2);
+  EXPECT_EQ(FindMarkerHand(lone, HandSide::kLeft), nullptr);
+  lone[0].side = HandSide::kLeft;
+  EXPECT_EQ(FindMarkerHand(lone, HandSide::kLeft), &lone[0]);
+}
+
 TEST_F(PoseCli, FewerThanFourPointsAreNotTracked) {
   CameraModel camera;
   camera.camera_matrix = cv::Matx33d(600, 0, 319.5, 0, 600, 239.5, 0, 0, 1);

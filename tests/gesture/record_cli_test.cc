@@ -137,4 +137,45 @@ TEST_F(RecordFromSource, ASourceWithoutAHandIsAnErrorAndWritesNothing) {
             2);
 }
 
+// The live flow: `run --record-gesture` (and the t key) over a recorded video of each
+// gesture: a countdown, then 30 usable frames into five templates in the user's store; the
+// photos not recorded are then classified with that store.
+TEST_F(RecordFromSource, RunRecordsGesturesLiveThatThenClassify) {
+  const auto video = [&](int digit) {
+    const fs::path folder = dir_ / ("video" + std::to_string(digit));
+    fs::create_directories(folder);
+    const auto photos = Photos(digit);
+    for (int i = 0; i < 48; ++i) {
+      char name[16];
+      std::snprintf(name, sizeof name, "f%03d.png", i);
+      cv::imwrite((folder / name).string(), cv::imread(photos[i % 20]));
+    }
+    return folder;
+  };
+  const std::string store = (dir_ / "mine").string();
+  const std::string common = " --headless --record-templates " + store + " --record-countdown 0.2";
+  ASSERT_EQ(Run("run --camera " + video(2).string() + common + " --record-gesture rotate_y"), 0)
+      << err_;
+  EXPECT_NE(err_.find("gestures from the shipped store"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("5 template(s) of rotate_y -> " + store), std::string::npos) << err_;
+  // The t key after frame 2 starts the same recording under --record-name.
+  ASSERT_EQ(Run("run --camera " + video(5).string() + common +
+                " --record-name zoom_in --script 2:t"),
+            0)
+      << err_;
+  EXPECT_NE(err_.find("5 template(s) of zoom_in -> " + store), std::string::npos) << err_;
+  // Photos 20 on of each digit were never recorded.
+  for (const auto& [digit, name] : {std::pair{2, "rotate_y"}, std::pair{5, "zoom_in"}}) {
+    const auto photos = Photos(digit);
+    std::string images;
+    for (size_t i = 20; i < photos.size(); ++i) images += " " + photos[i];
+    ASSERT_EQ(Run("classify --templates " + store + images), 0) << err_;
+    size_t right = 0;
+    for (size_t at = out_.find(std::string(": ") + name); at != std::string::npos;
+         at = out_.find(std::string(": ") + name, at + 1))
+      ++right;
+    EXPECT_GE(right, photos.size() - 20 - 1) << out_;
+  }
+}
+
 }  // namespace

@@ -193,5 +193,33 @@ TEST_F(PoolCli, EvalPoseCountsTheFramesAndFlipsOfEveryRun) {
   EXPECT_EQ(plot.rows, 2 * (220 + 50) + 40);  // two panels: before and after
 }
 
+// A store against synthetic right hands: every frame in view counted once frame by frame,
+// the live protocol from --settle on; over two plain photos the shipped store names the
+// open hand in most frames. Bad options are one error line.
+TEST_F(PoolCli, EvalGesturesCountsEveryFrameUnderBothProtocols) {
+  const fs::path pool = Pool();
+  ASSERT_EQ(Run("eval-gestures --background " + pool.string() +
+                " --seeds 3-4 --gesture zoom_in --gesture none --frames 12 --settle 4 --out " +
+                Path("eval")),
+            0)
+      << err_;
+  const nlohmann::json summary = nlohmann::json::parse(Slurp(dir_ / "eval" / "summary.json"));
+  EXPECT_EQ(summary["runs"], 4);
+  const nlohmann::json& store = summary["templates"];
+  EXPECT_EQ(store["frame_by_frame"]["command_frames"], 24);
+  EXPECT_EQ(store["frame_by_frame"]["none_frames"], 24);
+  EXPECT_EQ(store["live"]["command_frames"], 16);
+  EXPECT_EQ(store["live"]["none_frames"], 16);
+  EXPECT_EQ(store["live_frames"], 32);
+  EXPECT_EQ(store["by_gesture"]["zoom_in"]["frame_by_frame"]["command_frames"], 24);
+  EXPECT_GE(store["frame_by_frame"]["right"].get<double>(), 0.5);
+  EXPECT_EQ(Slurp(dir_ / "eval" / "table.md"), out_);
+  const std::string base = " --background " + pool.string() + " --seeds 3 --out " + Path("bad");
+  ExpectInputError("eval-gestures --frames 5 --settle 5" + base, "--settle");
+  ExpectInputError("eval-gestures --gesture wave" + base, "--gesture");
+  ExpectInputError("eval-gestures --templates " + Path("no_store") + base, "no_store");
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
 }  // namespace
 }  // namespace handar
