@@ -8,6 +8,7 @@ export CCACHE_NOHASHDIR ?= 1
 
 .PHONY: all deps configure build demo demo-strip test bench soak eval eval-gestures eval-synth eval-pose eval-thermal eval-numpad eval-contacts clean
 .PHONY: backgrounds eval-hands eval-hands-tune eval-pose-pool eval-pose-pool-tune
+.PHONY: eval-gestures-pool eval-gestures-pool-tune templates
 .PHONY: test-asan fuzz tidy
 
 all: build
@@ -92,6 +93,27 @@ eval-pose-pool: build backgrounds
 eval-pose-pool-tune: build backgrounds
 	$(BUILD)/handar eval-pose --background $(BUILD)/backgrounds/tune --seeds 100-119 \
 	  --baseline assets/configs/pose-ungated.json --out $(POSE_EVAL)/pool-tune
+
+# The shipped gesture store against synthetic right hands over the pool's test half, beside
+# the store of the sign-digit photos alone, and the latency of gesture changes
+# (docs/gestures.md, "Out of the box").
+GESTURES_EVAL = $(BUILD)/eval-gestures
+eval-gestures-pool: build backgrounds $(BUILD)/templates-sign-digits/index.json
+	$(BUILD)/handar eval-gestures --background $(BUILD)/backgrounds/test --seeds 500-519 \
+	  --baseline-templates $(BUILD)/templates-sign-digits --out $(GESTURES_EVAL)/test
+
+# The same over the tuning half and the tuning seeds, for choosing the store.
+eval-gestures-pool-tune: build backgrounds $(BUILD)/templates-sign-digits/index.json
+	$(BUILD)/handar eval-gestures --background $(BUILD)/backgrounds/tune --seeds 100-119 \
+	  --baseline-templates $(BUILD)/templates-sign-digits --out $(GESTURES_EVAL)/tune
+
+# The store of the sign-digit photos alone (no synthetic runs): the baseline above.
+$(BUILD)/templates-sign-digits/index.json: scripts/make-default-templates.sh | build
+	scripts/make-default-templates.sh $(BUILD) 0 $(BUILD)/templates-sign-digits
+
+# Rebuilds the shipped gesture store (templates/) with record-templates.
+templates: build
+	scripts/make-default-templates.sh $(BUILD)
 
 # Thermal touch: Kurz's Table 1 protocol on simulated sequences, ours vs the 4.2 baseline.
 eval-thermal: build

@@ -98,11 +98,10 @@ void HandFeaturesSequence(benchmark::State& state, cv::Size size, const HandFeat
 }
 
 // The gesture stage of one frame: normalise the hand found in it (unless `scores_only`)
-// and score it against 50 templates (the default store's, topped up to 50 with copies
-// shifted a pixel, or its first 50).
+// and score it against `count` templates (the default store's, topped up with copies
+// shifted a pixel, or its first `count`; 0: the whole store).
 void Gesture(benchmark::State& state, cv::Size size, const HandFeatureParams& params,
-             bool scores_only) {
-  constexpr size_t kTemplates = 50;
+             bool scores_only, size_t count) {
   const cv::Mat frame = BenchFrame(size);
   HandFeatureExtractor extractor(params);
   std::vector<Hand> hands;
@@ -113,9 +112,10 @@ void Gesture(benchmark::State& state, cv::Size size, const HandFeatureParams& pa
     state.SkipWithError("no hand in the bench frame, or no template in the default store");
     return;
   }
+  const size_t wanted = count == 0 ? stored.size() : count;
   std::vector<GestureTemplate> templates(stored.begin(),
-                                         stored.begin() + std::min(kTemplates, stored.size()));
-  for (size_t i = 0; templates.size() < kTemplates; ++i) {
+                                         stored.begin() + std::min(wanted, stored.size()));
+  for (size_t i = 0; templates.size() < wanted; ++i) {
     GestureTemplate shifted = stored[i % stored.size()];
     const cv::Matx23d one_right(1, 0, 1, 0, 1, 0);
     cv::warpAffine(stored[i % stored.size()].image, shifted.image, one_right, shifted.image.size());
@@ -170,14 +170,21 @@ void RegisterVisionBenchmarks(const HandFeatureParams& params, int repetitions) 
     }
   }
   const cv::Size vga(640, 480);
-  for (const bool scores_only : {true, false})
-    benchmark::RegisterBenchmark(
-        scores_only ? "gesture_scores_50_templates/640x480" : "gesture_stage_50_templates/640x480",
-        [vga, params, scores_only](benchmark::State& st) { Gesture(st, vga, params, scores_only); })
-        ->Unit(benchmark::kMillisecond)
-        ->Repetitions(repetitions)
-        ->ReportAggregatesOnly(true)
-        ->MinTime(0.2);
+  const std::pair<const char*, size_t> stores[] = {{"50_templates", 50}, {"shipped_store", 0}};
+  for (const auto& [store, count] : stores)
+    for (const bool scores_only : {true, false}) {
+      const size_t n = count;
+      benchmark::RegisterBenchmark(
+          (std::string(scores_only ? "gesture_scores_" : "gesture_stage_") + store + "/640x480")
+              .c_str(),
+          [vga, params, scores_only, n](benchmark::State& st) {
+            Gesture(st, vga, params, scores_only, n);
+          })
+          ->Unit(benchmark::kMillisecond)
+          ->Repetitions(repetitions)
+          ->ReportAggregatesOnly(true)
+          ->MinTime(0.2);
+    }
 }
 
 }  // namespace handar

@@ -4,12 +4,14 @@
 #  - the sign-digit photos in tests/data: each command's photos (digit 5 zoom_in, 0
 #    zoom_out, 1 rotate_x, 2 rotate_y, 3 rotate_z; 4 and 6-9, which are no command, none)
 #    in name order, six to a template;
-#  - synthetic right hands (`handar synth --gesture`) over the tuning half of the background
-#    pool (build/backgrounds/tune, `make backgrounds`), all skin tones, at the distances,
-#    rolls and turns the generator draws: per command RUNS runs (seeds 1000 on), each one
-#    template of six frames a sixth of a second apart; and RUNS/3 runs of the no-command
-#    shapes (seeds 1000 on), one template per held shape (six frames of each 1.5 s shape,
-#    from 0.5 s after it begins).
+#  - synthetic right hands (`handar synth --gesture`) over the two bundled photos without
+#    skin-coloured regions (assets/backgrounds/board.jpg and starry_night.jpg; POOL=DIR
+#    takes another folder), all skin tones, at the distances, rolls and turns the generator
+#    draws: per command RUNS runs (seeds 1000 on), each one template of six frames a sixth
+#    of a second apart; and RUNS/3 runs of the no-command shapes (seeds 1000 on), one
+#    template per held shape (six frames of each 1.5 s shape, from 0.5 s after it begins).
+#    Templates show hand shapes; a photo whose colours join the hand's region would record
+#    the room's outline instead (docs/gestures.md measures both).
 #   scripts/make-default-templates.sh [BUILD_DIR] [RUNS] [OUT_DIR]
 set -eu
 cd "$(dirname "$0")/.."
@@ -17,11 +19,13 @@ build="${1:-build}"
 runs="${2:-30}"
 handar="$build/handar"
 photos=tests/data/sign-digits
-pool="${POOL:-$build/backgrounds/tune}"
+pool="${POOL:-assets/backgrounds/board.jpg assets/backgrounds/starry_night.jpg}"
 out="${3:-templates}"
 per_template=6
 [ -x "$handar" ] || { echo "make-default-templates: $handar not built (run make build)" >&2; exit 1; }
-[ -d "$pool" ] || { echo "make-default-templates: $pool missing (run make backgrounds)" >&2; exit 1; }
+for p in $pool; do
+  [ -e "$p" ] || { echo "make-default-templates: $p missing" >&2; exit 1; }
+done
 staging=$(mktemp -d "${TMPDIR:-/tmp}/handar-templates.XXXXXX")
 scenes=$(mktemp -d "${TMPDIR:-/tmp}/handar-template-scenes.XXXXXX")
 trap 'rm -rf "$staging" "$scenes"' EXIT
@@ -57,7 +61,7 @@ for name in zoom_in zoom_out rotate_x rotate_y rotate_z; do
   run=0
   while [ $run -lt "$runs" ]; do
     dir="$scenes/$name-$run"
-    "$handar" synth --gesture "$name" --background "$pool" --seed $((1000 + run)) --frames 26 \
+    "$handar" synth --gesture "$name" --background $pool --seed $((1000 + run)) --frames 26 \
       --out "$dir" >/dev/null
     # A run whose hand is unusable (too small, cut by the border) in most frames gives none.
     record "$name" "$dir"/frames/000000.png "$dir"/frames/000005.png "$dir"/frames/000010.png \
@@ -72,7 +76,7 @@ done
 run=0
 while [ $run -lt $((runs / 3)) ]; do
   dir="$scenes/none-$run"
-  "$handar" synth --gesture none --background "$pool" --seed $((1000 + run)) --frames 360 \
+  "$handar" synth --gesture none --background $pool --seed $((1000 + run)) --frames 360 \
     --out "$dir" >/dev/null
   shape=0
   while [ $shape -lt 8 ]; do

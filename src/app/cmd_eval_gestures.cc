@@ -140,35 +140,40 @@ std::vector<StoreTally> EvaluateGestureRun(const SynthParams& params, uint64_t s
   return tallies;
 }
 
-// One command after another (`synth --gesture cycle`) through the live pipeline: for each
-// change, the frames from its first frame (the hand starts to change) to the first frame
-// on which the new command is active; -1 when it never starts before the next change.
-std::vector<std::vector<int>> GestureLatencies(const SynthParams& params, uint64_t seed,
-                                               int frames, const Config& config,
-                                               const HandModel& model,
-                                               const std::vector<StoreUnderTest>& stores) {
+// One command after another (`synth --gesture cycle`) through the live pipeline. For each
+// change, the frames from its first frame (the hand starts to change) and from the first
+// frame that shows the new shape whole (its label) to the first frame on which the new
+// command is active; -1 when it never starts before the next change.
+struct Latency {
+  int from_change = -1, from_shape = -1;
+};
+
+std::vector<std::vector<Latency>> GestureLatencies(const SynthParams& params, uint64_t seed,
+                                                   int frames, const Config& config,
+                                                   const HandModel& model,
+                                                   const std::vector<StoreUnderTest>& stores) {
   SceneGenerator generator(params, seed);
   const CameraModel camera = CameraOf(generator.camera());
   std::vector<std::unique_ptr<ArPipeline>> pipelines;
   for (const StoreUnderTest& s : stores)
     pipelines.push_back(std::make_unique<ArPipeline>(config, model, camera, s.store, 1.0));
-  std::vector<std::vector<int>> latencies(stores.size());
-  std::vector<int> waiting(stores.size(), -1);  // the change's first frame, while not started
+  std::vector<std::vector<Latency>> latencies(stores.size());
+  std::vector<bool> waiting(stores.size(), false);
   cv::Mat bgr, mask;
   FrameTruth truth;
   Frame frame;
   std::string label, target;  // the last label shown; the command changed to
-  int last_labelled = -1, change = -1;
+  int last_labelled = -1, change = -1, shape = -1;
   for (int i = 0; i < frames; ++i) {
     generator.Render(i, &bgr, &mask, &truth);
     const std::string& shown = truth.hands.front().gesture;
     if (!shown.empty()) {
       if (!label.empty() && shown != label) {
-        change = last_labelled + 1;
+        change = last_labelled + 1, shape = i;
         target = shown;
         for (size_t s = 0; s < stores.size(); ++s) {
-          if (waiting[s] >= 0) latencies[s].push_back(-1);  // the last one never started
-          waiting[s] = change;
+          if (waiting[s]) latencies[s].push_back({});  // the last one never started
+          waiting[s] = true;
         }
       }
       label = shown;
@@ -179,30 +184,33 @@ std::vector<std::vector<int>> GestureLatencies(const SynthParams& params, uint64
     frame.index = i;
     for (size_t s = 0; s < stores.size(); ++s) {
       pipelines[s]->Process(frame);
-      if (waiting[s] >= 0 && pipelines[s]->active_gesture() == target) {
-        latencies[s].push_back(i - waiting[s]);
-        waiting[s] = -1;
+      if (waiting[s] && pipelines[s]->active_gesture() == target) {
+        latencies[s].push_back({i - change, std::max(0, i - shape)});
+        waiting[s] = false;
       }
     }
   }
   for (size_t s = 0; s < stores.size(); ++s)
-    if (waiting[s] >= 0) latencies[s].push_back(-1);
+    if (waiting[s]) latencies[s].push_back({});
   return latencies;
 }
 
 struct LatencySummary {
   int changes = 0, started = 0;
-  double median = -1, p90 = -1;
+  double median_change = -1, p90_change = -1, median_shape = -1, p90_shape = -1;
 };
 
-LatencySummary SummariseLatency(const std::vector<int>& latencies) {
+LatencySummary SummariseLatency(const std::vector<Latency>& latencies) {
   LatencySummary l;
-  std::vector<double> started;
-  for (int f : latencies)
-    if (f >= 0) started.push_back(f);
+  std::vector<double> change, shape;
+  for (const Latency& f : latencies)
+    if (f.from_change >= 0) change.push_back(f.from_change), shape.push_back(f.from_shape);
   l.changes = static_cast<int>(latencies.size());
-  l.started = static_cast<int>(started.size());
-  if (!started.empty()) l.median = Median(started), l.p90 = Percentile(started, 0.9);
+  l.started = static_cast<int>(change.size());
+  if (!change.empty()) {
+    l.median_change = Median(change), l.p90_change = Percentile(change, 0.9);
+    l.median_shape = Median(shape), l.p90_shape = Percentile(shape, 0.9);
+  }
   return l;
 }
 
@@ -294,7 +302,7 @@ int RunEvalGestures(const EvalGesturesOptions& options, const Config& config) {
     if (progress) std::cerr << "\reval-gestures: run " << ++done << "/" << pool.size() << std::flush;
   }
   if (progress) std::cerr << "\n";
-  std::vector<std::vector<int>> latencies(stores.size());
+  std::vector<std::vector<Latency>> latencies(stores.size());
   if (options.latency_frames > 0)
     for (const PoolRun& run : PoolRuns(photos, first_seed, last_seed, {"cycle"})) {
       SynthParams params = PoolRunParams(config.synth, run);
@@ -324,8 +332,10 @@ int RunEvalGestures(const EvalGesturesOptions& options, const Config& config) {
     const LatencySummary l = SummariseLatency(latencies[s]);
     j["latency"] = {{"changes", l.changes},
                     {"started", l.started},
-                    {"median_frames", l.median},
-                    {"p90_frames", l.p90}};
+                    {"median_frames_from_change", l.median_change},
+                    {"p90_frames_from_change", l.p90_change},
+                    {"median_frames_from_shape", l.median_shape},
+                    {"p90_frames_from_shape", l.p90_shape}};
     for (const auto& [name, t] : by_gesture[s]) {
       j["by_gesture"][name]["frame_by_frame"] = GestureTallyJson(t.frame);
       j["by_gesture"][name]["live"] = GestureTallyJson(t.live);
@@ -345,13 +355,14 @@ int RunEvalGestures(const EvalGesturesOptions& options, const Config& config) {
   table << "\nLive: " << all[0].as_marker << " of " << all[0].live_frames
         << " frames took the lone right hand for the marker.\n";
   if (options.latency_frames > 0) {
-    table << "\n| latency, live (frames from a change to the new command) | changes | started | "
-             "median | p90 |\n|---|---|---|---|---|\n";
+    table << "\n| latency, live: frames to the new command | changes | started | median from "
+             "the change | p90 | median from the new shape | p90 |\n|---|---|---|---|---|---|---|\n";
     for (size_t s = 0; s < stores.size(); ++s) {
       const LatencySummary l = SummariseLatency(latencies[s]);
       char line[200];
-      std::snprintf(line, sizeof line, "| %s | %d | %d | %.1f | %.1f |\n", stores[s].name.c_str(),
-                    l.changes, l.started, l.median, l.p90);
+      std::snprintf(line, sizeof line, "| %s | %d | %d | %.1f | %.1f | %.1f | %.1f |\n",
+                    stores[s].name.c_str(), l.changes, l.started, l.median_change, l.p90_change,
+                    l.median_shape, l.p90_shape);
       table << line;
     }
   }

@@ -2,6 +2,8 @@
 // values and the real sign-digit photos.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -364,8 +366,13 @@ TEST(DefaultGestures, PaperProtocolAndLeaveOneOutOnTheDevPhotos) {
 TEST(DefaultGestures, TheShippedStoreKnowsEveryCommand) {
   const TemplateStore store = TemplateStore::Load(DataPath("templates"));
   const Config config;
-  // Five per command and 25 "none" (digits 4, 6-9: no command) by make-default-templates.sh.
-  ASSERT_EQ(store.templates().size(), 50u);
+  // By make-default-templates.sh: per command five of the photos and 30 of synthetic runs;
+  // "none": 25 of the photos of digits 4, 6-9 (no command) and 80 of synthetic shapes.
+  ASSERT_EQ(store.templates().size(), 280u);
+  std::map<std::string, int> per_name;
+  for (const GestureTemplate& t : store.templates()) ++per_name[t.name];
+  for (const DefaultGesture& g : DefaultGestures()) EXPECT_EQ(per_name[g.command], 35) << g.command;
+  EXPECT_EQ(per_name["none"], 105);
   GestureClassifier classifier(config.classifier, store);
   const auto samples = LoadGestureSamples(std::string(HANDAR_TEST_DATA) + "/sign-digits",
                                           config.features, store.params());
@@ -376,9 +383,9 @@ TEST(DefaultGestures, TheShippedStoreKnowsEveryCommand) {
     classifier.Classify(s.input, &scores);
     correct += scores.label && *scores.label == DefaultGestures()[s.command].command;
   }
-  // These photos made the store (measured 150/156, also with the "none" templates), so
-  // this checks the store, not the method.
-  EXPECT_GE(correct, 150);
+  // These photos made part of the store (measured 149/156; 150 with their templates
+  // alone), so this checks the store, not the method.
+  EXPECT_GE(correct, 149);
 }
 
 TEST_F(Store, MalformedIndexNamesTheFile) {

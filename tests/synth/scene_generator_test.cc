@@ -182,6 +182,29 @@ TEST(SceneGenerator, TheMarkerIsFoundWhereTheTruthPutsIt) {
   EXPECT_GE(found, 5);
 }
 
+// "cycle": one command after another, each held 1.5 s (45 frames at 30 fps), never the
+// same twice in a row, labelled once the 0.3 s blend is done and unlabelled during it.
+TEST(SceneGenerator, ACycleShowsOneCommandAfterAnother) {
+  SceneGenerator generator(Scene("smooth", "cycle"), 21);
+  cv::Mat bgr, mask;
+  FrameTruth truth;
+  std::vector<std::string> segments(4);
+  for (int i = 0; i < 180; ++i) {
+    generator.Render(i, &bgr, &mask, &truth);
+    const HandTruth& hand = truth.hands.front();
+    EXPECT_EQ(hand.side, HandSide::kRight);
+    const int into = i % 45;
+    if (i >= 45 && into < 9) {
+      EXPECT_EQ(hand.gesture, "") << i;  // blending
+    }
+    if (into < 10) continue;
+    ASSERT_FALSE(hand.gesture.empty()) << i;
+    if (segments[i / 45].empty()) segments[i / 45] = hand.gesture;
+    EXPECT_EQ(hand.gesture, segments[i / 45]) << i;
+  }
+  for (int k = 1; k < 4; ++k) EXPECT_NE(segments[k], segments[k - 1]) << k;
+}
+
 TEST(SceneGenerator, BadParamsAreInputErrors) {
   SynthParams p = Scene("spiral");
   EXPECT_THROW(SceneGenerator(p, 1), Error);
