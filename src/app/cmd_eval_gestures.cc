@@ -10,6 +10,8 @@
 // Writes OUT/summary.json and OUT/table.md.
 #include <unistd.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>

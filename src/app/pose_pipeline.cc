@@ -10,10 +10,10 @@ namespace handar {
 const Hand* FindMarkerHand(const std::vector<Hand>& hands, HandSide marker_side) {
   for (const Hand& hand : hands)
     if (hand.side == marker_side) return &hand;
-  // A lone hand whose side is unknown is the marker only if it could start a pose (its
-  // five fingertips out); one of fewer fingers is the other hand making a gesture.
+  // A lone hand whose side is unknown is the marker only if it could start a pose (four
+  // fingertips and the palm); one of fewer fingers is the other hand making a gesture.
   if (hands.size() != 1 || hands.front().side != HandSide::kUnknown) return nullptr;
-  return hands.front().fingertips.size() >= 5 ? &hands.front() : nullptr;
+  return hands.front().fingertips.size() >= 4 ? &hands.front() : nullptr;
 }
 
 const Hand* FollowMarkerHand(const std::vector<Hand>& hands, cv::Point2f last_palm,
@@ -48,7 +48,14 @@ void MarkerPosePipeline::Process(const cv::Mat& frame, double t, const std::stri
   if (marker_ && !pose_.drawn() && marker_->side != HandSide::kUnknown &&
       marker_->side != marker_side_ && marker_->side_confidence >= 1)
     marker_ = nullptr;
-  if (!marker_) marker_ = FindMarkerHand(hands_, marker_side_);
+  if (!marker_) {
+    marker_ = FindMarkerHand(hands_, marker_side_);
+    // A hand not followed, with no pose drawn, that holds out fewer fingertips than a pose
+    // starts from (four and the palm) does not become the marker: it is a hand making a
+    // gesture, or a patch of the room. (A followed marker that curls its fingers keeps
+    // its role.)
+    if (marker_ && !pose_.drawn() && marker_->fingertips.size() < 4) marker_ = nullptr;
+  }
   had_marker_ = marker_ != nullptr;
   if (marker_) last_palm_ = marker_->palm_center, last_radius_ = marker_->palm_radius;
   PoseObservation observation;

@@ -45,8 +45,8 @@ class MarkerPosePipeline {
 };
 
 // The hand used as the marker: the one of `marker_side`; else a lone hand of unknown side
-// that shows five fingertips; else null (a lone hand of the other side, or of fewer
-// fingers, is the gesture hand).
+// that shows the four fingertips a pose can start from; else null (a lone hand of the
+// other side, or of fewer fingers, is the gesture hand).
 const Hand* FindMarkerHand(const std::vector<Hand>& hands, HandSide marker_side);
 // The hand whose palm centre is nearest `last_palm` within `last_radius` px (the marker
 // hand of the frame before, found again whatever side it is given now), else null.

@@ -227,8 +227,8 @@ TEST(MarkerHand, TheHandFoundAgainNearItsLastPalmStaysTheMarkerWhateverItsSide) 
 }
 
 // A lone hand is the marker when its thumb calls it left, or when its side is unknown and
-// it shows the five fingertips a pose starts from; a lone right hand, or one holding out
-// fewer fingers, is the gesture hand.
+// it shows the four fingertips a pose can start from; a lone right hand, or one holding
+// out fewer fingers, is the gesture hand.
 TEST(MarkerHand, ALoneHandIsTheMarkerOnlyWhenItCanBeTheLeftHand) {
   std::vector<Hand> lone(1);
   lone[0].palm_center = {300, 300}, lone[0].palm_radius = 60;
@@ -240,7 +240,9 @@ TEST(MarkerHand, ALoneHandIsTheMarkerOnlyWhenItCanBeTheLeftHand) {
   lone[0].side = HandSide::kRight;
   EXPECT_EQ(FindMarkerHand(lone, HandSide::kLeft), nullptr);
   lone[0].side = HandSide::kUnknown;
-  lone[0].fingertips.resize(2);
+  lone[0].fingertips.resize(4);
+  EXPECT_EQ(FindMarkerHand(lone, HandSide::kLeft), &lone[0]);
+  lone[0].fingertips.resize(3);
   EXPECT_EQ(FindMarkerHand(lone, HandSide::kLeft), nullptr);
   lone[0].side = HandSide::kLeft;
   EXPECT_EQ(FindMarkerHand(lone, HandSide::kLeft), &lone[0]);
