@@ -14,6 +14,7 @@
 
 #include "app/ar_view.h"
 #include "app/live_recording.h"
+#include "core/errors.h"
 #include "core/paths.h"
 #include "io/camera_source.h"
 #include "io/capture_params.h"
@@ -144,14 +145,21 @@ void HandleKey(int key, const LiveOptions& options, const cv::Mat& drawn, ArPipe
 }
 
 // Templates recorded live: into the user's store (written at once) and the classifier.
+// A store that cannot take them (unreadable, another template size) is said on a line and
+// left as it was; the templates still join the classifier for this run.
 void SaveRecorded(const std::vector<GestureTemplate>& made, const std::string& dir,
                   ArPipeline* pipeline) {
-  TemplateStore store = TemplateStore::LoadOrEmpty(dir, pipeline->template_params());
-  std::string files;
-  for (const GestureTemplate& t : made) files += " " + store.Add(t);
   pipeline->AddTemplates(made);
-  std::cerr << "handar: " << made.size() << " template(s) of " << made.front().name << " -> "
-            << dir << ":" << files << "\n";
+  try {
+    TemplateStore store = TemplateStore::LoadOrEmpty(dir, pipeline->template_params());
+    std::string files;
+    for (const GestureTemplate& t : made) files += " " + store.Add(t);
+    std::cerr << "handar: " << made.size() << " template(s) of " << made.front().name << " -> "
+              << dir << ":" << files << "\n";
+  } catch (const Error& e) {
+    std::cerr << "handar: the recorded " << made.front().name << " is not saved: " << e.what()
+              << "\n";
+  }
 }
 
 }  // namespace

@@ -164,6 +164,15 @@ TEST_F(RecordFromSource, RunRecordsGesturesLiveThatThenClassify) {
             0)
       << err_;
   EXPECT_NE(err_.find("5 template(s) of zoom_in -> " + store), std::string::npos) << err_;
+  // A store that cannot take the templates is said on a line and left as it was.
+  fs::create_directories(dir_ / "broken");
+  std::ofstream(dir_ / "broken" / "index.json") << "not json";
+  ASSERT_EQ(Run("run --camera " + video(2).string() + " --headless --record-countdown 0.2 " +
+                "--record-gesture rotate_y --record-templates " + (dir_ / "broken").string()),
+            0)
+      << err_;
+  EXPECT_NE(err_.find("the recorded rotate_y is not saved"), std::string::npos) << err_;
+  EXPECT_EQ(handar::test::Slurp(dir_ / "broken" / "index.json"), "not json");
   // Photos 20 on of each digit were never recorded.
   for (const auto& [digit, name] : {std::pair{2, "rotate_y"}, std::pair{5, "zoom_in"}}) {
     const auto photos = Photos(digit);
