@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "synth/hand_composite.h"  // ExtendedFingersOfDigit
 #include "vision/hand_features.h"
 
 namespace handar {
 
-inline int ExtendedFingersOfDigit(int digit) { return digit <= 5 ? digit : 3; }
 
 struct FingerCountResult {
   std::array<int, 10> images{};  // per digit

@@ -24,6 +24,7 @@
 #include "core/atomic_file.h"
 #include "core/paths.h"
 #include "synth/background_pool.h"
+#include "synth/hand_pose.h"
 #include "synth/scene_generator.h"
 
 namespace handar {
@@ -38,9 +39,13 @@ struct EvalGesturesOptions {
   std::string templates, baseline_templates, out, hand_model;
 };
 
+// The five commands the generator shows (synth/hand_pose.h), then the no-command shapes.
 const std::vector<std::string>& GestureKinds() {
-  static const std::vector<std::string> kinds = {"zoom_in",  "zoom_out", "rotate_x",
-                                                 "rotate_y", "rotate_z", "none"};
+  static const std::vector<std::string> kinds = [] {
+    std::vector<std::string> k = GestureNames();
+    k.push_back(kNoGestureName);
+    return k;
+  }();
   return kinds;
 }
 
@@ -69,10 +74,11 @@ struct StoreTally {
   std::map<std::string, std::map<std::string, int>> confusion;  // truth -> frame label -> n
   std::map<std::string, int> unusable;  // frame by frame: why there was no usable hand
   std::map<std::string, int> sides;     // frame by frame: the gesture hand's side
-  int live_frames = 0, as_marker = 0;   // live: frames counted; the lone hand made the marker
+  int as_marker = 0;  // live: frames with a marker hand and no gesture hand
+  int live_frames() const { return live.command_frames + live.none_frames; }
   void Add(const StoreTally& t) {
     for (const auto& [side, n] : t.sides) sides[side] += n;
-    live_frames += t.live_frames, as_marker += t.as_marker;
+    as_marker += t.as_marker;
     frame.Add(t.frame);
     live.Add(t.live);
     for (const auto& [why, n] : t.unusable) unusable[why] += n;
@@ -81,8 +87,7 @@ struct StoreTally {
   }
 };
 
-// One store's classifiers: a single-image chain for the frame protocol, the live pipeline
-// for the other (new per run).
+// A store judged, and its name in the summary ("templates", "baseline").
 struct StoreUnderTest {
   std::string name;
   TemplateStore store;
@@ -125,17 +130,13 @@ std::vector<StoreTally> EvaluateGestureRun(const SynthParams& params, uint64_t s
       const std::optional<std::string> why =
           MakeGestureInput(hands, bgr, normalizers[s].get(), &input);
       if (why) ++tallies[s].unusable[*why];
-      if (const Hand* h = GestureHand(hands))
-        ++tallies[s].sides[h->side == HandSide::kRight  ? "right"
-                           : h->side == HandSide::kLeft ? "left"
-                                                        : "unknown"];
+      if (const Hand* h = GestureHand(hands)) ++tallies[s].sides[std::string(HandSideName(h->side))];
       classifiers[s]->Classify(input, &scores);
       StoreTally& t = tallies[s];
       t.frame.Count(shown, scores.label);
       ++t.confusion[shown.value_or("none")][scores.label.value_or("(no command)")];
       if (i < options.settle) continue;
       t.live.Count(shown, pipelines[s]->active_gesture());
-      ++t.live_frames;
       t.as_marker += pipelines[s]->marker_hand() != nullptr && !pipelines[s]->gesture_hand();
     }
   }
@@ -321,6 +322,8 @@ int RunEvalGestures(const EvalGesturesOptions& options, const Config& config) {
                                     {"settle_frames", options.settle},
                                     {"runs", pool.size()},
                                     {"photos", photos.size()}};
+  std::vector<LatencySummary> latency;
+  for (const std::vector<Latency>& l : latencies) latency.push_back(SummariseLatency(l));
   std::ostringstream table;
   for (size_t s = 0; s < stores.size(); ++s) {
     nlohmann::ordered_json& j = summary[stores[s].name];
@@ -329,9 +332,9 @@ int RunEvalGestures(const EvalGesturesOptions& options, const Config& config) {
     j["live"] = GestureTallyJson(all[s].live);
     j["no_usable_hand"] = all[s].unusable;
     j["gesture_hand_side"] = all[s].sides;
-    j["live_frames"] = all[s].live_frames;
+    j["live_frames"] = all[s].live_frames();
     j["live_taken_as_marker"] = all[s].as_marker;
-    const LatencySummary l = SummariseLatency(latencies[s]);
+    const LatencySummary& l = latency[s];
     j["latency"] = {{"changes", l.changes},
                     {"started", l.started},
                     {"median_frames_from_change", l.median_change},
@@ -354,13 +357,13 @@ int RunEvalGestures(const EvalGesturesOptions& options, const Config& config) {
   for (const auto& [why, n] : all[0].unusable) table << "| " << why << " | " << n << " |\n";
   table << "\n| the gesture hand's side, frame by frame | frames |\n|---|---|\n";
   for (const auto& [side, n] : all[0].sides) table << "| " << side << " | " << n << " |\n";
-  table << "\nLive: " << all[0].as_marker << " of " << all[0].live_frames
+  table << "\nLive: " << all[0].as_marker << " of " << all[0].live_frames()
         << " frames took the lone right hand for the marker.\n";
   if (options.latency_frames > 0) {
     table << "\n| latency, live: frames to the new command | changes | started | median from "
              "the change | p90 | median from the new shape | p90 |\n|---|---|---|---|---|---|---|\n";
     for (size_t s = 0; s < stores.size(); ++s) {
-      const LatencySummary l = SummariseLatency(latencies[s]);
+      const LatencySummary& l = latency[s];
       char line[200];
       std::snprintf(line, sizeof line, "| %s | %d | %d | %.1f | %.1f | %.1f | %.1f |\n",
                     stores[s].name.c_str(), l.changes, l.started, l.median_change, l.p90_change,

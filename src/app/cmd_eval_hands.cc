@@ -278,7 +278,7 @@ struct CompositeTally {
 struct CompositeResults {
   CompositeTally all;
   std::map<std::string, CompositeTally> by_fingers;
-  std::vector<RunResult> worst;  // one "run" per composite, for the mosaic
+  std::vector<RunResult> worst;  // one "run" per failed composite, for the mosaic (config 0)
 };
 
 // Composite i pastes hand i (of `hands`, in turn) over photo i (in turn), its draws from
@@ -327,7 +327,7 @@ std::vector<CompositeResults> EvaluateComposites(const std::vector<HandCutout>& 
       r.by_fingers[std::to_string(composite.fingers) + " fingers"].Add(t);
       RunResult frame;
       frame.worst.badness = 2.0 * !t.found + !t.exact + t.false_hand + t.on_face;
-      if (frame.worst.badness > 0) {
+      if (c == 0 && frame.worst.badness > 0) {  // only the first config's mosaic is drawn
         cv::resize(extractors[c]->mask(), skin, composite.mask.size(), 0, 0, cv::INTER_NEAREST);
         const std::string label = photo_name + " " + fs::path(hand.name).parent_path().filename().string() +
                                   "/" + fs::path(hand.name).filename().string() + " found " +
@@ -375,9 +375,10 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
     throw InputError("eval-hands: --composites must be 0 or more");
   std::vector<HandCutout> cutouts;
   if (options.composites != 0) {
-    cutouts = LoadSignDigitHands(options.hands.empty() ? DataPath("tests/data/sign-digits")
-                                                       : options.hands);
-    if (cutouts.empty()) throw InputError(options.hands + ": no hand cuts out of these photos");
+    const std::string hands =
+        options.hands.empty() ? DataPath("tests/data/sign-digits") : options.hands;
+    cutouts = LoadSignDigitHands(hands);
+    if (cutouts.empty()) throw InputError(hands + ": no hand cuts out of these photos");
   }
   const HandModel model = LoadHandModel(options.hand_model);
   const FaceLabels labels = LoadFaceLabels();

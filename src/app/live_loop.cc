@@ -272,8 +272,7 @@ ReplayOutcome RunLive(const LiveOptions& options, const Config& config) {
           recording.Process(*pipeline, frame.image.size(), frame.t);
       if (!made.empty()) SaveRecorded(made, options.record_dir, pipeline.get());
       hud.recording = recording.status();
-      if (recording.recording() || !recording.last_template().empty())
-        DrawTemplateThumbnail(recording.last_template(), 96, &frame.image);
+      recording.DrawThumbnail(&frame.image);
       view.Draw(frame.image, *pipeline, state.view, hud);
       view.ReadColor(&drawn);
       context->Present();

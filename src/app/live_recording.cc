@@ -6,6 +6,10 @@
 
 namespace handar {
 
+namespace {
+constexpr int kThumbnailPx = 96;  // the template's side in the HUD
+}  // namespace
+
 void LiveGestureRecording::Start(double t) {
   phase_ = Phase::kCountdown;
   started_t_ = t;
@@ -19,7 +23,7 @@ std::vector<GestureTemplate> LiveGestureRecording::Process(const ArPipeline& pip
   char line[160];
   const std::string& name = params_.name;
   if (phase_ == Phase::kIdle) {
-    if (!recorded_) return {};
+    if (thumbnail_.empty()) return {};  // nothing recorded yet
     // The recorded command's score on this frame, as the classifier sees it now.
     double score = -1;
     for (const auto& [command, r] : pipeline.gesture_scores().by_command)
@@ -61,8 +65,14 @@ std::vector<GestureTemplate> LiveGestureRecording::Process(const ArPipeline& pip
     // A last short group counts when it holds at least half a template's frames.
     if (2 * group_.frames() >= params_.per_template) made_.push_back(group_.Make(name));
     phase_ = Phase::kIdle;
-    recorded_ = !made_.empty();
-    if (!made_.empty()) last_template_ = made_.back().image;
+    if (!made_.empty()) {
+      cv::Mat grey, scaled;
+      made_.back().image.convertTo(grey, CV_8U, 255);
+      cv::resize(grey, scaled, cv::Size(kThumbnailPx, kThumbnailPx), 0, 0, cv::INTER_NEAREST);
+      cv::cvtColor(scaled, thumbnail_, cv::COLOR_GRAY2BGR);
+      cv::rectangle(thumbnail_, cv::Rect(0, 0, kThumbnailPx, kThumbnailPx),
+                    cv::Scalar(255, 255, 255), 1);
+    }
     std::snprintf(line, sizeof line, "recorded %s: %zu template(s)", name.c_str(), made_.size());
     status_ = line;
     return std::move(made_);
@@ -81,15 +91,9 @@ std::vector<GestureTemplate> LiveGestureRecording::Process(const ArPipeline& pip
   return {};
 }
 
-void DrawTemplateThumbnail(const cv::Mat& image, int size, cv::Mat* bgr) {
-  if (image.empty() || bgr->cols < size + 8 || bgr->rows < size + 8) return;
-  cv::Mat grey, scaled, colour;
-  image.convertTo(grey, CV_8U, 255);
-  cv::resize(grey, scaled, cv::Size(size, size), 0, 0, cv::INTER_NEAREST);
-  cv::cvtColor(scaled, colour, cv::COLOR_GRAY2BGR);
-  const cv::Rect where(bgr->cols - size - 4, 4, size, size);
-  colour.copyTo((*bgr)(where));
-  cv::rectangle(*bgr, where, cv::Scalar(255, 255, 255), 1);
+void LiveGestureRecording::DrawThumbnail(cv::Mat* bgr) const {
+  if (thumbnail_.empty() || bgr->cols < kThumbnailPx + 8 || bgr->rows < kThumbnailPx + 8) return;
+  thumbnail_.copyTo((*bgr)(cv::Rect(bgr->cols - kThumbnailPx - 4, 4, kThumbnailPx, kThumbnailPx)));
 }
 
 }  // namespace handar

@@ -40,8 +40,10 @@ class LiveGestureRecording {
   // One line for the HUD: the countdown, the frames taken, why a frame is not usable, or
   // after a recording the recorded command's score on this frame. Empty before any.
   const std::string& status() const { return status_; }
-  // The last template made (CV_32F, 0..1); empty before.
-  const cv::Mat& last_template() const { return last_template_; }
+  // Draws the last template into the top right corner of `bgr` (CV_8UC3), 96 px square with
+  // a white frame (made once per recording: nothing is allocated per frame); nothing
+  // before the first template or when `bgr` is too small.
+  void DrawThumbnail(cv::Mat* bgr) const;
 
  private:
   enum class Phase { kIdle, kCountdown, kTaking };
@@ -52,12 +54,7 @@ class LiveGestureRecording {
   std::vector<GestureTemplate> made_;
   TemplateAverager group_;
   std::string status_;
-  cv::Mat last_template_;
-  bool recorded_ = false;  // a recording has ended with templates
+  cv::Mat thumbnail_;  // the last template made, as drawn (BGR); empty before
 };
-
-// Draws `image` (CV_32F, 0..1) into the top right corner of `bgr`, `size` px square, with a
-// white frame: the HUD's view of a template.
-void DrawTemplateThumbnail(const cv::Mat& image, int size, cv::Mat* bgr);
 
 }  // namespace handar

@@ -27,10 +27,6 @@ double MedianOf(std::vector<uint8_t> values) {
   return *middle;
 }
 
-// Fingers of a sign digit: as bench/sign_digits_eval.h counts them (d for d <= 5, three
-// for 6-9, whose thumb touches a finger).
-int FingersOfDigit(int digit) { return digit <= 5 ? digit : 3; }
-
 }  // namespace
 
 cv::Mat CutOutHandMask(const cv::Mat& bgr, double chroma_distance) {
@@ -105,7 +101,7 @@ std::vector<HandCutout> LoadSignDigitHands(const std::string& root) {
       hand.name = file.string();
       hand.bgr = LoadBgrImage(hand.name);
       hand.mask = CutOutHandMask(hand.bgr);
-      hand.fingers = FingersOfDigit(digit);
+      hand.fingers = ExtendedFingersOfDigit(digit);
       const cv::Mat bottom = hand.mask.row(hand.mask.rows - 1);
       std::vector<cv::Point> exit;
       cv::findNonZero(bottom, exit);

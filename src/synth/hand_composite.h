@@ -11,6 +11,10 @@
 
 namespace handar {
 
+// Extended fingers of a sign digit: d for d <= 5, three for 6-9 (whose thumb touches a
+// finger). The ground truth of the sign-digit photos (`make eval`) and of the composites.
+inline int ExtendedFingersOfDigit(int digit) { return digit <= 5 ? digit : 3; }
+
 // One hand cut from its photo: the photo, the hand's mask (0/255, the forearm leaving the
 // photo's bottom edge) and how many fingers it holds out.
 struct HandCutout {

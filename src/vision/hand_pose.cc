@@ -137,7 +137,7 @@ double RotationBetweenDeg(const cv::Vec3d& rvec_a, const cv::Vec3d& rvec_b) {
     return angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, w / angle))
                      : Eigen::Quaterniond::Identity();
   };
-  return quaternion(rvec_a).angularDistance(quaternion(rvec_b)) * 180 / M_PI;
+  return AngleBetween(quaternion(rvec_a), quaternion(rvec_b)) * 180 / M_PI;
 }
 
 void HandPoseParams::CheckConsistency(const std::string& section) const {
