@@ -40,7 +40,6 @@ target_link_libraries(handar_io PUBLIC handar_core ${OpenCV_LIBS} opencv_videoio
 
 add_library(handar_vision STATIC
   vision/skin_segmenter.cc
-  vision/skin_model.cc
   vision/still_background.cc
   vision/capsule.cc
   vision/hand_colour.cc

@@ -9,7 +9,3 @@ target_link_libraries(handar_make_hand_model PRIVATE handar_hand_model_fit)
 # The README's picture: frames of the demo video side by side (make demo-strip).
 add_executable(handar_make_demo_strip make_demo_strip.cc)
 target_link_libraries(handar_make_demo_strip PRIVATE ${OpenCV_LIBS} opencv_videoio)
-
-# The learned skin colour of assets/skin/ (make skin-model).
-add_executable(handar_train_skin_model train_skin_model.cc)
-target_link_libraries(handar_train_skin_model PRIVATE handar_scenes handar_vision CLI11::CLI11)
