@@ -59,12 +59,18 @@ struct Tally {
   int false_hand = 0;   // frames with a hand reported off every true hand
   int face_frames = 0;  // frames with a labelled face in view
   int on_face = 0;      // of those, with a hand reported on a face (off every true hand)
+  // Of the counted frames whose count is not exact, why (a frame can have several):
+  int unmasked = 0;  // under half of the true hand is skin in the mask
+  int joined = 0;    // the skin region over the hand reaches beyond it by half its area
+  int missed = 0;    // the hand found, some true tips not
+  int spurious = 0;  // the hand found, tips where no true tip is
   std::vector<double> tip_errors;
 
   void Add(const Tally& t) {
     frames += t.frames, tracked += t.tracked, found += t.found, counted += t.counted;
     count_exact += t.count_exact, false_hand += t.false_hand;
     face_frames += t.face_frames, on_face += t.on_face;
+    unmasked += t.unmasked, joined += t.joined, missed += t.missed, spurious += t.spurious;
     tip_errors.insert(tip_errors.end(), t.tip_errors.begin(), t.tip_errors.end());
   }
 };
@@ -115,6 +121,31 @@ struct RunResult {
 std::vector<cv::Rect> FacesInView(const SceneGenerator& generator, const FaceLabels& labels) {
   const auto it = labels.find(fs::path(generator.background_photo()).filename().string());
   return it == labels.end() ? std::vector<cv::Rect>() : generator.PhotoBoxesInFrame(it->second);
+}
+
+// How a skin mask covers a true hand (CV_8UC1 masks of one size): the share of the hand
+// that is skin, and the skin of the regions over the hand beyond `near_hand` (the hand
+// grown a little) as a share of the hand's area.
+struct MaskCover {
+  double recall = 0, spill = 0;
+};
+MaskCover CoverOf(const cv::Mat& skin, const cv::Mat& hand, const cv::Mat& near_hand) {
+  cv::Mat labels;
+  const int n = cv::connectedComponents(skin, labels, 8, CV_32S);
+  std::vector<uint8_t> over_hand(static_cast<size_t>(n), 0);
+  long hand_area = 0, covered = 0, spill = 0;
+  for (int y = 0; y < skin.rows; ++y)
+    for (int x = 0; x < skin.cols; ++x) {
+      if (!hand.at<uint8_t>(y, x)) continue;
+      ++hand_area;
+      const int l = labels.at<int>(y, x);
+      if (l > 0) ++covered, over_hand[static_cast<size_t>(l)] = 1;
+    }
+  for (int y = 0; y < skin.rows; ++y)
+    for (int x = 0; x < skin.cols; ++x)
+      spill += !near_hand.at<uint8_t>(y, x) && over_hand[static_cast<size_t>(labels.at<int>(y, x))];
+  if (hand_area == 0) return {};
+  return {static_cast<double>(covered) / hand_area, static_cast<double>(spill) / hand_area};
 }
 
 // One frame under one config: its counts, how bad it is, and what the thumbnail shows.
@@ -182,6 +213,13 @@ std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int
         cv::Mat spill;
         cv::resize(pipeline.extractor().mask(), j.skin, mask.size(), 0, 0, cv::INTER_NEAREST);
         cv::bitwise_and(j.skin, ~near_truth, spill);
+        if (s.expected > 0 && !exact) {
+          const MaskCover cover = CoverOf(j.skin, mask, near_truth);
+          t.unmasked += cover.recall < 0.5;
+          t.joined += cover.spill > 0.5;
+          t.missed += s.hand_found && s.matched < s.expected;
+          t.spurious += s.hand_found && s.spurious > 0;
+        }
         j.badness = 2.0 * !tracked + !exact + false_hand + on_face +
                     static_cast<double>(cv::countNonZero(spill)) / spill.total();
         j.flags = std::string(tracked ? "" : " lost") + (exact ? "" : " count") +
@@ -215,7 +253,26 @@ nlohmann::ordered_json TallyJson(const Tally& t) {
                                 : nlohmann::ordered_json(RoundTo(Median(t.tip_errors), 0.01))},
           {"false_hand_frames", t.false_hand},
           {"face_frames", t.face_frames},
-          {"hand_on_face_frames", t.on_face}};
+          {"hand_on_face_frames", t.on_face},
+          {"inexact_unmasked", t.unmasked},
+          {"inexact_joined", t.joined},
+          {"inexact_tips_missed", t.missed},
+          {"inexact_tips_spurious", t.spurious}};
+}
+
+// Why counts were not exact, per group: the frames can have several reasons.
+void InexactRows(const std::map<std::string, Tally>& groups, std::ostringstream* table) {
+  *table << "\n| why not exact | counted | not exact | hand under half in the mask | "
+            "joined to the room | tips missed | tips spurious |\n|---|---|---|---|---|---|---|\n";
+  char line[256];
+  for (const auto& [name, t] : groups) {
+    const int inexact = t.counted - t.count_exact;
+    std::snprintf(line, sizeof line, "| %s | %d | %d | %.1f %% | %.1f %% | %.1f %% | %.1f %% |\n",
+                  name.c_str(), t.counted, inexact, Percent(t.unmasked, inexact),
+                  Percent(t.joined, inexact), Percent(t.missed, inexact),
+                  Percent(t.spurious, inexact));
+    *table << line;
+  }
 }
 
 void TableRows(const std::string& what, const std::map<std::string, Tally>& groups,
@@ -436,6 +493,7 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
   if (!options.baseline.empty())
     TableRows("baseline", {{fs::path(options.baseline).filename().string(), all_baseline}},
               &table);
+  InexactRows({{"all runs", all}}, &table);
   TableRows("sequence", by_sequence, &table);
   TableRows("since the run began", by_time, &table);
   TableRows("skin tone", by_tone, &table);

@@ -56,9 +56,10 @@ float FingerIdentifier::IdentifyFingers(const Hand& hand, std::vector<Fingertip>
   const cv::Point2f up = -hand.wrist_direction;
   const cv::Point2f right(-up.y, up.x);  // image-right of the axis when "up" is screen-up
   // Sort by angle about the palm centre, most positive (image-right of the axis) first.
-  std::array<float, kMaxFingertips> angle{}, height{};
+  std::array<float, kMaxFingertips> angle{}, height{}, width{};
   for (int i = 0; i < n; ++i) {
     const cv::Point2f d = tips[i].position - hand.palm_center;
+    width[i] = tips[i].width;
     height[i] = d.x * up.x + d.y * up.y;
     angle[i] = std::atan2(d.x * right.x + d.y * right.y, height[i]) * kRadToDeg;
   }
@@ -80,7 +81,7 @@ float FingerIdentifier::IdentifyFingers(const Hand& hand, std::vector<Fingertip>
     std::copy(order.begin() + best, order.begin() + best + 5, order.begin());
     n_kept = 5;
   }
-  const int thumb_end = FindThumbEnd(angle.data(), height.data(), order.data(), n_kept);
+  const int thumb_end = FindThumbEnd(angle.data(), height.data(), width.data(), order.data(), n_kept);
   // Order thumb→little: start from the thumb's end, or the positive end if unknown.
   if (thumb_end == 1) std::reverse(order.begin(), order.begin() + n_kept);
   std::array<Fingertip, kMaxFingertips> ordered;
@@ -100,8 +101,8 @@ float FingerIdentifier::IdentifyFingers(const Hand& hand, std::vector<Fingertip>
   return lateral == 0 ? 1e-3f : lateral;
 }
 
-int FingerIdentifier::FindThumbEnd(const float* angle, const float* height, const int* order,
-                                   int n) const {
+int FingerIdentifier::FindThumbEnd(const float* angle, const float* height, const float* width,
+                                   const int* order, int n) const {
   // Thumb: an end of the angular order, set apart from its neighbour by a gap, and
   // low: its tip rises above the palm centre by at most thumb_max_height of the
   // highest tip (a little more when far to the side). A little finger beside a gap
@@ -111,6 +112,12 @@ int FingerIdentifier::FindThumbEnd(const float* angle, const float* height, cons
   if (n == 1)
     return std::abs(angle[order[0]]) > params_.thumb_min_angle_deg ? (angle[order[0]] > 0 ? 0 : 1)
                                                                    : -1;
+  if (n == 5 && params_.thumb_width_ratio > 0) {
+    const float first = width[order[0]], last = width[order[n - 1]];
+    const float ratio = static_cast<float>(params_.thumb_width_ratio);
+    if (first > 0 && last > 0 && first >= ratio * last) return 0;
+    if (first > 0 && last > 0 && last >= ratio * first) return 1;
+  }
   const float top = std::max(1e-3f, *std::max_element(height, height + n));
   const bool weigh_height = n < 5;  // fewer than five tips: a folded finger may open a gap
   int thumb_end = -1;

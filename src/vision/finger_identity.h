@@ -4,7 +4,11 @@
 // height, where the other fingertips reach far above it); the other fingers take the names whose
 // typical angles fit them in order. The thumb's side gives handedness, given whether the palm faces
 // the camera and whether the image is mirrored. With two hands in a frame they are told apart
-// together: the surer hand decides, and without any thumb their image positions do.
+// together: the surer hand decides, and without any thumb their image positions do. Beyond
+// the paper: of five tips, the thumb is the wider end finger when one end is at least
+// thumb_width_ratio times as wide as the other (a thumb is about 1.4 times as wide as a
+// little finger), whatever the gaps: a foreshortened or hanging hand can open a wider gap
+// beside its little finger than beside its thumb.
 #pragma once
 
 #include <string>
@@ -22,6 +26,7 @@ struct FingerIdentityParams {
   double thumb_min_angle_deg = 45;  // a lone finger this far from "up" is the thumb
   double thumb_max_height = 0.5;    // thumb tip height over the palm centre / highest tip's
   double thumb_side_height = 0.6;   // ... or this, when thumb_min_angle_deg to the side
+  double thumb_width_ratio = 1.15;  // of five tips, an end this much wider is the thumb (0: off)
   std::string left_hand_image_side = "right";  // where the left hand is when no thumb tells
 
   template <class Self, class V>
@@ -36,6 +41,8 @@ struct FingerIdentityParams {
       "highest thumb tip, as a fraction of the highest fingertip's height over the palm");
     v("thumb_side_height", self.thumb_side_height, RealRange{0, 1},
       "the same for a thumb far to the side");
+    v("thumb_width_ratio", self.thumb_width_ratio, RealRange{0, 10},
+      "of five tips, an end finger this many times as wide as the other end is the thumb (0: off)");
     v("left_hand_image_side", self.left_hand_image_side, Choices{"left", "right"},
       "image side of the left hand of two when no thumb is seen");
   }
@@ -57,7 +64,9 @@ class FingerIdentifier {
 
  private:
   // Which end of the angle-sorted tips is the thumb: 0 the first, 1 the last, -1 none.
-  int FindThumbEnd(const float* angle, const float* height, const int* order, int n) const;
+  // `width`: each tip's finger width (0: not measured).
+  int FindThumbEnd(const float* angle, const float* height, const float* width, const int* order,
+                   int n) const;
   HandSide SideFromThumb(float thumb_lateral) const;
   FingerIdentityParams params_;
 };

@@ -363,6 +363,41 @@ TEST(Fingertips, FiveTipsNameTheThumbByItsGapNotItsHeight) {
   EXPECT_EQ(hands[0].side, HandSide::kLeft);
 }
 
+TEST(Fingertips, FiveTipsNameTheWiderEndTheThumb) {
+  // A foreshortened hand, fingers up: the little finger (at +60 deg) stands
+  // 35 deg from the ring finger, the thumb (at -40 deg) 26 deg from the index. By the gaps
+  // alone the little finger would be the thumb (a right hand); its width, 11 px against
+  // the thumb's 18 (ratio 1.64, above thumb_width_ratio 1.15), names the thumb.
+  const std::array<std::pair<double, double>, 5> angle_height = {
+      {{60, 90}, {25, 145}, {3, 179}, {-14, 183}, {-40, 130}}};
+  const std::array<float, 5> widths = {11, 14, 15, 14, 18};
+  auto identify = [&](bool with_widths, float thumb_width) {
+    Hand hand;
+    hand.palm_center = {320, 300};
+    hand.palm_radius = 60;
+    hand.wrist_direction = {0, 1};
+    for (size_t i = 0; i < 5; ++i) {
+      const double a = angle_height[i].first * M_PI / 180, height = angle_height[i].second;
+      Fingertip tip;
+      tip.position = hand.palm_center + cv::Point2f(static_cast<float>(height * std::tan(a)),
+                                                    static_cast<float>(-height));
+      tip.width = with_widths ? (i == 4 ? thumb_width : widths[i]) : 0;
+      hand.fingertips.push_back(tip);
+    }
+    std::vector<Hand> hands = {hand};
+    FingerIdentifier{FingerIdentityParams{}}.Process(&hands);
+    return hands[0];
+  };
+  const Hand by_width = identify(true, 18);
+  ASSERT_EQ(by_width.fingertips.size(), 5u);
+  EXPECT_EQ(by_width.fingertips[0].finger, Finger::kThumb);
+  EXPECT_LT(by_width.fingertips[0].position.x, 320 - 100);  // the tip at -40 deg
+  EXPECT_EQ(by_width.side, HandSide::kLeft);
+  // Without widths, or with ends of about one width (12 against 11), the gap decides.
+  EXPECT_EQ(identify(false, 0).side, HandSide::kRight);
+  EXPECT_EQ(identify(true, 12).side, HandSide::kRight);
+}
+
 void CheckTwoHands(std::initializer_list<double> rotations) {
   for (Chain chain : {Chain::kMask, Chain::kColour})
     for (double rotation : rotations) {
