@@ -145,5 +145,40 @@ TEST(FoundationOnSynth, APaleHandKeepsItsFingers) {
   }
 }
 
+TEST(FoundationOnSynth, FiveTipLeftHandsAreNamedLeft) {
+  // The marker hand over a plain grey photo at every distance, tilt and roll the generator
+  // draws (hanging hands among them): wherever all five tips are found and nothing else,
+  // the identity names it the left hand. By the angular gaps alone 16 % of such frames were
+  // named right (docs/hand-features.md); the thumb's width names 99 % left.
+  SynthParams params;
+  params.backgrounds = {DataPath("tests/data/plain/grey.png")};
+  int five = 0, left = 0;
+  for (const char* sequence : {"smooth", "static"})
+    for (uint64_t seed = 100; seed <= 104; ++seed) {
+      params.sequence = sequence;
+      SceneGenerator generator(params, seed);
+      HandFeatureExtractor extractor{HandFeatureParams()};
+      cv::Mat bgr, mask;
+      FrameTruth truth;
+      std::vector<Hand> hands;
+      for (int i = 0; i < 30; i += 3) {
+        generator.Render(i, &bgr, &mask, &truth);
+        extractor.Process(bgr, &hands);
+        const FrameScore s = ScoreFrame(hands, truth.hands.front(), truth.intrinsics);
+        if (s.expected != 5 || s.matched != 5 || s.spurious != 0) continue;
+        ++five;
+        const Hand* nearest = &hands.front();
+        for (const Hand& h : hands)
+          if (cv::norm(h.palm_center - cv::Point2f(truth.hands.front().palm_2d)) <
+              cv::norm(nearest->palm_center - cv::Point2f(truth.hands.front().palm_2d)))
+            nearest = &h;
+        left += nearest->side == HandSide::kLeft;
+      }
+    }
+  std::printf("%d of %d five-tip frames named left\n", left, five);
+  ASSERT_GE(five, 40);
+  EXPECT_GE(left, 0.95 * five);
+}
+
 }  // namespace
 }  // namespace handar
