@@ -26,6 +26,7 @@ struct Fingertip {
   cv::Point2f direction;  // unit vector from the finger's base toward the tip
   int contour_index = 0;  // index of the tip's contour point
   float width = 0;        // finger width near the tip, pixels
+  bool near_border = false;  // within a finger width of the image border (maybe cut by it)
   Finger finger = Finger::kUnknown;
   int id = -1;  // stable tracking id, -1 before tracking
 };

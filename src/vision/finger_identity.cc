@@ -59,7 +59,7 @@ float FingerIdentifier::IdentifyFingers(const Hand& hand, std::vector<Fingertip>
   std::array<float, kMaxFingertips> angle{}, height{}, width{};
   for (int i = 0; i < n; ++i) {
     const cv::Point2f d = tips[i].position - hand.palm_center;
-    width[i] = tips[i].width;
+    width[i] = tips[i].near_border ? 0 : tips[i].width;  // a finger the border cuts: unknown
     height[i] = d.x * up.x + d.y * up.y;
     angle[i] = std::atan2(d.x * right.x + d.y * right.y, height[i]) * kRadToDeg;
   }
@@ -81,7 +81,9 @@ float FingerIdentifier::IdentifyFingers(const Hand& hand, std::vector<Fingertip>
     std::copy(order.begin() + best, order.begin() + best + 5, order.begin());
     n_kept = 5;
   }
-  const int thumb_end = FindThumbEnd(angle.data(), height.data(), width.data(), order.data(), n_kept);
+  const bool widths = hand.palm_radius >= params_.thumb_width_min_radius;
+  const int thumb_end = FindThumbEnd(angle.data(), height.data(), widths ? width.data() : nullptr,
+                                     order.data(), n_kept);
   // Order thumb→little: start from the thumb's end, or the positive end if unknown.
   if (thumb_end == 1) std::reverse(order.begin(), order.begin() + n_kept);
   std::array<Fingertip, kMaxFingertips> ordered;
@@ -112,7 +114,7 @@ int FingerIdentifier::FindThumbEnd(const float* angle, const float* height, cons
   if (n == 1)
     return std::abs(angle[order[0]]) > params_.thumb_min_angle_deg ? (angle[order[0]] > 0 ? 0 : 1)
                                                                    : -1;
-  if (n == 5 && params_.thumb_width_ratio > 0) {
+  if (n == 5 && width && params_.thumb_width_ratio > 0) {
     const float first = width[order[0]], last = width[order[n - 1]];
     const float ratio = static_cast<float>(params_.thumb_width_ratio);
     if (first > 0 && last > 0 && first >= ratio * last) return 0;

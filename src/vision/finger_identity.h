@@ -8,7 +8,9 @@
 // the paper: of five tips, the thumb is the wider end finger when one end is at least
 // thumb_width_ratio times as wide as the other (a thumb is about 1.4 times as wide as a
 // little finger), whatever the gaps: a foreshortened or hanging hand can open a wider gap
-// beside its little finger than beside its thumb.
+// beside its little finger than beside its thumb. Palms smaller than
+// thumb_width_min_radius px have fingers too few pixels wide for that, and a finger within
+// a finger width of the image border may be cut by it: its width tells nothing.
 #pragma once
 
 #include <string>
@@ -27,6 +29,7 @@ struct FingerIdentityParams {
   double thumb_max_height = 0.5;    // thumb tip height over the palm centre / highest tip's
   double thumb_side_height = 0.6;   // ... or this, when thumb_min_angle_deg to the side
   double thumb_width_ratio = 1.15;  // of five tips, an end this much wider is the thumb (0: off)
+  double thumb_width_min_radius = 20;  // ... on a palm at least this wide (radius, px)
   std::string left_hand_image_side = "right";  // where the left hand is when no thumb tells
 
   template <class Self, class V>
@@ -43,6 +46,8 @@ struct FingerIdentityParams {
       "the same for a thumb far to the side");
     v("thumb_width_ratio", self.thumb_width_ratio, RealRange{0, 10},
       "of five tips, an end finger this many times as wide as the other end is the thumb (0: off)");
+    v("thumb_width_min_radius", self.thumb_width_min_radius, RealRange{0, 1000},
+      "least palm radius (px) at which finger widths are measured finely enough to name the thumb");
     v("left_hand_image_side", self.left_hand_image_side, Choices{"left", "right"},
       "image side of the left hand of two when no thumb is seen");
   }
@@ -64,7 +69,7 @@ class FingerIdentifier {
 
  private:
   // Which end of the angle-sorted tips is the thumb: 0 the first, 1 the last, -1 none.
-  // `width`: each tip's finger width (0: not measured).
+  // `width`: each tip's finger width (nullptr or 0: not measured).
   int FindThumbEnd(const float* angle, const float* height, const float* width, const int* order,
                    int n) const;
   HandSide SideFromThumb(float thumb_lateral) const;

@@ -69,6 +69,10 @@ void FingertipDetector::Process(const cv::Mat& region, const cv::Size& frame, co
       Fingertip tip = Refine(hand, index, s);
       tip.position = PreciseTip(region, hand, tip);
       tip.width = MeasureWidth(region, hand, tip);
+      const float reach = static_cast<float>(params_.finger_width) * hand.palm_radius;
+      tip.near_border = tip.position.x < reach || tip.position.y < reach ||
+                        tip.position.x >= frame.width - 1 - reach ||
+                        tip.position.y >= frame.height - 1 - reach;
       tips_.push_back(tip);
     }
   }

@@ -85,10 +85,13 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands,
     RemoveNotHands(learn);
     FindHands(*input, hands);
   }
-  // A region larger than edge_cut_area of the frame (never, at 1) is a hand joined to
-  // skin-coloured surroundings.
-  const double too_big = segmenter_.params().edge_cut_area * static_cast<double>(input->total());
-  if (!hands->empty() && hands->front().area > too_big) CutFromSurroundings(*input, too_big, hands);
+  // A region larger than edge_cut_area of the frame (never, at 1) may be a hand joined to
+  // skin-coloured surroundings; larger than edge_drop_area after the cut, it is them.
+  const SkinParams& skin = segmenter_.params();
+  const double gate = skin.edge_cut_area * static_cast<double>(input->total());
+  const double too_big =
+      std::max(skin.edge_cut_area, skin.edge_drop_area) * static_cast<double>(input->total());
+  if (!hands->empty() && hands->front().area > gate) CutFromSurroundings(*input, too_big, hands);
   if (segmenter_.params().adaptive && !hands->empty()) {
     // The confident core: well inside the palm, away from edges and shadows.
     extractor_.CoreMask(0, 0.5, hands->front().palm_radius, &core_);
@@ -128,6 +131,7 @@ void HandFeatureExtractor::RemoveNotHands(bool background) {
 void HandFeatureExtractor::CutFromSurroundings(const cv::Mat& input, double too_big,
                                                std::vector<Hand>* hands) {
   mask_.copyTo(uncut_);
+  const double uncut_area = hands->front().area;
   segmenter_.CutEdges(input, &mask_);
   FindHands(input, hands);
   // What is still that big is the surroundings (no hand the cut leaves alone is).
@@ -135,18 +139,21 @@ void HandFeatureExtractor::CutFromSurroundings(const cv::Mat& input, double too_
     if (hand.area > too_big)
       cv::drawContours(mask_, std::vector<std::vector<cv::Point>>{hand.contour}, 0, cv::Scalar(0),
                        cv::FILLED);
-  // The cut took edge_width px off every outline: each hand kept grows back by as much
-  // into the skin of the uncut mask, alone in a fresh mask, so it keeps its outline.
+  // The cut took edge_width px off every outline and notched it where a crease met it:
+  // each hand kept is closed by edge_close px and grows back by edge_width into the skin
+  // of the uncut mask, alone in a fresh mask, so it keeps its outline.
   const int w = segmenter_.params().edge_width;
   FindHands(input, hands);
   SetZero(&mask_);
   for (int i = 0; i < static_cast<int>(hands->size()); ++i) {
     const cv::Mat& region = extractor_.region(i);
-    cv::Mat grown = GrowView(&grown_storage_, region.rows + 2 * w, region.cols + 2 * w, CV_8UC1);
+    const int c = segmenter_.params().edge_close, m = w + c;
+    cv::Mat grown = GrowView(&grown_storage_, region.rows + 2 * m, region.cols + 2 * m, CV_8UC1);
     SetZero(&grown);
-    region.copyTo(grown(cv::Rect(w, w, region.cols, region.rows)));
+    region.copyTo(grown(cv::Rect(m, m, region.cols, region.rows)));
+    if (c > 0) SquareClose(c, &grown, &scratch_);
     if (w > 0) SquareDilate(w, &grown, &scratch_);
-    const cv::Point origin = (*hands)[i].bbox.tl() - cv::Point(1 + w, 1 + w);
+    const cv::Point origin = (*hands)[i].bbox.tl() - cv::Point(1 + m, 1 + m);
     for (int y = std::max(0, -origin.y); y < std::min(grown.rows, mask_.rows - origin.y); ++y) {
       const uint8_t* g = grown.ptr<uint8_t>(y);
       const uint8_t* skin = uncut_.ptr<uint8_t>(y + origin.y);
@@ -156,6 +163,14 @@ void HandFeatureExtractor::CutFromSurroundings(const cv::Mat& input, double too_
     }
   }
   FindHands(input, hands);
+  // A cut that parted little from the largest region parted no room from it: only its own
+  // creases, which are better left whole.
+  const double share = segmenter_.params().edge_undo_share;
+  if (share < 1 && uncut_area <= too_big &&
+      (hands->empty() || hands->front().area >= share * uncut_area)) {
+    uncut_.copyTo(mask_);
+    FindHands(input, hands);
+  }
 }
 
 void HandFeatureExtractor::FindHands(const cv::Mat& input, std::vector<Hand>* hands) {

@@ -74,7 +74,8 @@ class HandFeatureExtractor {
   // and the faces.
   void RemoveNotHands(bool background);
   // The edge cut (skin.edge_cut_area): mask_ cut along luminance edges, regions larger
-  // than `too_big` px dropped, the hands kept grown back to their outline; hands found.
+  // than `too_big` px dropped, the hands kept closed and grown back to their outline;
+  // hands found. Undone when the largest hand keeps skin.edge_undo_share of the region.
   void CutFromSurroundings(const cv::Mat& input, double too_big, std::vector<Hand>* hands);
 
   HandFeatureParams params_;

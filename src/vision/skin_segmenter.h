@@ -58,11 +58,17 @@ struct SkinParams {
   // edge_cut_area of the frame (a hand joined to a skin-coloured wall, face or table), skin
   // pixels on a Canny edge of the luminance, grown by edge_width px, are cut from the mask,
   // so the hand is its own region wherever its outline shows in the luminance; the hands
-  // kept then regain their outline (vision/hand_features). A hand alone is left whole: the
-  // creases and touching fingers of a real hand are edges too.
-  double edge_cut_area = 0.35;            // 1: off
+  // kept are closed by edge_close px and regain their outline (vision/hand_features). A
+  // hand alone is left whole: the creases and touching fingers of a real hand are edges
+  // too, so a cut whose largest hand keeps edge_undo_share of the region's area (it parted
+  // no room) is undone, and after the cut only a region larger than edge_drop_area is the
+  // room.
+  double edge_cut_area = 0.15;            // 1: off
   double edge_low = 40, edge_high = 100;  // Canny hysteresis thresholds (L2 gradient)
   int edge_width = 1;
+  double edge_drop_area = 0.35;   // still larger after the cut: the room, dropped
+  int edge_close = 3;             // closing of the hands kept before they grow back, px
+  double edge_undo_share = 0.4;   // a cut whose hand keeps this share of the region is undone
 
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
@@ -104,6 +110,14 @@ struct SkinParams {
     v("edge_low", self.edge_low, RealRange{0, 1000}, "Canny low threshold of the edge cut");
     v("edge_high", self.edge_high, RealRange{0, 1000}, "Canny high threshold of the edge cut");
     v("edge_width", self.edge_width, IntRange{0, 8}, "half-width the edges are grown by, px");
+    v("edge_drop_area", self.edge_drop_area, RealRange{0, 1},
+      "share of the frame a region still covers after the cut to be dropped as the room "
+      "(at least edge_cut_area)");
+    v("edge_close", self.edge_close, IntRange{0, 16},
+      "closing radius of the hands the edge cut keeps before they grow back, px (0: none)");
+    v("edge_undo_share", self.edge_undo_share, RealRange{0, 1},
+      "a cut whose largest hand keeps at least this share of the region's area is undone: it "
+      "parted no room, only the hand's creases (1: never undone)");
   }
   void CheckConsistency(const std::string& section) const;
 };

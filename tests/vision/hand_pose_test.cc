@@ -40,7 +40,9 @@ TEST(HandPose, ExactCorrespondencesGiveTheExactPose) {
   const CameraModel camera = TestCamera();
   std::mt19937 rng(1);
   for (int i = 0; i < 100; ++i) {
-    HandPoseEstimator estimator(Unsmoothed(), model, camera);
+    // The solver alone: the gate rightly refuses to start from a view whose mirrored
+    // solution fits nearly as well (pose 92 of the bundled model: cost ratio 0.12).
+    HandPoseEstimator estimator(SolverAlone(), model, camera);
     cv::Vec3d rvec, tvec;
     RandomPose(&rng, 50, 300 + 4 * i, i % 3 != 0, &rvec, &tvec);
     HandPose pose;
