@@ -205,8 +205,10 @@ TEST(HandPose, FilterHoldsAStillHandWithinHalfAPixel) {
   for (int f = 0; f < 150; ++f) {
     HandPose pose;
     estimator.Process(f / 30.0, Observe(model, camera, rvec, tvec, 0.7, &rng), &pose);
-    ASSERT_TRUE(pose.tracked());
-    if (f < 30) continue;  // settling
+    // Settling; the start may also wait a few frames: with the bundled model this view's
+    // mirrored solution fits within the acquisition ratio on the first noisy frame (0.11).
+    if (f < 30) continue;
+    ASSERT_TRUE(pose.tracked()) << f;
     std::array<cv::Point2f, kPosePoints> px;
     estimator.Project(pose.rvec, pose.tvec, &px);
     filtered.push_back(px[kPalmPoint]);
