@@ -39,14 +39,24 @@ TEST(HandPose, ExactCorrespondencesGiveTheExactPose) {
   const HandModel model = DefaultModel();
   const CameraModel camera = TestCamera();
   std::mt19937 rng(1);
+  const HandPoseParams gated = Unsmoothed();
   for (int i = 0; i < 100; ++i) {
-    // The solver alone: the gate rightly refuses to start from a view whose mirrored
-    // solution fits nearly as well (pose 92 of the bundled model: cost ratio 0.12).
     HandPoseEstimator estimator(SolverAlone(), model, camera);
+    HandPoseEstimator gated_estimator(gated, model, camera);
     cv::Vec3d rvec, tvec;
     RandomPose(&rng, 50, 300 + 4 * i, i % 3 != 0, &rvec, &tvec);
+    const PoseObservation observation = Observe(model, camera, rvec, tvec, 0, &rng);
+    // With the gate, a start is refused only where the mirrored solution fits within the
+    // acquisition ratio (pose 92 of the bundled model: cost ratio 0.12), and is exact else.
+    HandPose gated_pose;
+    gated_estimator.Process(0, observation, &gated_pose);
+    if (gated_pose.tracked())
+      EXPECT_LT(RotationErrorDeg(gated_pose.rvec, rvec), 1e-3) << i;
+    else
+      EXPECT_GT(gated_pose.mirror_ratio, gated.acquire_mirror_ratio) << i;
+    // The solver alone is exact on every view.
     HandPose pose;
-    estimator.Process(0, Observe(model, camera, rvec, tvec, 0, &rng), &pose);
+    estimator.Process(0, observation, &pose);
     ASSERT_TRUE(pose.tracked()) << i;
     EXPECT_LT(RotationErrorDeg(pose.rvec, rvec), 1e-3) << i;
     EXPECT_LT(cv::norm(pose.tvec - tvec), 1e-3) << i;
