@@ -106,6 +106,7 @@ find_package(TinyGLTF REQUIRED)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 add_library(handar_render STATIC
   render/camera.cc
+  render/contact_shadow.cc
   render/gl_api.cc
   render/gl_mesh.cc
   render/gl_texture.cc

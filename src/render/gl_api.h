@@ -71,7 +71,18 @@ namespace handar::gl {
   X(PFNGLTEXSUBIMAGE2DPROC, TexSubImage2D)                     \
   X(PFNGLTEXPARAMETERIPROC, TexParameteri)                     \
   X(PFNGLGENERATEMIPMAPPROC, GenerateMipmap)                   \
-  X(PFNGLACTIVETEXTUREPROC, ActiveTexture)
+  X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                     \
+  X(PFNGLSCISSORPROC, Scissor)                                 \
+  X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                 \
+  X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer)                 \
+  X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)           \
+  X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, FramebufferRenderbuffer) \
+  X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus)   \
+  X(PFNGLGENRENDERBUFFERSPROC, GenRenderbuffers)               \
+  X(PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer)               \
+  X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers)         \
+  X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, RenderbufferStorageMultisample) \
+  X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)
 
 #define HANDAR_GL_DECLARE(type, name) extern type name;
 HANDAR_GL_FUNCTIONS(HANDAR_GL_DECLARE)

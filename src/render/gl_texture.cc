@@ -9,24 +9,28 @@ GlTexture::~GlTexture() {
 }
 
 void GlTexture::Upload(const cv::Mat& image, const TextureParams& params) {
-  if (image.empty() || image.depth() != CV_8U || image.channels() == 2 || image.channels() > 4)
-    throw RuntimeFailure("render: textures must be 8-bit grey, BGR or RGBA images");
+  const bool real = image.type() == CV_32FC1;
+  if (image.empty() ||
+      (!real && (image.depth() != CV_8U || image.channels() == 2 || image.channels() > 4)))
+    throw RuntimeFailure("render: textures must be 8-bit grey, BGR or RGBA images or 32-bit floats");
   const cv::Mat pixels = image.isContinuous() ? image : image.clone();
   static const GLenum kFormats[] = {0, GL_RED, 0, GL_BGR, GL_RGBA};
   const GLenum format =
       params.bgra && pixels.channels() == 4 ? GL_BGRA : kFormats[pixels.channels()];
+  const GLenum type = real ? GL_FLOAT : GL_UNSIGNED_BYTE;
   if (!id_) gl::GenTextures(1, &id_);
   gl::BindTexture(GL_TEXTURE_2D, id_);
   gl::PixelStorei(GL_UNPACK_ALIGNMENT, 1);
   if (pixels.size() == size_ && pixels.type() == type_ && params.srgb == srgb_) {
-    gl::TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, pixels.cols, pixels.rows, format, GL_UNSIGNED_BYTE,
+    gl::TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, pixels.cols, pixels.rows, format, type,
                       pixels.data);
   } else {
-    const GLint internal = pixels.channels() == 1 ? GL_R8
+    const GLint internal = real                    ? GL_R32F
+                           : pixels.channels() == 1 ? GL_R8
                            : params.srgb ? (pixels.channels() == 4 ? GL_SRGB8_ALPHA8 : GL_SRGB8)
                                          : (pixels.channels() == 4 ? GL_RGBA8 : GL_RGB8);
-    gl::TexImage2D(GL_TEXTURE_2D, 0, internal, pixels.cols, pixels.rows, 0, format,
-                   GL_UNSIGNED_BYTE, pixels.data);
+    gl::TexImage2D(GL_TEXTURE_2D, 0, internal, pixels.cols, pixels.rows, 0, format, type,
+                   pixels.data);
     size_ = pixels.size();
     type_ = pixels.type();
     srgb_ = params.srgb;

@@ -22,7 +22,8 @@ class GlTexture {
   GlTexture(const GlTexture&) = delete;
   GlTexture& operator=(const GlTexture&) = delete;
 
-  // Uploads `image` (CV_8UC1 red, CV_8UC3 BGR or CV_8UC4 RGBA / BGRA; row 0 becomes t = 0),
+  // Uploads `image` (CV_8UC1 red, CV_8UC3 BGR, CV_8UC4 RGBA / BGRA or CV_32FC1 red as
+  // floats; row 0 becomes t = 0),
   // reusing the storage when size and format are unchanged; builds mipmaps when the
   // minification filter samples them.
   void Upload(const cv::Mat& image, const TextureParams& params);

@@ -91,4 +91,13 @@ void GpuModel::BindMaterial(int index, bool has_tangents, const DefaultTextures&
   }
 }
 
+const GpuModel::ContactShadow& GpuModel::contact_shadow(const ModelPose& pose) const {
+  if (!shadow_) {
+    shadow_ = std::make_unique<ContactShadow>();
+    shadow_->image = MakeContactShadow(model_, pose);
+    if (!shadow_->image.rgba.empty()) shadow_->texture.Upload(shadow_->image.rgba, TextureParams{});
+  }
+  return *shadow_;
+}
+
 }  // namespace handar

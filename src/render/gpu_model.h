@@ -6,9 +6,11 @@
 #include <memory>
 #include <vector>
 
+#include "render/contact_shadow.h"
 #include "render/gl_mesh.h"
 #include "render/gl_texture.h"
 #include "render/gltf_model.h"
+#include "render/model_pose.h"
 #include "render/shader_program.h"
 
 namespace handar {
@@ -35,6 +37,14 @@ class GpuModel {
   void BindMaterial(int material, bool has_tangents, const DefaultTextures& defaults,
                     ShaderProgram* program) const;
 
+  struct ContactShadow {
+    ContactShadowImage image;
+    GlTexture texture;
+  };
+  // The model's contact shadow, made in `pose` and uploaded on first use, then kept (a
+  // re-posed model keeps the shadow of its first pose).
+  const ContactShadow& contact_shadow(const ModelPose& pose) const;
+
  private:
   const GlTexture& Texture(const TextureSlot& slot, bool srgb, const DefaultTextures& d) const;
 
@@ -42,6 +52,7 @@ class GpuModel {
   std::vector<std::vector<std::unique_ptr<GlMesh>>> meshes_;
   std::vector<int> drawn_nodes_;
   mutable std::vector<std::unique_ptr<GlTexture>> linear_, srgb_;  // uploaded on first use
+  mutable std::unique_ptr<ContactShadow> shadow_;                    // made on first use
 };
 
 }  // namespace handar

@@ -37,6 +37,68 @@ struct DrawItem {
   float opacity;
 };
 
+struct ShadowItem {
+  const GpuModel::ContactShadow* shadow;
+  glm::mat4 model_view;
+  float strength;
+};
+
+// A multisampled colour and depth target of one size, resolved into the context's
+// framebuffer (0).
+class MultisampleTarget {
+ public:
+  ~MultisampleTarget() { Release(); }
+  // Binds the target for drawing, (re)made for `size` and `samples`.
+  void Bind(cv::Size size, int samples) {
+    if (size != size_ || samples != samples_) Make(size, samples);
+    gl::BindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+  }
+  // Resolves `buffers` (GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT) into framebuffer 0 and
+  // leaves framebuffer 0 bound.
+  void Resolve(GLbitfield buffers) {
+    gl::BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
+    gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    gl::BlitFramebuffer(0, 0, size_.width, size_.height, 0, 0, size_.width, size_.height, buffers,
+                        GL_NEAREST);
+    gl::BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl::CheckError("resolving the multisampled frame");
+  }
+
+ private:
+  void Make(cv::Size size, int samples) {
+    Release();
+    gl::GenFramebuffers(1, &framebuffer_);
+    gl::GenRenderbuffers(2, renderbuffers_);
+    gl::BindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    const GLenum formats[] = {GL_RGBA8, GL_DEPTH24_STENCIL8};
+    const GLenum attachments[] = {GL_COLOR_ATTACHMENT0, GL_DEPTH_STENCIL_ATTACHMENT};
+    for (int k = 0; k < 2; ++k) {
+      gl::BindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[k]);
+      gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, formats[k], size.width,
+                                         size.height);
+      gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, attachments[k], GL_RENDERBUFFER,
+                                  renderbuffers_[k]);
+    }
+    if (gl::CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw RuntimeFailure("render: the driver cannot make a " + std::to_string(samples) +
+                           "x multisampled framebuffer");
+    gl::CheckError("making the multisampled framebuffer");
+    size_ = size;
+    samples_ = samples;
+  }
+  void Release() {
+    if (framebuffer_) gl::DeleteFramebuffers(1, &framebuffer_);
+    if (renderbuffers_[0]) gl::DeleteRenderbuffers(2, renderbuffers_);
+    framebuffer_ = 0;
+    renderbuffers_[0] = renderbuffers_[1] = 0;
+    size_ = cv::Size();
+  }
+
+  GLuint framebuffer_ = 0, renderbuffers_[2] = {0, 0};
+  cv::Size size_;
+  int samples_ = 0;
+};
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -44,7 +106,8 @@ struct Renderer::Impl {
       : pbr(dir + "/pbr.vert", dir + "/pbr.frag"),
         background(dir + "/fullscreen.vert", dir + "/textured.frag"),
         widget(dir + "/widget.vert", dir + "/textured.frag"),
-        overlay(dir + "/overlay.vert", dir + "/overlay.frag") {
+        overlay(dir + "/overlay.vert", dir + "/overlay.frag"),
+        occluder(dir + "/fullscreen.vert", dir + "/occluder.frag") {
     fullscreen.set_vertex_count(3);
     const float corners[] = {-0.5f, -0.5f, 0, 0.5f, -0.5f, 0, 0.5f,  0.5f, 0,
                              -0.5f, -0.5f, 0, 0.5f, 0.5f,  0, -0.5f, 0.5f, 0};
@@ -54,14 +117,23 @@ struct Renderer::Impl {
     glyphs.Upload(GlyphAtlas::Default().coverage(), TextureParams{});
   }
 
+  void DrawShadows();
   void DrawItems();
+  void DrawOccluder();
   void DrawWidgets();
   void DrawImageOverlays();
+  // The window rectangle that holds every queued model and shadow; the viewport when
+  // one cannot be bounded (skinned, or reaching behind the camera).
+  cv::Rect DrawnBounds() const;
 
-  ShaderProgram pbr, background, widget, overlay;
+  ShaderProgram pbr, background, widget, overlay, occluder;
   DefaultTextures defaults;
   GlMesh fullscreen, widget_quad, overlay_mesh;
-  GlTexture background_texture, glyphs;
+  GlTexture background_texture, glyphs, occluder_depth, occluder_coverage;
+  bool has_background = false, has_occluder = false;
+  int msaa_samples = 0;
+  MultisampleTarget multisample;
+  std::vector<ShadowItem> shadows;
   cv::Mat background_bgra;  // upload scratch, reused frame to frame
   std::map<std::string, std::unique_ptr<GlTexture>> widget_faces;
   glm::mat4 projection{1.0f};
@@ -78,8 +150,16 @@ Renderer::Renderer(RenderContext* context, const Options& options) : context_(co
   context_->MakeCurrent();
   impl_ =
       std::make_unique<Impl>(options.shader_dir.empty() ? DataPath("shaders") : options.shader_dir);
+  if (options.msaa_samples > 1) {
+    GLint most = 0;
+    gl::GetIntegerv(GL_MAX_SAMPLES, &most);
+    impl_->msaa_samples = std::min(options.msaa_samples, static_cast<int>(most));
+    if (impl_->msaa_samples < 2) impl_->msaa_samples = 0;
+  }
   SetCamera(CameraIntrinsics{}, 0.01, 100);
 }
+
+int Renderer::msaa_samples() const { return impl_->msaa_samples; }
 
 Renderer::~Renderer() = default;
 
@@ -102,6 +182,10 @@ void Renderer::BeginFrame(const cv::Mat& background) {
   impl_->items.clear();
   impl_->widgets.clear();
   impl_->overlay_vertices.clear();
+  impl_->shadows.clear();
+  impl_->has_occluder = false;
+  impl_->has_background = !background.empty();
+  if (impl_->msaa_samples > 0) impl_->multisample.Bind(impl_->viewport, impl_->msaa_samples);
   gl::Viewport(0, 0, impl_->viewport.width, impl_->viewport.height);
   gl::DepthMask(GL_TRUE);
   gl::ClearColor(0, 0, 0, 1);
@@ -152,6 +236,33 @@ void Renderer::DrawModel(const GpuModel& gpu, const ModelPose& pose,
       impl_->items.push_back(std::move(item));
     }
   }
+}
+
+void Renderer::DrawContactShadow(const GpuModel& gpu, const ModelPose& pose,
+                                 const cv::Matx44d& model_to_camera, float strength) {
+  const GpuModel::ContactShadow& shadow = gpu.contact_shadow(pose);
+  if (shadow.image.rgba.empty() || strength <= 0) return;
+  const ContactShadowImage& s = shadow.image;
+  // The unit quad's corners (±0.5, ±0.5, 0) onto the base plane: x → x, y → z. It lies a
+  // hair below the base so the model's own lowest faces win the depth test.
+  const float below = 0.002f * std::max(s.x1 - s.x0, s.z1 - s.z0);
+  const glm::mat4 quad(glm::vec4(s.x1 - s.x0, 0, 0, 0), glm::vec4(0, 0, s.z1 - s.z0, 0),
+                       glm::vec4(0, 1, 0, 0),
+                       glm::vec4(0.5f * (s.x0 + s.x1), s.base_y - below, 0.5f * (s.z0 + s.z1), 1));
+  impl_->shadows.push_back({&shadow, OpenCvToGlCamera() * ToGlm(model_to_camera) * quad,
+                            std::clamp(strength, 0.0f, 1.0f)});
+}
+
+void Renderer::SetOccluder(const cv::Mat& depth, const cv::Mat& coverage) {
+  if (depth.type() != CV_32FC1 || coverage.type() != CV_8UC1 || depth.size() != impl_->viewport ||
+      coverage.size() != impl_->viewport)
+    throw InputError("render: the occluder needs a CV_32F depth and a CV_8U coverage of the "
+                     "framebuffer's size");
+  TextureParams params;
+  params.min_filter = params.mag_filter = GL_NEAREST;
+  impl_->occluder_depth.Upload(depth, params);
+  impl_->occluder_coverage.Upload(coverage, params);
+  impl_->has_occluder = true;
 }
 
 void Renderer::DrawOverlay(const Overlay& overlay) {
@@ -206,6 +317,85 @@ void Renderer::Impl::DrawItems() {
     mesh.Draw();
   }
   gl::FrontFace(GL_CCW);
+  gl::DepthMask(GL_TRUE);
+}
+
+void Renderer::Impl::DrawShadows() {
+  if (shadows.empty()) return;
+  // Written into the depth buffer: the palm the shadow falls on (an occluder just
+  // behind the base plane) must not draw over it.
+  gl::Enable(GL_DEPTH_TEST);
+  gl::DepthFunc(GL_LESS);
+  gl::DepthMask(GL_TRUE);
+  gl::Enable(GL_BLEND);
+  gl::Disable(GL_CULL_FACE);
+  gl::BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  widget.Use();
+  widget.Set("u_texture", 0);
+  for (const ShadowItem& s : shadows) {
+    widget.Set("u_model_view_projection", projection * s.model_view);
+    widget.Set("u_tint", glm::vec4(1, 1, 1, s.strength));
+    s.shadow->texture.Bind(0);
+    widget_quad.Draw();
+  }
+}
+
+cv::Rect Renderer::Impl::DrawnBounds() const {
+  const cv::Rect all(0, 0, viewport.width, viewport.height);
+  float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+  const auto add = [&](const glm::mat4& model_view, const glm::vec3& lo, const glm::vec3& hi) {
+    for (int k = 0; k < 8; ++k) {
+      const glm::vec4 corner((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z,
+                             1.0f);
+      const glm::vec4 clip = projection * model_view * corner;
+      if (clip.w <= static_cast<float>(near)) return false;
+      const float x = (clip.x / clip.w * 0.5f + 0.5f) * viewport.width;
+      const float y = (clip.y / clip.w * 0.5f + 0.5f) * viewport.height;
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+    return true;
+  };
+  for (const DrawItem& item : items) {
+    const GltfPrimitive& p = item.model->model()
+                                 .meshes[static_cast<size_t>(item.mesh)]
+                                 .primitives[static_cast<size_t>(item.primitive)];
+    if (!item.joints.empty() || !add(item.model_view, p.min, p.max)) return all;
+  }
+  for (const ShadowItem& s : shadows)
+    if (!add(s.model_view, glm::vec3(-0.5f, -0.5f, 0), glm::vec3(0.5f, 0.5f, 0))) return all;
+  if (x1 < x0) return cv::Rect();
+  // GL window coordinates: rows from the bottom, as glScissor takes them.
+  const cv::Rect box(cv::Point(static_cast<int>(std::floor(x0)) - 1,
+                               static_cast<int>(std::floor(y0)) - 1),
+                     cv::Point(static_cast<int>(std::ceil(x1)) + 2,
+                               static_cast<int>(std::ceil(y1)) + 2));
+  return box & all;
+}
+
+void Renderer::Impl::DrawOccluder() {
+  if (!has_occluder || (items.empty() && shadows.empty())) return;
+  const cv::Rect box = DrawnBounds();
+  if (box.empty()) return;
+  gl::Enable(GL_SCISSOR_TEST);
+  gl::Scissor(box.x, box.y, box.width, box.height);
+  gl::Enable(GL_DEPTH_TEST);
+  gl::DepthFunc(GL_LESS);
+  gl::DepthMask(GL_FALSE);
+  gl::Disable(GL_CULL_FACE);
+  gl::Enable(GL_BLEND);
+  gl::BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  occluder.Use();
+  background_texture.Bind(0);
+  occluder_depth.Bind(1);
+  occluder_coverage.Bind(2);
+  occluder.Set("u_frame", 0);
+  occluder.Set("u_depth", 1);
+  occluder.Set("u_coverage", 2);
+  occluder.Set("u_frame_weight", has_background ? 1.0f : 0.0f);
+  // Window depth of a distance z along the axis: f/(f-n) - f n / ((f-n) z).
+  occluder.Set("u_depth_scale", glm::vec2(far / (far - near), far * near / (far - near)));
+  fullscreen.Draw();
+  gl::Disable(GL_SCISSOR_TEST);
   gl::DepthMask(GL_TRUE);
 }
 
@@ -267,18 +457,24 @@ void Renderer::Impl::DrawImageOverlays() {
 
 void Renderer::EndFrame() {
   context_->MakeCurrent();
+  impl_->DrawShadows();
   impl_->DrawItems();
+  impl_->DrawOccluder();
   impl_->DrawWidgets();
   impl_->DrawImageOverlays();
   impl_->items.clear();
   impl_->widgets.clear();
   impl_->overlay_vertices.clear();
+  impl_->shadows.clear();
   gl::CheckError("drawing the frame");
+  // Colour only: the depth is resolved when it is read.
+  if (impl_->msaa_samples > 0) impl_->multisample.Resolve(GL_COLOR_BUFFER_BIT);
 }
 
 void Renderer::ReadColor(cv::Mat* bgr) { context_->ReadColor(bgr); }
 
 void Renderer::ReadDepth(cv::Mat* metric_depth) {
+  if (impl_->msaa_samples > 0) impl_->multisample.Resolve(GL_DEPTH_BUFFER_BIT);
   cv::Mat window;
   context_->ReadDepth(&window);
   LinearizeDepth(window, impl_->near, impl_->far, metric_depth);

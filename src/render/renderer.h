@@ -31,11 +31,17 @@ struct LightParams {
 
 class GpuModel;  // a model's GL copy, made by Renderer::Upload
 
+struct RendererOptions {
+  std::string shader_dir;  // empty: shaders/ under the data root
+  // Samples per pixel of multisampled anti-aliasing: 0 or 1 draw straight into the
+  // context's framebuffer; 2 and more draw into a multisampled framebuffer object that
+  // EndFrame resolves into it (either backend). Above the driver's limit: the limit.
+  int msaa_samples = 0;
+};
+
 class Renderer {
  public:
-  struct Options {
-    std::string shader_dir;  // empty: shaders/ under the data root
-  };
+  using Options = RendererOptions;
   // Makes `context` current and builds the shader programs; `context` must outlive
   // the renderer. A missing or broken shader file is an InputError naming it.
   explicit Renderer(RenderContext* context, const Options& options = Options());
@@ -58,6 +64,17 @@ class Renderer {
   // behind it (a model fading out).
   void DrawModel(const GpuModel& model, const ModelPose& pose, const cv::Matx44d& model_to_camera,
                  float opacity = 1.0f);
+  // Queues a soft contact shadow of `model` on the plane of its base (its lowest y, glTF
+  // up; render/contact_shadow.h), `strength` 0-1 its darkness, drawn under the models.
+  void DrawContactShadow(const GpuModel& model, const ModelPose& pose,
+                         const cv::Matx44d& model_to_camera, float strength);
+  // What the camera frame shows in front of the models, for this frame (after
+  // BeginFrame): per pixel its distance along the optical axis in the units of
+  // SetCamera's clip planes (CV_32F, 0: nothing) and its coverage (CV_8U, 255 opaque,
+  // less at soft edges), both of the framebuffer's size. Where a covered pixel is nearer
+  // than the model or shadow drawn there, the background frame shows again, blended by
+  // the coverage. Widgets and image overlays are not occluded.
+  void SetOccluder(const cv::Mat& depth, const cv::Mat& coverage);
   // Queues widgets (with depth) and image-space overlays (on top) of `overlay`.
   void DrawOverlay(const Overlay& overlay);
   // Draws what was queued; the frame can then be read or presented.
@@ -69,6 +86,8 @@ class Renderer {
   void ReadDepth(cv::Mat* metric_depth);
 
   RenderContext& context() { return *context_; }
+  // Samples per pixel in use (0: no multisampling).
+  int msaa_samples() const;
 
  private:
   struct Impl;

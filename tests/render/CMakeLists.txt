@@ -6,6 +6,7 @@ add_executable(handar_render_tests
   gltf_model_test.cc
   material_test.cc
   model_pose_test.cc
+  occlusion_test.cc
   renderer_test.cc
   test_scenes.cc)
 target_link_libraries(handar_render_tests PRIVATE handar_render handar_models GTest::gtest
