@@ -142,6 +142,7 @@ add_library(handar_scenes STATIC
   synth/background_pool.cc
   synth/hand_composite.cc
   synth/hand_pose.cc
+  synth/palm_relief.cc
   synth/scene_generator.cc
   synth/scene_models.cc
   synth/scene_truth.cc
@@ -178,6 +179,7 @@ add_library(handar_app STATIC
   app/cmd_pose.cc
   app/cmd_calibrate.cc
   app/cmd_replay.cc
+  app/cmd_eval_occlusion.cc
   app/cmd_eval_pose.cc
   app/cmd_eval_gestures.cc
   app/cmd_eval_hands.cc
@@ -196,6 +198,7 @@ add_library(handar_app STATIC
   app/command_mapper.cc
   app/ar_pipeline.cc
   app/ar_view.cc
+  app/hand_occluder.cc
   app/events.cc
   app/ar_session.cc
   app/live_loop.cc

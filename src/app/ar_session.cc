@@ -148,7 +148,8 @@ ReplayOutcome RunReplayLoop(FrameSource& source, const std::string& thermal_dir,
   const std::unique_ptr<RenderContext> context = CreateOsmesaContext(camera.image_size);
   std::vector<std::string> models = inputs.models;
   if (models.empty()) models.push_back(DataPath("assets/models/teapot.glb"));
-  ArView view(context.get(), camera, models, inputs.model_size_mm);
+  ArView view(context.get(), camera, models, inputs.model_size_mm, config.render,
+              config.occlusion);
 
   fs::create_directories(out_dir);
   ReplayOutcome outcome;

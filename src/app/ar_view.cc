@@ -27,11 +27,25 @@ cv::Matx44d ModelOnPalm(const GltfModel& model, double size_mm) {
                      0, 0, 0, 1);
 }
 
+namespace {
+
+RendererOptions WithSamples(int samples) {
+  RendererOptions options;
+  options.msaa_samples = samples;
+  return options;
+}
+
+}  // namespace
+
 ArView::ArView(RenderContext* context, const CameraModel& camera,
-               const std::vector<std::string>& models, double model_size_mm)
-    : renderer_(context),
+               const std::vector<std::string>& models, double model_size_mm,
+               const RenderParams& render, const HandOccluderParams& occlusion)
+    : renderer_(context, WithSamples(render.msaa_samples)),
+      camera_(camera),
       intrinsics_{camera.fx(), camera.fy(), camera.cx(), camera.cy(), camera.image_size.width,
                   camera.image_size.height},
+      render_(render),
+      occluder_(occlusion, MakePalmRelief(HandSide::kLeft)),
       widget_view_(intrinsics_) {
   renderer_.SetCamera(intrinsics_, 10, 10000);  // mm
   for (const std::string& path : models) {
@@ -60,9 +74,22 @@ void ArView::Draw(const cv::Mat& frame, const ArPipeline& pipeline, const ViewOp
   const HandPose& pose = pipeline.pose();
   if (pose.drawn() && pose.opacity > 0) {  // a held pose fades out across the hold
     const LoadedModel& m = models_[current_];
+    // The model stands on the palm's skin, palm_surface_mm above the hand frame's origin.
+    const cv::Matx44d hand_to_camera =
+        PoseMatrix(pose.rvec, pose.tvec) * PoseMatrix({0, 0, 0}, {0, 0, render_.palm_surface_mm});
+    occluder_.Build(pipeline.hands(), pipeline.marker_hand(),
+                    HandOccluder::Plane{pose.rvec, pose.tvec, render_.palm_surface_mm, pose.tracked()},
+                    camera_);
+    renderer_.SetOccluder(occluder_.depth(), occluder_.coverage());
+    if (render_.contact_shadow > 0) {
+      // The shadow of the model at its scale and offset, unturned: it stays on the palm.
+      ModelTransform flat = pipeline.model_transform();
+      flat.rotation = cv::Matx33d::eye();
+      renderer_.DrawContactShadow(*m.gpu, *m.pose, hand_to_camera * flat.Matrix() * m.on_palm,
+                                  static_cast<float>(render_.contact_shadow * pose.opacity));
+    }
     renderer_.DrawModel(*m.gpu, *m.pose,
-                        PoseMatrix(pose.rvec, pose.tvec) * pipeline.model_transform().Matrix() *
-                            m.on_palm,
+                        hand_to_camera * pipeline.model_transform().Matrix() * m.on_palm,
                         static_cast<float>(pose.opacity));
   }
   overlay_.Clear();

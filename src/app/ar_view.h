@@ -2,7 +2,10 @@
 // camera frame (optionally with the skin mask tinted in), the current model standing on
 // the marker hand with the hand mouse's transform, the widgets (on the located surface,
 // else a corner panel; app/widget_view.h) with recent presses lit, debug overlays
-// (contours, fingertips with their finger names, axes) and the HUD.
+// (contours, fingertips with their finger names, axes) and the HUD. The hands hide the
+// model where they are nearer to the camera (app/hand_occluder.h), the model casts a
+// contact shadow on the palm and edges are multisampled (config sections "render" and
+// "occlusion").
 #pragma once
 
 #include <memory>
@@ -10,6 +13,8 @@
 #include <vector>
 
 #include "app/ar_pipeline.h"
+#include "app/hand_occluder.h"
+#include "app/render_params.h"
 #include "app/widget_view.h"
 #include "render/renderer.h"
 
@@ -34,7 +39,8 @@ class ArView {
  public:
   // models: glTF files (at least one), switched with NextModel.
   ArView(RenderContext* context, const CameraModel& camera, const std::vector<std::string>& models,
-         double model_size_mm);
+         double model_size_mm, const RenderParams& render = RenderParams(),
+         const HandOccluderParams& occlusion = HandOccluderParams());
 
   // Draws the frame into the context (not presented).
   void Draw(const cv::Mat& frame, const ArPipeline& pipeline, const ViewOptions& options,
@@ -55,7 +61,10 @@ class ArView {
   void AddHud(const ArPipeline& pipeline, const HudFigures& hud);
 
   Renderer renderer_;
+  CameraModel camera_;
   CameraIntrinsics intrinsics_;
+  RenderParams render_;
+  HandOccluder occluder_;
   std::vector<LoadedModel> models_;
   size_t current_ = 0;
   Overlay overlay_;

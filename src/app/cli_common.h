@@ -53,6 +53,7 @@ void AddReplayCommand(CLI::App& app, int* exit_code);
 void AddEvalPoseCommand(CLI::App& app, int* exit_code);
 void AddEvalHandsCommand(CLI::App& app, int* exit_code);
 void AddEvalGesturesCommand(CLI::App& app, int* exit_code);
+void AddEvalOcclusionCommand(CLI::App& app, int* exit_code);
 
 // --hand-model FILE, defaulting to the bundled hand model.
 void AddHandModelOption(CLI::App* command, std::string* path);

@@ -74,7 +74,7 @@ SynthParams Params(const SynthOptions& o, const Config& config) {
   }
   p.backgrounds = ResolveBackgrounds(o.backgrounds);
   if (o.frames < 1) throw InputError("synth: --frames must be at least 1");
-  if (p.marker && p.gesture.size() && p.sequence != "two-hands")
+  if (p.marker && p.gesture.size() && p.sequence != "two-hands" && p.sequence != "in-front")
     throw InputError(
         "synth: --marker needs the left hand: use it without --gesture or with "
         "--sequence two-hands");
@@ -127,7 +127,7 @@ void AddSynthCommand(CLI::App& app, int* exit_code) {
                       "(no-command shapes, labelled null) or cycle (one command after another "
                       "every 1.5 s); default: the left marker hand");
   command->add_option("--sequence", options->sequence,
-                      "smooth|static|fast|flip|leave|two-hands (default smooth)");
+                      "smooth|static|fast|flip|leave|two-hands|in-front (default smooth)");
   command->add_option(
       "--background", options->backgrounds,
       "background photo(s) or folder(s) of photos, one picked by the seed (default: "

@@ -9,6 +9,8 @@
 #include "contacts/contact_mapper.h"
 #include "contacts/warm_regions.h"
 #include "app/command_mapper.h"
+#include "app/hand_occluder.h"
+#include "app/render_params.h"
 #include "gesture/gesture_classifier.h"
 #include "gesture/hand_template.h"
 #include "io/capture_params.h"
@@ -36,6 +38,8 @@ struct Config {
   WarmRegionParams contact_regions;
   ContactParams contacts;
   CommandMapperParams commands;
+  RenderParams render;
+  HandOccluderParams occlusion;
 };
 
 // Visits (section name, Params&) for every section of the config, in file order.
@@ -61,6 +65,8 @@ void ForEachSection(Self& config, F&& f) {
   f("contact_regions", config.contact_regions);
   f("contacts", config.contacts);
   f("commands", config.commands);
+  f("render", config.render);
+  f("occlusion", config.occlusion);
 }
 
 Config LoadConfig(const std::string& path);  // throws InputError

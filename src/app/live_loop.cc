@@ -225,7 +225,8 @@ ReplayOutcome RunLive(const LiveOptions& options, const Config& config) {
   if (models.empty())
     for (const char* m : {"assets/models/teapot.glb", "assets/models/generic-hand-right.glb"})
       models.push_back(DataPath(m));
-  ArView view(context.get(), model, models, options.inputs.model_size_mm);
+  ArView view(context.get(), model, models, options.inputs.model_size_mm, config.render,
+              config.occlusion);
 
   ReplayOutcome outcome;
   EventFanout events;

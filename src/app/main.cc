@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   handar::AddPoseCommand(app, &exit_code);
   handar::AddReplayCommand(app, &exit_code);
   handar::AddEvalPoseCommand(app, &exit_code);
+  handar::AddEvalOcclusionCommand(app, &exit_code);
   handar::AddEvalHandsCommand(app, &exit_code);
   handar::AddEvalGesturesCommand(app, &exit_code);
   handar::AddTouchCommand(app, &exit_code);

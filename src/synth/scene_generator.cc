@@ -110,6 +110,7 @@ struct SceneGenerator::Impl {
   void DrawRunConstants();
   double Time(int frame) const { return frame / params.fps; }
   Placement Place(int hand, int hands_in_scene, double s) const;
+  Placement PlaceInFront(int hand, double s) const;
   void Shape(HandSide side, double s, HandState* state) const;
   std::vector<HandState> States(double s) const;
   void Draw(const std::vector<HandState>& states, bool with_marker, const cv::Mat& bg);
@@ -216,6 +217,36 @@ Placement SceneGenerator::Impl::Place(int hand, int hands_in_scene, double s) co
   return p;
 }
 
+// in-front: the left hand near the middle of the image, palm toward the camera; the right
+// hand at 55-65 % of its distance, sweeping across the image in front of it every 4 s.
+Placement SceneGenerator::Impl::PlaceInFront(int hand, double s) const {
+  const auto wave = [&](int k) {
+    return synth_random::Wave(seed, static_cast<uint64_t>(hand) * 16 + k, s, 4, 12);
+  };
+  const double mid = (params.distance_min_mm + params.distance_max_mm) / 2;
+  const double half = (params.distance_max_mm - params.distance_min_mm) / 4;
+  const double z_left = mid + half * synth_random::Wave(seed, 3, s, 4, 12);
+  const double w = camera.width, h = camera.height;
+  const double tilt = std::min(params.tilt_max_deg, 25.0);
+  double inplane = std::min(params.inplane_max_deg, 20.0) * wave(0);
+  double u = camera.cx + 0.08 * w * synth_random::Wave(seed, 4, s, 4, 12);
+  double v = camera.cy + 0.1 * h + 0.06 * h * synth_random::Wave(seed, 5, s, 4, 12);
+  double z = z_left;
+  if (hand == 1) {
+    z = z_left * (0.6 + 0.05 * wave(3));
+    // Across the left hand's palm, from beyond the left border to beyond the right one.
+    u += 0.75 * w * std::sin(2 * M_PI * s / 4 + Uniform(Hash(seed, kPlacement, 7), 0, 2 * M_PI));
+    v += 0.12 * h * wave(5) - 0.05 * h;
+    inplane = -15 + 10 * wave(0);
+  }
+  const cv::Matx33d facing(1, 0, 0, 0, -1, 0, 0, 0, -1);
+  Placement p;
+  p.rotation = Rotation({0, 0, 1}, inplane) * Rotation({1, 0, 0}, tilt * wave(1)) *
+               Rotation({0, 1, 0}, tilt * wave(2)) * facing;
+  p.translation = cv::Vec3d((u - camera.cx) * z / camera.fx, (v - camera.cy) * z / camera.fy, z);
+  return p;
+}
+
 // The shape of the hand of `side` at time `s` (state->shape, pose and gesture).
 void SceneGenerator::Impl::Shape(HandSide side, double s, HandState* state) const {
   if (side == HandSide::kLeft) {  // the marker: one exact shape, the pose model's
@@ -268,7 +299,7 @@ void SceneGenerator::Impl::Shape(HandSide side, double s, HandState* state) cons
 
 std::vector<HandState> SceneGenerator::Impl::States(double s) const {
   std::vector<HandSide> sides;
-  if (sequence == "two-hands")
+  if (sequence == "two-hands" || sequence == "in-front")
     sides = {HandSide::kLeft, HandSide::kRight};
   else
     sides = {params.gesture.empty() ? HandSide::kLeft : HandSide::kRight};
@@ -276,7 +307,9 @@ std::vector<HandState> SceneGenerator::Impl::States(double s) const {
   for (size_t i = 0; i < sides.size(); ++i) {
     states[i].side = sides[i];
     Shape(sides[i], s, &states[i]);
-    states[i].placement = Place(static_cast<int>(i), static_cast<int>(sides.size()), s);
+    states[i].placement = sequence == "in-front"
+                              ? PlaceInFront(static_cast<int>(i), s)
+                              : Place(static_cast<int>(i), static_cast<int>(sides.size()), s);
   }
   return states;
 }
@@ -385,6 +418,17 @@ cv::Rect2d SceneGenerator::PhotoToFrame(const cv::Rect2d& box) const {
 
 std::vector<cv::Rect> SceneGenerator::PhotoBoxesInFrame(const std::vector<cv::Rect>& boxes) const {
   return impl_->photo_view.BoxesInView(boxes);
+}
+
+void SceneGenerator::RenderHandDepths(int frame, std::vector<cv::Mat>* depths) {
+  if (frame < 0) throw InputError("synth: frame index must not be negative");
+  Impl& m = *impl_;
+  const std::vector<HandState> states = m.States(m.Time(frame));
+  depths->resize(states.size());
+  for (size_t i = 0; i < states.size(); ++i) {
+    m.Draw({states[i]}, false, cv::Mat());
+    m.renderer->ReadDepth(&(*depths)[i]);
+  }
 }
 
 void SceneGenerator::Render(int frame, cv::Mat* bgr, cv::Mat* mask, FrameTruth* truth) {

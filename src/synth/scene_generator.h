@@ -13,7 +13,9 @@
 //  fast       the smooth trajectory three and a half times faster, with motion blur;
 //  flip       the hand turns about its finger axis, palm → back → palm, every 4 s;
 //  leave      the hand slides out of the image to the right and comes back, every 5 s;
-//  two-hands  the left marker hand and the right gesture hand side by side.
+//  two-hands  the left marker hand and the right gesture hand side by side;
+//  in-front   the left marker hand near the image's middle and the right hand, at about
+//             60 % of its distance, sweeping across in front of it every 4 s.
 // Without a gesture the hand is the outstretched LEFT hand, the AR marker. With
 // gesture = a command name (zoom_in, zoom_out, rotate_x, rotate_y, rotate_z) it is the
 // RIGHT hand in that shape; with gesture = "none" the right hand changes every 1.5 s
@@ -62,7 +64,7 @@ struct SynthParams {
   static void Fields(Self& self, V& v) {
     v("width", self.width, IntRange{32, 4096}, "frame width, px");
     v("height", self.height, IntRange{32, 4096}, "frame height, px");
-    v("sequence", self.sequence, Choices{"smooth", "static", "fast", "flip", "leave", "two-hands"},
+    v("sequence", self.sequence, Choices{"smooth", "static", "fast", "flip", "leave", "two-hands", "in-front"},
       "kind of motion");
     v("gesture", self.gesture,
       Choices{"", "none", "cycle", "zoom_in", "zoom_out", "rotate_x", "rotate_y", "rotate_z"},
@@ -142,6 +144,10 @@ class SceneGenerator {
   // Renders frame `frame` (BGR8), its hand mask (CV_8UC1, 255 on the hands, before blur
   // and noise) and its ground truth. Any order; the same index gives the same result.
   void Render(int frame, cv::Mat* bgr, cv::Mat* mask, FrameTruth* truth);
+  // Each hand of frame `frame` drawn alone (with its forearm): its distance along the
+  // optical axis (mm, CV_32F, 0 off the hand), in the order of FrameTruth::hands. Leaves
+  // the frame of the next Render call unchanged.
+  void RenderHandDepths(int frame, std::vector<cv::Mat>* depths);
 
   const CameraIntrinsics& camera() const;
   // The photo behind the scene, and a box of its pixels where the frame shows it (the
