@@ -10,6 +10,7 @@ add_library(handar_bench_cases STATIC
   numpad_eval.cc)
 target_include_directories(handar_bench_cases PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(handar_bench_cases PUBLIC
+  handar_app
   handar_vision
   handar_gesture
   handar_synth

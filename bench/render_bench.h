@@ -7,7 +7,9 @@
 namespace handar {
 
 // Registers render_teapot/640x480 (the textured teapot) and render_skinned_hand/640x480
-// (the rigged hand, re-posed every frame), each run `repetitions` times.
+// (the rigged hand, re-posed every frame), and the teapot with what the AR view adds:
+// render_teapot_occluded (two hands' occluder built and drawn), _shadow (contact
+// shadow), _msaa4 (4x multisampling) and _all (the three); each run `repetitions` times.
 void RegisterRenderBenchmarks(int repetitions);
 
 }  // namespace handar

@@ -44,6 +44,7 @@ add_executable(handar_tests
   thermal/touch_bad_input_test.cc
   app/surface_cli_test.cc
   app/command_mapper_test.cc
+  app/hand_occluder_test.cc
   app/pose_line_test.cc
   app/live_cli_test.cc
   vision/square_morphology_test.cc

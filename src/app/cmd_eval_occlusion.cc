@@ -237,6 +237,7 @@ int RunEvalOcclusion(const OcclusionOptions& options, const Config& config) {
   std::map<std::string, std::pair<OcclusionCount, OcclusionCount>> by_tone;
   std::vector<double> lifts;  // palm skin in front of the hand frame's origin, mm
   int64_t best_under = -1;
+  nlohmann::ordered_json per_run = nlohmann::ordered_json::array();
   cv::Mat example;
   const bool progress = isatty(STDERR_FILENO) != 0;
   const std::vector<PoolRun> runs = PoolRuns(photos, first_seed, last_seed, {"in-front"});
@@ -248,6 +249,7 @@ int RunEvalOcclusion(const OcclusionOptions& options, const Config& config) {
     const double surface = config.render.palm_surface_mm;
     MarkerPosePipeline pipeline(config, hand_model, camera, true);
     HandOccluder exact_occluder(config.occlusion, relief), pipeline_occluder(config.occlusion, relief);
+    OcclusionCount exact_run, pipeline_run;
     ExactHands exact_hands(config);
     cv::Mat bgr, mask;
     std::vector<cv::Mat> depths;
@@ -275,6 +277,7 @@ int RunEvalOcclusion(const OcclusionOptions& options, const Config& config) {
       const OcclusionCount e =
           painter.Measure(left.rvec, left.tvec, exact_occluder, depths, marker_truth);
       exact_all.Add(e);
+      exact_run.Add(e);
       by_tone["type " + std::to_string(run.skin_tone)].first.Add(e);
 
       pipeline.Process(bgr, truth.t, "frame " + std::to_string(i));
@@ -286,6 +289,7 @@ int RunEvalOcclusion(const OcclusionOptions& options, const Config& config) {
       const OcclusionCount p =
           painter.Measure(pose.rvec, pose.tvec, pipeline_occluder, depths, marker_truth, &under);
       pipeline_all.Add(p);
+      pipeline_run.Add(p);
       if (pose.tracked()) pipeline_tracked.Add(p);
       by_tone["type " + std::to_string(run.skin_tone)].second.Add(p);
       if (p.under > best_under) {
@@ -300,6 +304,9 @@ int RunEvalOcclusion(const OcclusionOptions& options, const Config& config) {
         cv::hconcat(std::vector<cv::Mat>{without, with, truth_view}, example);
       }
     }
+    per_run.push_back({{"run", run.label},
+                       {"exact", CountJson(exact_run)},
+                       {"pipeline", CountJson(pipeline_run)}});
     ++done;
     if (progress)
       std::cerr << "\reval-occlusion: " << done << "/" << runs.size() << " runs" << std::flush;
@@ -320,6 +327,7 @@ int RunEvalOcclusion(const OcclusionOptions& options, const Config& config) {
   for (const auto& [tone, counts] : by_tone)
     tones[tone] = {{"exact", CountJson(counts.first)}, {"pipeline", CountJson(counts.second)}};
   summary["by_skin_tone"] = tones;
+  summary["per_run"] = per_run;
 
   std::ostringstream table;
   table << "| masks and pose | frames with the model | model px under a nearer hand | "

@@ -54,30 +54,43 @@ void HandOccluder::Fill(const std::vector<const Hand*>& hands, const Hand* marke
   if (!params_.enabled) return;
   const bool on_plane = plane && plane->tvec[2] > 0;
   // The marker hand: the one under the pose's palm centre, where the model stands, else
-  // the one named; neither when its palm is more than nearer_ratio times as wide as the
+  // the one named; not one whose palm is more than nearer_ratio times as wide as the
   // marker's (the widest seen while measured, fading by radius_decay a frame): that is a
-  // nearer hand that has joined the marker or covers it.
+  // nearer hand over the marker, or joined to it when its wide palm lies over the
+  // marker's (then split).
   int marker_label = 0, split_label = 0;
   if (on_plane) {
     marker_radius_px_ *= static_cast<float>(params_.radius_decay);
     const double expected = marker_radius_px_ > 0 ? marker_radius_px_
                                                   : camera.fx() * radius_mm_ / plane->tvec[2];
-    const auto fits = [&](int label) {
-      return label > 0 &&
-             hands[static_cast<size_t>(label - 1)]->palm_radius <= params_.nearer_ratio * expected;
+    const cv::Point2f palm_px(
+        static_cast<float>(camera.fx() * plane->tvec[0] / plane->tvec[2] + camera.cx()),
+        static_cast<float>(camera.fy() * plane->tvec[1] / plane->tvec[2] + camera.cy()));
+    const auto wider = [&](int label) {
+      return hands[static_cast<size_t>(label - 1)]->palm_radius > params_.nearer_ratio * expected;
     };
-    const cv::Point palm(
-        static_cast<int>(std::lround(camera.fx() * plane->tvec[0] / plane->tvec[2] + camera.cx())),
-        static_cast<int>(std::lround(camera.fy() * plane->tvec[1] / plane->tvec[2] + camera.cy())));
-    if (cv::Rect(0, 0, labels_.cols, labels_.rows).contains(palm))
-      marker_label = labels_.at<uint8_t>(palm);
-    if (!fits(marker_label)) {
-      // A wider hand over the palm centre: the marker's pixels are those of the region
-      // away from that hand's palm (both hands in one region).
-      if (marker_label > 0) split_label = marker_label;
-      marker_label = 0;
-      for (size_t i = 0; i < hands.size(); ++i)
-        if (hands[i] == marker && fits(static_cast<int>(i) + 1)) marker_label = static_cast<int>(i) + 1;
+    int named = 0, under = 0;
+    for (size_t i = 0; i < hands.size(); ++i)
+      if (hands[i] == marker) named = static_cast<int>(i) + 1;
+    const cv::Point palm(static_cast<int>(std::lround(palm_px.x)),
+                         static_cast<int>(std::lround(palm_px.y)));
+    if (cv::Rect(0, 0, labels_.cols, labels_.rows).contains(palm)) under = labels_.at<uint8_t>(palm);
+    if (under == 0) {
+      marker_label = named;
+    } else if (under != named) {
+      // Another hand over the palm centre: a nearer one when wider, else the marker.
+      marker_label = wider(under) ? named : under;
+    } else {
+      // The named marker itself, wider: its forearm (wider than a palm seen edge on) or a
+      // hand beside it when the wide palm is off the marker's, a nearer hand joined to it
+      // when the pixels split off as that hand's would cover the marker's palm.
+      const Hand& h = *hands[static_cast<size_t>(under - 1)];
+      const cv::Point2f off = h.palm_center - palm_px;
+      const bool over = off.dot(off) <= std::pow(params_.split_reach * h.palm_radius, 2);
+      if (wider(under) && over)
+        split_label = under;
+      else
+        marker_label = under;
     }
     if (marker_label > 0 && plane->measured) {
       // What this frame's measured pose says of the marker's palm: its width in pixels,
@@ -128,8 +141,7 @@ void HandOccluder::FillOnPlane(int label, const cv::Rect& box, const Plane& plan
                        static_cast<float>(fy * c[1] / c[2] + cy));
   };
   // Fingers of the outstretched model with no skin anywhere along them in the image (and
-  // in the frame): curled up over the palm, around a point a third of the way from the
-  // knuckle to the palm centre.
+  // in the frame): curled up over their knuckle.
   struct Curl {
     cv::Point2f centre;
     float radius2;
@@ -150,8 +162,7 @@ void HandOccluder::FillOnPlane(int label, const cv::Rect& box, const Plane& plan
       skin_along = skin_along || labels_.at<uint8_t>(pixel) != 0;
     }
     if (!in_frame || skin_along) continue;
-    cv::Vec3d middle = knuckle * (1 - 0.3);
-    middle[2] = plane.surface_mm + params_.curled_height_mm;
+    const cv::Vec3d middle(knuckle[0], knuckle[1], plane.surface_mm + params_.curled_height_mm);
     double d = 0;
     const cv::Point2f centre = project(middle, &d);
     if (d <= 0) continue;

@@ -5,14 +5,14 @@
 //    (synth/palm_relief.h; without one, on the palm plane at the skin), `palm_behind_mm`
 //    behind it so the model standing on the palm is never hidden by it. A finger of the
 //    model with no skin along it in the image is taken as curled up over the palm: the
-//    marker pixels around the middle of its curl, from its knuckle toward the palm centre,
-//    are `curled_height_mm` above the palm's skin;
+//    marker pixels within `curl_reach` finger lengths of its knuckle are
+//    `curled_height_mm` above the palm's skin;
 //  - any other hand is a plane facing the camera at the distance its palm radius gives:
 //    f * R_mm / R_px, with R_mm measured on the marker hand (the same person's hands are
 //    alike) and smoothed over frames. So is a hand where the marker should be whose palm
 //    is more than `nearer_ratio` times as wide as the marker's (the widest seen while its
-//    pose was measured, fading slowly): another hand in front of it has joined it or
-//    covers it. When both are one region, the pixels within `split_reach` palm radii of
+//    pose was measured, fading slowly) and lies over the marker's palm: another hand in
+//    front of it has joined it or covers it. When both are one region, the pixels within `split_reach` palm radii of
 //    the wider palm are that hand's, the rest the marker's.
 // Coverage is 255 inside the hands and falls off over `soft_edge_px` at their borders.
 #pragma once
@@ -32,7 +32,7 @@ struct HandOccluderParams {
   bool enabled = true;
   double palm_behind_mm = 1;
   double curled_height_mm = 35;
-  double curl_reach = 0.45;       // a curl's radius, in finger lengths
+  double curl_reach = 0.25;       // a curl's radius, in finger lengths
   double palm_radius_mm = 38;     // until the marker hand has been measured
   double radius_smoothing = 0.1;  // weight of each frame's palm radius measurement
   double nearer_ratio = 1.4;
@@ -48,7 +48,7 @@ struct HandOccluderParams {
     v("curled_height_mm", self.curled_height_mm, RealRange{0, 200},
       "a curled marker finger this far above the palm's skin, mm");
     v("curl_reach", self.curl_reach, RealRange{0, 2},
-      "radius of a curled finger around the middle of its curl, in finger lengths");
+      "radius of a curled finger around its knuckle, in finger lengths");
     v("palm_radius_mm", self.palm_radius_mm, RealRange{5, 200},
       "palm radius of a hand before the marker hand is measured, mm");
     v("radius_smoothing", self.radius_smoothing, RealRange{0, 1},

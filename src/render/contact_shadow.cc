@@ -41,15 +41,15 @@ ContactShadowImage MakeContactShadow(const GltfModel& model, const ModelPose& po
   ContactShadowImage out;
   if (triangles.empty()) return out;
   const float height = std::max(hi.y - lo.y, 1e-6f);
-  // A quarter of the footprint's larger side around it: room for the blur's fall-off.
+  // Half the footprint's larger side around it: room for the blur's fall-off.
   const float side = std::max({hi.x - lo.x, hi.z - lo.z, 1e-6f});
-  const float pad = 0.25f * side;
+  const float pad = 0.5f * side;
   const float cx = 0.5f * (lo.x + hi.x), cz = 0.5f * (lo.z + hi.z), half = 0.5f * side + pad;
   out.x0 = cx - half, out.x1 = cx + half, out.z0 = cz - half, out.z1 = cz + half;
   out.base_y = lo.y;
   const float scale = static_cast<float>(size) / (2 * half);
   // Highest first, so the parts nearest the plane are painted last and set the density:
-  // a part a quarter of the model's height up casts a third as dark a shadow.
+  // a part half the model's height up casts half as dark a shadow.
   std::sort(triangles.begin(), triangles.end(),
             [](const Footprint& a, const Footprint& b) { return a.low > b.low; });
   cv::Mat density = cv::Mat::zeros(size, size, CV_32F);
@@ -58,10 +58,11 @@ ContactShadowImage MakeContactShadow(const GltfModel& model, const ModelPose& po
     for (size_t k = 0; k < 3; ++k)
       corners[k] = cv::Point(static_cast<int>(std::lround((t.v[k].x - out.x0) * scale * 16)),
                              static_cast<int>(std::lround((t.v[k].z - out.z0) * scale * 16)));
-    const double weight = std::exp(-4.0 * (t.low - lo.y) / height);
+    const double weight = std::exp(-1.4 * (t.low - lo.y) / height);
     cv::fillConvexPoly(density, corners, 3, cv::Scalar(weight), cv::LINE_8, 4);
   }
-  cv::GaussianBlur(density, density, cv::Size(), 0.06 * size);
+  // Soft, reaching about a tenth of the model's side beyond it.
+  cv::GaussianBlur(density, density, cv::Size(), 0.05 * size);
   cv::Mat alpha;
   density.convertTo(alpha, CV_8U, 255);
   const cv::Mat black = cv::Mat::zeros(size, size, CV_8U);

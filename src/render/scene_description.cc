@@ -1,5 +1,7 @@
 #include "render/scene_description.h"
 
+#include <algorithm>
+
 #include <glm/gtc/quaternion.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -108,6 +110,8 @@ SceneModel ParseModel(const Fields& f) {
   }
   m.animation = static_cast<int>(f.Number("animation", -1));
   m.animation_time = f.Number("animation_time", 0);
+  m.in_frame = f.Number("in_frame", 0) != 0;
+  m.shadow = f.Number("shadow", 0);
   f.RejectUnknownKeys();
   return m;
 }
@@ -186,6 +190,7 @@ SceneDescription ParseScene(const Fields& f) {
     ParseOverlay(Fields(f.at("overlay"), f.Path("overlay")), s.camera, &s.overlay);
   s.min_psnr_db = f.Number("min_psnr_db", 0);
   s.max_pixel_error = f.Number("max_pixel_error", 0);
+  s.msaa = static_cast<int>(f.Number("msaa", 0));
   f.RejectUnknownKeys();
   return s;
 }
@@ -223,9 +228,13 @@ const SceneRenderer::LoadedModel& SceneRenderer::Load(const std::string& file,
 void SceneRenderer::Render(const SceneDescription& scene, cv::Mat* bgr,
                            std::vector<std::string>* unsupported) {
   const cv::Size size(scene.camera.width, scene.camera.height);
-  if (renderer_->context().size() != size) renderer_->context().Resize(size);
-  renderer_->SetCamera(scene.camera, scene.near, scene.far);
-  renderer_->SetLight(scene.light);
+  if (scene.msaa > 0 && !multisampled_)
+    throw InputError("render: scene " + scene.name + " asks for msaa, and no multisampled "
+                     "renderer was given");
+  Renderer& renderer = scene.msaa > 0 ? *multisampled_ : *renderer_;
+  if (renderer.context().size() != size) renderer.context().Resize(size);
+  renderer.SetCamera(scene.camera, scene.near, scene.far);
+  renderer.SetLight(scene.light);
   cv::Mat background;
   if (!scene.background.empty()) {
     cv::Mat& cached = backgrounds_[scene.background + "@" + std::to_string(size.width)];
@@ -238,7 +247,6 @@ void SceneRenderer::Render(const SceneDescription& scene, cv::Mat* bgr,
   }
   std::vector<ModelPose> poses;
   poses.reserve(scene.models.size());
-  renderer_->BeginFrame(background);
   for (const SceneModel& m : scene.models) {
     const LoadedModel& loaded = Load(m.file, unsupported);
     poses.emplace_back(*loaded.model);
@@ -252,11 +260,43 @@ void SceneRenderer::Render(const SceneDescription& scene, cv::Mat* bgr,
       BendChain(c.joints, radians, glm::normalize(glm::vec3(c.axis[0], c.axis[1], c.axis[2])),
                 &pose);
     }
-    renderer_->DrawModel(*loaded.gpu, pose, PoseMatrix(m.rvec, m.tvec, m.scale));
   }
-  renderer_->DrawOverlay(scene.overlay);
-  renderer_->EndFrame();
-  renderer_->ReadColor(bgr);
+  // The camera frame: the background with the in_frame models drawn into it, whose depth
+  // (with a soft edge of a pixel at the border) then hides the others.
+  const auto draw = [&](bool in_frame) {
+    for (size_t i = 0; i < scene.models.size(); ++i) {
+      const SceneModel& m = scene.models[i];
+      if (m.in_frame != in_frame) continue;
+      const LoadedModel& loaded = Load(m.file, unsupported);
+      const cv::Matx44d place = PoseMatrix(m.rvec, m.tvec, m.scale);
+      if (m.shadow > 0)
+        renderer.DrawContactShadow(*loaded.gpu, poses[i], place, static_cast<float>(m.shadow));
+      renderer.DrawModel(*loaded.gpu, poses[i], place);
+    }
+  };
+  const bool has_frame = std::any_of(scene.models.begin(), scene.models.end(),
+                                     [](const SceneModel& m) { return m.in_frame; });
+  if (has_frame) {
+    renderer.BeginFrame(background);
+    draw(true);
+    renderer.EndFrame();
+    renderer.ReadColor(&frame_);
+    renderer.ReadDepth(&depth_);
+    cv::compare(depth_, 0, coverage_, cv::CMP_GT);
+    // Half a percent farther: a model standing on the frame's surface, and its shadow,
+    // stay in front of it (about 2 mm at 0.4 m, as the marker's palm in the live view).
+    depth_ *= 1.005;
+    cv::Mat soft;
+    cv::blur(coverage_, soft, {3, 3});
+    soft.copyTo(coverage_, coverage_);
+    background = frame_;
+  }
+  renderer.BeginFrame(background);
+  if (has_frame) renderer.SetOccluder(depth_, coverage_);
+  draw(false);
+  renderer.DrawOverlay(scene.overlay);
+  renderer.EndFrame();
+  renderer.ReadColor(bgr);
 }
 
 }  // namespace handar

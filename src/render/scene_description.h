@@ -34,6 +34,10 @@ struct SceneModel {
   std::vector<JointChain> chains;
   int animation = -1;
   double animation_time = 0;
+  // Part of the camera frame (a hand seen by the camera): drawn into the background first,
+  // its depth then hiding the other models where it is nearer (Renderer::SetOccluder).
+  bool in_frame = false;
+  double shadow = 0;  // contact shadow strength under the model (0: none)
 };
 
 struct SceneDescription {
@@ -45,6 +49,7 @@ struct SceneDescription {
   std::vector<SceneModel> models;
   Overlay overlay;
   double min_psnr_db = 0, max_pixel_error = 0;  // tolerances (0: use the file's defaults)
+  int msaa = 0;  // > 0: drawn by SceneRenderer's multisampled renderer (4x in the regression)
 };
 
 // Parses the "scenes" array of a scenes file; `where` names the file in errors
@@ -53,7 +58,10 @@ std::vector<SceneDescription> ParseScenes(const nlohmann::json& scenes, const st
 
 class SceneRenderer {
  public:
-  explicit SceneRenderer(Renderer* renderer) : renderer_(renderer) {}
+  // `multisampled` draws the scenes with msaa (a renderer of the same context made with
+  // that many samples); null: such scenes are an InputError.
+  explicit SceneRenderer(Renderer* renderer, Renderer* multisampled = nullptr)
+      : renderer_(renderer), multisampled_(multisampled) {}
 
   // Draws `scene` (resizing the context to its camera) and reads the frame back.
   // Unsupported features of its models are added to `unsupported` once per model file.
@@ -68,6 +76,8 @@ class SceneRenderer {
   const LoadedModel& Load(const std::string& file, std::vector<std::string>* unsupported);
 
   Renderer* renderer_;
+  Renderer* multisampled_;
+  cv::Mat frame_, depth_, coverage_;  // the camera frame of in_frame models
   std::map<std::string, LoadedModel> models_;
   std::map<std::string, cv::Mat> backgrounds_;
 };

@@ -114,7 +114,10 @@ SnapshotReport RunSnapshots(const SnapshotOptions& options) {
 
   const std::unique_ptr<RenderContext> context = CreateOsmesaContext({640, 480});
   Renderer renderer(context.get());
-  SceneRenderer scene_renderer(&renderer);
+  RendererOptions four;
+  four.msaa_samples = 4;
+  Renderer multisampled(context.get(), four);
+  SceneRenderer scene_renderer(&renderer, &multisampled);
   SnapshotReport report;
   for (const SceneDescription& scene : scenes) {
     SnapshotResult r;

@@ -5,6 +5,7 @@ add_executable(handar_synth_tests
   scene_generator_test.cc
   synth_cli_test.cc
   eval_hands_cli_test.cc
+  eval_occlusion_cli_test.cc
   hand_composite_test.cc
   foundation_on_synth_test.cc
   hand_model_on_synth_test.cc)
