@@ -7,7 +7,7 @@ export CCACHE_BASEDIR ?= $(CURDIR)
 export CCACHE_NOHASHDIR ?= 1
 
 .PHONY: all deps configure build demo demo-strip test bench soak eval eval-gestures eval-synth eval-pose eval-thermal eval-numpad eval-contacts clean
-.PHONY: backgrounds eval-hands eval-hands-tune eval-pose-pool eval-pose-pool-tune
+.PHONY: backgrounds eval-hands eval-hands-tune eval-pose-pool eval-pose-pool-tune eval-occlusion eval-occlusion-tune
 .PHONY: eval-gestures-pool eval-gestures-pool-tune templates
 .PHONY: test-asan fuzz tidy
 
@@ -93,6 +93,18 @@ eval-pose-pool: build backgrounds
 eval-pose-pool-tune: build backgrounds
 	$(BUILD)/handar eval-pose --background $(BUILD)/backgrounds/tune --seeds 100-119 \
 	  --baseline assets/configs/pose-ungated.json --out $(POSE_EVAL)/pool-tune
+
+# Hands hiding the model: the right hand sweeping in front of the left over the pool's test
+# half, with the exact masks and pose and with the pipeline's own (docs/occlusion.md).
+OCCLUSION_EVAL = $(BUILD)/eval-occlusion
+eval-occlusion: build backgrounds
+	$(BUILD)/handar eval-occlusion --background $(BUILD)/backgrounds/test --seeds 500-519 \
+	  --out $(OCCLUSION_EVAL)/test
+
+# The same over the tuning half and the tuning seeds, for choosing settings.
+eval-occlusion-tune: build backgrounds
+	$(BUILD)/handar eval-occlusion --background $(BUILD)/backgrounds/tune --seeds 100-111 \
+	  --out $(OCCLUSION_EVAL)/tune
 
 # The shipped gesture store against synthetic right hands over the pool's test half, beside
 # the store of the sign-digit photos alone, and the latency of gesture changes

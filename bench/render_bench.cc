@@ -69,7 +69,7 @@ void RenderFrame(benchmark::State& state, const Model& m, const Features& f = Fe
   HandOccluder occluder(HandOccluderParams(), MakePalmRelief(HandSide::kLeft));
   const std::vector<Hand> hands = {DiscHand({320, 300}, 90), DiscHand({430, 230}, 110)};
   const HandOccluder::Plane plane{cv::Vec3d(M_PI, 0, 0), cv::Vec3d(0, 40, m.tvec[2] * 1000 + 60),
-                                  22, true};
+                                  22, true};  // a palm behind the model, facing the camera
   const auto render = [&] {
     if (m.pose_every_frame) {
       const float bend = 0.5f + 0.4f * std::sin(0.1f * static_cast<float>(frame_number++));
@@ -99,6 +99,8 @@ void RenderFrame(benchmark::State& state, const Model& m, const Features& f = Fe
 void RegisterRenderBenchmarks(int repetitions) {
   static const Model kTeapot = {
       "assets/models/teapot.glb", {2.7, -0.55, 0.1}, {0, 0.03, 0.36}, false};
+  // Standing, seen from above and in front, as on a palm facing the camera.
+  static const Model kUpright = {"assets/models/teapot.glb", {-2.3, 0, 0}, {0, 0.02, 0.4}, false};
   static const Model kHand = {
       "assets/models/generic-hand-left.glb", {0, -M_PI / 2, 0}, {0, 0.03, 0.4}, true};
   Features occlusion, shadow, msaa, all;
@@ -114,10 +116,11 @@ void RegisterRenderBenchmarks(int repetitions) {
   // side in one run.
   const Case cases[] = {{"render_teapot/640x480", &kTeapot, {}},
                         {"render_skinned_hand/640x480", &kHand, {}},
-                        {"render_teapot_occluded/640x480", &kTeapot, occlusion},
-                        {"render_teapot_shadow/640x480", &kTeapot, shadow},
-                        {"render_teapot_msaa4/640x480", &kTeapot, msaa},
-                        {"render_teapot_all/640x480", &kTeapot, all}};
+                        {"render_upright/640x480", &kUpright, {}},
+                        {"render_upright_occluded/640x480", &kUpright, occlusion},
+                        {"render_upright_shadow/640x480", &kUpright, shadow},
+                        {"render_upright_msaa4/640x480", &kUpright, msaa},
+                        {"render_upright_all/640x480", &kUpright, all}};
   for (const Case& c : cases) {
     const Model* m = c.model;
     const Features f = c.features;

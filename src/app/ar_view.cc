@@ -77,10 +77,13 @@ void ArView::Draw(const cv::Mat& frame, const ArPipeline& pipeline, const ViewOp
     // The model stands on the palm's skin, palm_surface_mm above the hand frame's origin.
     const cv::Matx44d hand_to_camera =
         PoseMatrix(pose.rvec, pose.tvec) * PoseMatrix({0, 0, 0}, {0, 0, render_.palm_surface_mm});
-    occluder_.Build(pipeline.hands(), pipeline.marker_hand(),
-                    HandOccluder::Plane{pose.rvec, pose.tvec, render_.palm_surface_mm, pose.tracked()},
-                    camera_);
-    renderer_.SetOccluder(occluder_.depth(), occluder_.coverage());
+    if (occluder_.enabled()) {
+      occluder_.Build(pipeline.hands(), pipeline.marker_hand(),
+                      HandOccluder::Plane{pose.rvec, pose.tvec, render_.palm_surface_mm,
+                                          pose.tracked()},
+                      camera_);
+      renderer_.SetOccluder(occluder_.depth(), occluder_.coverage());
+    }
     if (render_.contact_shadow > 0) {
       // The shadow of the model at its scale and offset, unturned: it stays on the palm.
       ModelTransform flat = pipeline.model_transform();

@@ -11,7 +11,7 @@
 //    occluder's depth model alone gets right);
 //  - pipeline: the pipeline's own hands and pose, the model where the pipeline draws it.
 // Writes OUT/summary.json, OUT/table.md and OUT/example.png (the frame with the most
-// model under a hand: without occlusion, with it, and the truth).
+// model under a hand, at half size: without occlusion, with it, and the truth in red).
 #include <unistd.h>
 
 #include <algorithm>
@@ -302,6 +302,7 @@ int RunEvalOcclusion(const OcclusionOptions& options, const Config& config) {
         truth_view = with.clone();
         truth_view.setTo(cv::Scalar(0, 0, 255), under);
         cv::hconcat(std::vector<cv::Mat>{without, with, truth_view}, example);
+        cv::resize(example, example, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
       }
     }
     per_run.push_back({{"run", run.label},

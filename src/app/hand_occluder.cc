@@ -4,11 +4,9 @@
 #include <cmath>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
+#include <utility>
 
 namespace handar {
-namespace {
-
-}  // namespace
 
 HandOccluder::HandOccluder(const HandOccluderParams& params, PalmRelief relief)
     : params_(params), relief_(std::move(relief)), radius_mm_(params.palm_radius_mm) {}
@@ -142,11 +140,8 @@ void HandOccluder::FillOnPlane(int label, const cv::Rect& box, const Plane& plan
   };
   // Fingers of the outstretched model with no skin anywhere along them in the image (and
   // in the frame): curled up over their knuckle.
-  struct Curl {
-    cv::Point2f centre;
-    float radius2;
-  };
-  std::vector<Curl> curls;
+  std::vector<Curl>& curls = curls_;
+  curls.clear();
   const bool relief = !relief_.height.empty();
   for (size_t f = 0; relief && f < 5; ++f) {
     const cv::Vec3d knuckle(relief_.knuckles[f]), tip(relief_.tips[f]);

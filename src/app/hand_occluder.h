@@ -90,6 +90,7 @@ class HandOccluder {
   // of the camera's image size.
   const cv::Mat& depth() const { return depth_; }
   const cv::Mat& coverage() const { return coverage_; }
+  bool enabled() const { return params_.enabled; }
   // The palm radius in use for hands without a plane, mm.
   double palm_radius_mm() const { return radius_mm_; }
 
@@ -108,6 +109,11 @@ class HandOccluder {
   cv::Mat labels_, depth_, coverage_, soft_;
   std::vector<const Hand*> pointers_;
   std::vector<cv::Rect> boxes_;  // each hand's pixels, in the frame
+  struct Curl {                  // a curled finger: marker pixels this near are on it
+    cv::Point2f centre;
+    float radius2;
+  };
+  std::vector<Curl> curls_;
 };
 
 }  // namespace handar

@@ -41,9 +41,10 @@ ContactShadowImage MakeContactShadow(const GltfModel& model, const ModelPose& po
   ContactShadowImage out;
   if (triangles.empty()) return out;
   const float height = std::max(hi.y - lo.y, 1e-6f);
-  // Half the footprint's larger side around it: room for the blur's fall-off.
+  // 0.3 of the footprint's larger side around it: room for the blur's fall-off (the quad
+  // is drawn blended, so each bit of it costs).
   const float side = std::max({hi.x - lo.x, hi.z - lo.z, 1e-6f});
-  const float pad = 0.5f * side;
+  const float pad = 0.3f * side;
   const float cx = 0.5f * (lo.x + hi.x), cz = 0.5f * (lo.z + hi.z), half = 0.5f * side + pad;
   out.x0 = cx - half, out.x1 = cx + half, out.z0 = cz - half, out.z1 = cz + half;
   out.base_y = lo.y;
@@ -61,8 +62,8 @@ ContactShadowImage MakeContactShadow(const GltfModel& model, const ModelPose& po
     const double weight = std::exp(-1.4 * (t.low - lo.y) / height);
     cv::fillConvexPoly(density, corners, 3, cv::Scalar(weight), cv::LINE_8, 4);
   }
-  // Soft, reaching about a tenth of the model's side beyond it.
-  cv::GaussianBlur(density, density, cv::Size(), 0.05 * size);
+  // Soft: sigma a tenth of the model's side.
+  cv::GaussianBlur(density, density, cv::Size(), 0.1 * side * scale);
   cv::Mat alpha;
   density.convertTo(alpha, CV_8U, 255);
   const cv::Mat black = cv::Mat::zeros(size, size, CV_8U);

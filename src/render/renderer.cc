@@ -243,6 +243,10 @@ void Renderer::DrawContactShadow(const GpuModel& gpu, const ModelPose& pose,
   const GpuModel::ContactShadow& shadow = gpu.contact_shadow(pose);
   if (shadow.image.rgba.empty() || strength <= 0) return;
   const ContactShadowImage& s = shadow.image;
+  // Only seen from above the base plane: from below, the quad would cover the model.
+  const cv::Vec4d base = model_to_camera * cv::Vec4d(0, s.base_y, 0, 1);
+  const cv::Vec4d up = model_to_camera * cv::Vec4d(0, 1, 0, 0);
+  if (up[0] * -base[0] + up[1] * -base[1] + up[2] * -base[2] <= 0) return;
   // The unit quad's corners (±0.5, ±0.5, 0) onto the base plane: x → x, y → z. It lies a
   // hair below the base so the model's own lowest faces win the depth test.
   const float below = 0.002f * std::max(s.x1 - s.x0, s.z1 - s.z0);

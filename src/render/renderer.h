@@ -65,7 +65,8 @@ class Renderer {
   void DrawModel(const GpuModel& model, const ModelPose& pose, const cv::Matx44d& model_to_camera,
                  float opacity = 1.0f);
   // Queues a soft contact shadow of `model` on the plane of its base (its lowest y, glTF
-  // up; render/contact_shadow.h), `strength` 0-1 its darkness, drawn under the models.
+  // up; render/contact_shadow.h), `strength` 0-1 its darkness, drawn under the models;
+  // nothing when the camera is below that plane.
   void DrawContactShadow(const GpuModel& model, const ModelPose& pose,
                          const cv::Matx44d& model_to_camera, float strength);
   // What the camera frame shows in front of the models, for this frame (after

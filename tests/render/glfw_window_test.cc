@@ -15,14 +15,22 @@
 namespace handar {
 namespace {
 
-TEST(GlfwWindow, DrawsTheFrameInAWindow) {
-  std::unique_ptr<RenderContext> window;
-  try {
-    window = CreateGlfwContext({320, 240}, "handar test");
-  } catch (const Error& e) {
-    if (std::getenv("HANDAR_REQUIRE_DISPLAY")) FAIL() << e.what();
-    GTEST_SKIP() << e.what();
+// A 320x240 window for each test; skipped without a display (a failure under
+// HANDAR_REQUIRE_DISPLAY).
+class GlfwWindow : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    try {
+      window = CreateGlfwContext({320, 240}, "handar test");
+    } catch (const Error& e) {
+      if (std::getenv("HANDAR_REQUIRE_DISPLAY")) FAIL() << e.what();
+      GTEST_SKIP() << e.what();
+    }
   }
+  std::unique_ptr<RenderContext> window;
+};
+
+TEST_F(GlfwWindow, DrawsTheFrameInAWindow) {
   ASSERT_EQ(window->size(), cv::Size(320, 240));
   const cv::Mat background(240, 320, CV_8UC3, cv::Scalar(40, 90, 200));
   const GltfModel square =
@@ -50,14 +58,7 @@ TEST(GlfwWindow, DrawsTheFrameInAWindow) {
 
 // Multisampling in a window: the frame drawn into a multisampled framebuffer and resolved
 // into the window's, so a turned square's edges blend into the background.
-TEST(GlfwWindow, ResolvesMultisampledFramesIntoTheWindow) {
-  std::unique_ptr<RenderContext> window;
-  try {
-    window = CreateGlfwContext({320, 240}, "handar test");
-  } catch (const Error& e) {
-    if (std::getenv("HANDAR_REQUIRE_DISPLAY")) FAIL() << e.what();
-    GTEST_SKIP() << e.what();
-  }
+TEST_F(GlfwWindow, ResolvesMultisampledFramesIntoTheWindow) {
   const cv::Mat background(240, 320, CV_8UC3, cv::Scalar(40, 90, 200));
   const GltfModel square = testing::SquareModel(0.1, testing::EmissiveMaterial({10, 10, 10}));
   RendererOptions options;
