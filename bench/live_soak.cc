@@ -12,7 +12,8 @@
 // --gesture NAME holds one gesture throughout instead (zoom_in: the model grows to
 // commands.max_scale and fills the frame, the renderer's worst case). --cycle K distinct
 // frames are rendered per gesture and shown in turn.
-// Usage: live_soak [--frames N] [--cycle K] [--segment F] [--gesture NAME] [--seed S] [--json]
+// Usage: live_soak [--frames N] [--cycle K] [--segment F] [--gesture NAME] [--seed S]
+//                  [--config FILE] [--json]   (FILE: a config, e.g. its render and occlusion)
 #include <malloc.h>
 #include <time.h>
 #include <unistd.h>
@@ -65,6 +66,7 @@ struct SoakOptions {
   int segment = 45;     // frames per gesture of the user cycle (1.5 s at 30 fps)
   std::string gesture;  // empty: the user cycle
   uint64_t seed = 5;
+  std::string config;  // empty: the defaults
   bool json = false;
 };
 
@@ -96,12 +98,13 @@ int Run(const SoakOptions& o) {
   camera.camera_matrix = cv::Matx33d(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
   camera.image_size = {k.width, k.height};
 
-  Config config;
+  const Config config = o.config.empty() ? Config() : LoadConfig(o.config);
   ArInputs inputs;
   inputs.widgets = "numpad";
   const auto pipeline = MakeArPipeline(inputs, config, camera, 2.0);
   const std::unique_ptr<RenderContext> context = CreateOsmesaContext(camera.image_size);
-  ArView view(context.get(), camera, {DataPath("assets/models/teapot.glb")}, 90);
+  ArView view(context.get(), camera, {DataPath("assets/models/teapot.glb")}, 90, config.render,
+              config.occlusion);
   ViewOptions options;
   HudFigures hud;
   cv::Mat drawn;
@@ -208,12 +211,14 @@ int main(int argc, char** argv) {
       o.gesture = argv[++i];
     else if (!std::strcmp(argv[i], "--seed") && has_value)
       o.seed = std::strtoull(argv[++i], nullptr, 10);
+    else if (!std::strcmp(argv[i], "--config") && has_value)
+      o.config = argv[++i];
     else if (!std::strcmp(argv[i], "--json"))
       o.json = true;
     else {
       std::fprintf(stderr,
                    "usage: live_soak [--frames N] [--cycle K] [--segment F] [--gesture NAME] "
-                   "[--seed S] [--json]\n");
+                   "[--seed S] [--config FILE] [--json]\n");
       return 2;
     }
   }

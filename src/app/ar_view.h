@@ -4,8 +4,8 @@
 // else a corner panel; app/widget_view.h) with recent presses lit, debug overlays
 // (contours, fingertips with their finger names, axes) and the HUD. The hands hide the
 // model where they are nearer to the camera (app/hand_occluder.h), the model casts a
-// contact shadow on the palm and edges are multisampled (config sections "render" and
-// "occlusion").
+// contact shadow on the palm, and edges are multisampled when asked (config sections
+// "render" and "occlusion").
 #pragma once
 
 #include <memory>

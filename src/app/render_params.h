@@ -8,7 +8,7 @@
 namespace handar {
 
 struct RenderParams {
-  int msaa_samples = 4;         // 0: no multisampling
+  int msaa_samples = 0;         // 0: none; 4: smooth edges, about 7 ms a frame on llvmpipe
   double contact_shadow = 0.5;  // darkness of the model's shadow on the palm, 0: none
   // Where the model stands: the palm's skin this far above the hand frame's origin along
   // the palm normal (the bundled hand's, measured by `handar eval-occlusion`).
