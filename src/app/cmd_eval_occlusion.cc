@@ -46,25 +46,27 @@ struct OcclusionOptions {
   int frames = 120;
 };
 
-// Pixels of the model, split by the truth and by what the render hid.
+// Pixels of the model, split by the truth and by what the render hid, by the hand seen at
+// the pixel (0 the left, 1 the right; 2: none): pixels under a nearer hand and hidden of
+// those, pixels not under one and hidden all the same.
 struct OcclusionCount {
-  int64_t under = 0, under_hidden = 0;      // under a nearer hand
-  int64_t visible = 0, visible_hidden = 0;  // not under one
-  int64_t foot = 0;                         // marker skin in front, below kRiseMm
-  int frames = 0;                           // frames with the model drawn
-  // By the hand seen at the pixel (0 the left, 1 the right; 2: none): pixels under it and
-  // hidden of those, pixels not under it and hidden all the same.
   int64_t under_by[3] = {0, 0, 0}, under_hidden_by[3] = {0, 0, 0}, visible_hidden_by[3] = {0, 0, 0};
+  int64_t visible = 0;  // not under a nearer hand
+  int64_t foot = 0;     // marker skin in front, below kRiseMm
+  int frames = 0;       // frames with the model drawn
   void Add(const OcclusionCount& o) {
-    under += o.under, under_hidden += o.under_hidden, visible += o.visible;
-    visible_hidden += o.visible_hidden, frames += o.frames, foot += o.foot;
+    visible += o.visible, frames += o.frames, foot += o.foot;
     for (int k = 0; k < 3; ++k) {
       under_by[k] += o.under_by[k], under_hidden_by[k] += o.under_hidden_by[k];
       visible_hidden_by[k] += o.visible_hidden_by[k];
     }
   }
-  double hidden_under() const { return under ? 100.0 * under_hidden / under : 0; }
-  double hidden_visible() const { return visible ? 100.0 * visible_hidden / visible : 0; }
+  static int64_t Sum(const int64_t (&v)[3]) { return v[0] + v[1] + v[2]; }
+  int64_t under() const { return Sum(under_by); }
+  int64_t under_hidden() const { return Sum(under_hidden_by); }
+  int64_t visible_hidden() const { return Sum(visible_hidden_by); }
+  double hidden_under() const { return under() ? 100.0 * under_hidden() / under() : 0; }
+  double hidden_visible() const { return visible ? 100.0 * visible_hidden() / visible : 0; }
 };
 
 const cv::Vec3b kKey(255, 0, 255);  // the background the hidden pixels show
@@ -141,12 +143,10 @@ class ModelPainter {
         };
         const bool hidden = l1(o, kKey) < l1(o, a);
         if (nearer) {
-          ++c.under, c.under_hidden += hidden;
           ++c.under_by[seen], c.under_hidden_by[seen] += hidden;
           if (under) under->at<uchar>(y, x) = 255;
         } else {
-          ++c.visible, c.visible_hidden += hidden;
-          c.visible_hidden_by[seen] += hidden;
+          ++c.visible, c.visible_hidden_by[seen] += hidden;
         }
       }
     }
@@ -211,7 +211,7 @@ std::string Percent(double v) {
 
 nlohmann::ordered_json CountJson(const OcclusionCount& c) {
   return {{"frames", c.frames},
-          {"model_px_under_hand", c.under},
+          {"model_px_under_hand", c.under()},
           {"hidden_under_hand_pct", c.hidden_under()},
           {"model_px_visible", c.visible},
           {"hidden_visible_pct", c.hidden_visible()},
@@ -292,10 +292,10 @@ int RunEvalOcclusion(const OcclusionOptions& options, const Config& config) {
       pipeline_run.Add(p);
       if (pose.tracked()) pipeline_tracked.Add(p);
       by_tone["type " + std::to_string(run.skin_tone)].second.Add(p);
-      if (p.under > best_under) {
+      if (p.under() > best_under) {
         // The example: the frame as the view draws it without and with occlusion, and
         // the model pixels under a nearer hand (red).
-        best_under = p.under;
+        best_under = p.under();
         cv::Mat without, with, truth_view;
         painter.Draw(pose.rvec, pose.tvec, nullptr, bgr, &without);
         painter.Draw(pose.rvec, pose.tvec, &pipeline_occluder, bgr, &with);
@@ -337,7 +337,7 @@ int RunEvalOcclusion(const OcclusionOptions& options, const Config& config) {
   for (const auto& [name, c] :
        {std::pair{"exact", exact_all}, std::pair{"pipeline", pipeline_all},
         std::pair{"pipeline, tracked frames", pipeline_tracked}})
-    table << "| " << name << " | " << c.frames << " | " << c.under << " | "
+    table << "| " << name << " | " << c.frames << " | " << c.under() << " | "
           << Percent(c.hidden_under()) << " | " << c.visible << " | "
           << Percent(c.hidden_visible()) << " |\n";
   WriteFileAtomically((fs::path(options.out) / "summary.json").string(), summary.dump(1) + "\n");

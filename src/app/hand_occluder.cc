@@ -7,6 +7,15 @@
 #include <utility>
 
 namespace handar {
+namespace {
+
+// The pixel a point of the camera frame (mm, in front of the camera) projects to.
+cv::Point2f Project(const CameraModel& camera, const cv::Vec3d& c) {
+  return {static_cast<float>(camera.fx() * c[0] / c[2] + camera.cx()),
+          static_cast<float>(camera.fy() * c[1] / c[2] + camera.cy())};
+}
+
+}  // namespace
 
 HandOccluder::HandOccluder(const HandOccluderParams& params, PalmRelief relief)
     : params_(params), relief_(std::move(relief)), radius_mm_(params.palm_radius_mm) {}
@@ -61,9 +70,7 @@ void HandOccluder::Fill(const std::vector<const Hand*>& hands, const Hand* marke
     marker_radius_px_ *= static_cast<float>(params_.radius_decay);
     const double expected = marker_radius_px_ > 0 ? marker_radius_px_
                                                   : camera.fx() * radius_mm_ / plane->tvec[2];
-    const cv::Point2f palm_px(
-        static_cast<float>(camera.fx() * plane->tvec[0] / plane->tvec[2] + camera.cx()),
-        static_cast<float>(camera.fy() * plane->tvec[1] / plane->tvec[2] + camera.cy()));
+    const cv::Point2f palm_px = Project(camera, plane->tvec);
     const auto wider = [&](int label) {
       return hands[static_cast<size_t>(label - 1)]->palm_radius > params_.nearer_ratio * expected;
     };
@@ -135,8 +142,7 @@ void HandOccluder::FillOnPlane(int label, const cv::Rect& box, const Plane& plan
   const auto project = [&](const cv::Vec3d& hand_point, double* distance) {
     const cv::Vec3d c = r * hand_point + plane.tvec;
     *distance = c[2];
-    return cv::Point2f(static_cast<float>(fx * c[0] / c[2] + cx),
-                       static_cast<float>(fy * c[1] / c[2] + cy));
+    return Project(camera, c);
   };
   // Fingers of the outstretched model with no skin anywhere along them in the image (and
   // in the frame): curled up over their knuckle.

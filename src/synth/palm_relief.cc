@@ -80,20 +80,21 @@ PalmRelief MakePalmRelief(HandSide side) {
         t = std::max(t, z);
       }
   }
-  cv::compare(top, -1e8f, relief.on_hand, cv::CMP_GT);
+  cv::Mat on_hand;  // 255 where the mesh covers the cell
+  cv::compare(top, -1e8f, on_hand, cv::CMP_GT);
   // Off the hand: the height of the nearest cell on it.
   cv::Mat off, distance, labels;
-  cv::bitwise_not(relief.on_hand, off);
+  cv::bitwise_not(on_hand, off);
   cv::distanceTransform(off, distance, labels, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
   std::vector<float> label_height(static_cast<size_t>(rows * cols + 1), 0.0f);
   for (int r = 0; r < rows; ++r)
     for (int col = 0; col < cols; ++col)
-      if (relief.on_hand.at<uchar>(r, col))
+      if (on_hand.at<uchar>(r, col))
         label_height[static_cast<size_t>(labels.at<int>(r, col))] = top.at<float>(r, col);
   relief.height = top;
   for (int r = 0; r < rows; ++r)
     for (int col = 0; col < cols; ++col)
-      if (!relief.on_hand.at<uchar>(r, col))
+      if (!on_hand.at<uchar>(r, col))
         relief.height.at<float>(r, col) = label_height[static_cast<size_t>(labels.at<int>(r, col))];
   return relief;
 }

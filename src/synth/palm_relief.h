@@ -16,7 +16,6 @@ struct PalmRelief {
   // CV_32F; row r is y = y0 + r, column c is x = x0 + c (mm). Cells off the hand hold the
   // height of the nearest cell on it.
   cv::Mat height;
-  cv::Mat on_hand;  // CV_8U, 255 where the mesh covers the cell
   double x0 = 0, y0 = 0;
   // The fingers of the pose in the hand frame (mm), thumb→little: knuckle (the
   // proximal phalanx's joint) and fingertip.
