@@ -62,7 +62,7 @@ FingerCountResult EvaluateFingerCounts(const std::string& root, const HandFeatur
   for (int digit = 0; digit < 10; ++digit) {
     for (const std::string& path : ImagesOfDigit(root, digit)) {
       extractor.Process(LoadBgrImage(path), &hands);
-      const int found = hands.empty() ? -1 : static_cast<int>(hands[0].fingertips.size());
+      const int found = hands.empty() ? -1 : ExtendedFingers(hands[0]);
       const int expected = ExtendedFingersOfDigit(digit);
       ++result.images[digit];
       ++result.counts[digit][found < 0 ? 7 : std::min(found, 6)];

@@ -20,7 +20,7 @@ struct DetectOptions {
 void PrintDetectSummary(const std::string& path, const std::vector<Hand>& hands, double ms) {
   std::cout << path << ": " << hands.size() << " hand(s)";
   for (const Hand& hand : hands)
-    std::cout << "; " << HandSideName(hand.side) << " hand, " << hand.fingertips.size()
+    std::cout << "; " << HandSideName(hand.side) << " hand, " << ExtendedFingers(hand)
               << " finger(s) extended, palm at (" << RoundTo(hand.palm_center.x, 0.1) << ", "
               << RoundTo(hand.palm_center.y, 0.1) << ")";
   std::cout << " [" << RoundTo(ms, 0.01) << " ms]\n";

@@ -378,7 +378,7 @@ std::vector<CompositeResults> EvaluateComposites(const std::vector<HandCutout>& 
         for (const cv::Rect& face : composite.faces) t.on_face |= face.contains(at);
       }
       t.found = on_hand != nullptr;
-      t.exact = on_hand && static_cast<int>(on_hand->fingertips.size()) == composite.fingers;
+      t.exact = on_hand && ExtendedFingers(*on_hand) == composite.fingers;
       CompositeResults& r = results[c];
       r.all.Add(t);
       r.by_fingers[std::to_string(composite.fingers) + " fingers"].Add(t);
@@ -388,7 +388,7 @@ std::vector<CompositeResults> EvaluateComposites(const std::vector<HandCutout>& 
         cv::resize(extractors[c]->mask(), skin, composite.mask.size(), 0, 0, cv::INTER_NEAREST);
         const std::string label = photo_name + " " + fs::path(hand.name).parent_path().filename().string() +
                                   "/" + fs::path(hand.name).filename().string() + " found " +
-                                  std::to_string(on_hand ? on_hand->fingertips.size() : 0) + "/" +
+                                  std::to_string(on_hand ? ExtendedFingers(*on_hand) : 0) + "/" +
                                   std::to_string(composite.fingers);
         frame.worst.thumbnail = Thumbnail(composite.bgr, composite.mask, skin, found,
                                           composite.faces, label);

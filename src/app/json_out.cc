@@ -51,6 +51,7 @@ nlohmann::ordered_json HandJson(const Hand& hand) {
       {"palm_radius", RoundTo(hand.palm_radius)},
       {"fingertips", tips},
       {"fingers", names},
+      {"cut_fingers", hand.cut_fingers},
   };
   if (!ids.empty()) out["ids"] = ids;
   return out;

@@ -42,8 +42,18 @@ struct Hand {
   // The extended fingers as a gesture counts them: found with the gesture hand's
   // narrower wrist cone, which also admits a thumb held up beside the forearm.
   std::vector<Fingertip> gesture_fingertips;
+  // Fingers the image border cuts: they leave the frame, so their tips are not seen and
+  // are not among `fingertips` (vision/fingertips). cut_finger_ends[i] is where finger i
+  // meets the border.
+  int cut_fingers = 0;
+  std::array<cv::Point2f, 5> cut_finger_ends{};
   HandSide side = HandSide::kUnknown;
   float side_confidence = 0;  // 0 = a guess, 1 = certain
 };
+
+// The hand's extended fingers as a count: the tips seen and the fingers the border cuts.
+inline int ExtendedFingers(const Hand& hand) {
+  return static_cast<int>(hand.fingertips.size()) + hand.cut_fingers;
+}
 
 }  // namespace handar

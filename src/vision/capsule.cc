@@ -31,13 +31,16 @@ void FillSkeleton(const Hand& hand, const SkeletonRadii& radii, float scale, cv:
   };
   const cv::Point2f palm = at(hand.palm_center);
   FillCapsule(palm, palm, static_cast<float>(radii.palm) * r * scale, mask);
-  for (const Fingertip& tip : hand.fingertips) {
-    const cv::Point2f d = tip.position - hand.palm_center;
+  const auto finger = [&](cv::Point2f end) {
+    const cv::Point2f d = end - hand.palm_center;
     const float n = std::hypot(d.x, d.y);
-    if (n <= 0) continue;
-    const cv::Point2f beyond = tip.position + d * (static_cast<float>(radii.finger) * r / n);
+    if (n <= 0) return;
+    const cv::Point2f beyond = end + d * (static_cast<float>(radii.finger) * r / n);
     FillCapsule(palm, at(beyond), static_cast<float>(radii.finger) * r * scale, mask);
-  }
+  };
+  for (const Fingertip& tip : hand.fingertips) finger(tip.position);
+  // A finger the border cuts reaches at least to where it leaves the frame.
+  for (int i = 0; i < hand.cut_fingers; ++i) finger(hand.cut_finger_ends[i]);
   const cv::Point2f arm =
       hand.palm_center + hand.wrist_direction * (static_cast<float>(radii.arm_length) * r);
   FillCapsule(palm, at(arm), static_cast<float>(radii.arm) * r * scale, mask);

@@ -19,7 +19,8 @@ struct SkeletonRadii {
 };
 
 // The skeleton of `hand` (coordinates of the mask times `scale`, pixel centres mapped)
-// filled into `mask`; its radii in palm radii. Fingers reach `radii.finger` beyond the tip.
+// filled into `mask`; its radii in palm radii. Fingers reach `radii.finger` beyond the tip,
+// or beyond where a finger the border cuts leaves the frame.
 void FillSkeleton(const Hand& hand, const SkeletonRadii& radii, float scale, cv::Mat* mask);
 
 }  // namespace handar

@@ -56,18 +56,31 @@ void FingertipDetector::Process(const cv::Mat& region, const cv::Size& frame, co
   const int n = static_cast<int>(hand.contour.size());
   const int step = std::clamp(static_cast<int>(std::lround(params_.l_fraction * hand.palm_radius)),
                               3, std::max(3, n / 8));
+  cut_fingers_ = 0;
   if (n < 4 * step) return;
   tips_.clear();
+  cut_.clear();
   // Two scales: l finds single fingers; a longer l also finds the blunt top of fingers
   // held together, which is too wide to be sharp at the short step. The base scale
   // runs last so curvature() shows it.
   const int wide_step = static_cast<int>(std::lround(params_.wide_scale * step));
+  // A finger the frame cuts shows no tip: its peak is the corner where its outline meets
+  // the border, and the extreme along its axis lies in the border band.
+  const float margin = static_cast<float>(params_.border_margin * FrameScale(frame.height));
+  auto in_band = [&](cv::Point2f p) {
+    return p.x < margin - 0.5f || p.y < margin - 0.5f || p.x > frame.width - 0.5f - margin ||
+           p.y > frame.height - 0.5f - margin;
+  };
   for (int s : {wide_step, step}) {
     if (s > n / 6) continue;
     FindPeaks(frame, hand, s);
     for (int index : peaks_) {
       Fingertip tip = Refine(hand, index, s);
       tip.position = PreciseTip(region, hand, tip);
+      if (!params_.keep_cut_fingers && in_band(tip.position)) {
+        cut_.push_back(tip.position);
+        continue;
+      }
       tip.width = MeasureWidth(region, hand, tip);
       const float reach = static_cast<float>(params_.finger_width) * hand.palm_radius;
       tip.near_border = tip.position.x < reach || tip.position.y < reach ||
@@ -75,6 +88,14 @@ void FingertipDetector::Process(const cv::Mat& region, const cv::Size& frame, co
                         tip.position.y >= frame.height - 1 - reach;
       tips_.push_back(tip);
     }
+  }
+  // The cut fingers, one per finger: both scales find each, and the two sides of a cut
+  // finger may be found apart.
+  const float merge = static_cast<float>(params_.merge_distance) * hand.palm_radius;
+  for (size_t i = 0; i < cut_.size() && cut_fingers_ < static_cast<int>(cut_ends_.size()); ++i) {
+    bool seen = false;
+    for (int j = 0; j < cut_fingers_ && !seen; ++j) seen = Length(cut_[i] - cut_ends_[j]) < merge;
+    if (!seen) cut_ends_[cut_fingers_++] = cut_[i];
   }
   Merge(hand);
   if (params_.split_touching) {

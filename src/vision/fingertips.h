@@ -3,7 +3,8 @@
 // (peaks, told from valleys by the turn direction) far enough from the palm centre are
 // candidates. The step l scales with the palm radius, so a 100x100 photo and a 720p
 // frame behave alike. Candidates are reduced to one per run along the contour
-// (non-maximum suppression), points on the image border (a cut arm) and points toward
+// (non-maximum suppression), points on the image border (a cut arm), peaks whose extreme
+// lies in the border band (a finger the frame cuts: Hand::cut_fingers) and points toward
 // the wrist are rejected (Katz 5.1), near ones merged, and each tip is refined to
 // sub-pixel as the extreme contour point along the finger axis. A peak as wide as
 // several fingers (fingers held together) is split by its width. A tip near the palm
@@ -11,6 +12,7 @@
 // thick bump beyond the palm circle, an extended one a finger-wide stalk.
 #pragma once
 
+#include <array>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -36,6 +38,10 @@ struct FingertipParams {
   double neighbour_min_distance = 2.6;  // ... and this far from the palm centre, palm radii
   double free_distance = 2.0;           // tips nearer than this (palm radii) must stand free:
   double min_free_length = 0.6;         // ... one finger wide this far below the tip, palm radii
+  // Not a config field: the gesture hand's detector (vision/hand_features) keeps a finger
+  // the border cuts as a tip where it leaves the frame, since a gesture counts fingers;
+  // the marker's drops it, since its pose needs true tips.
+  bool keep_cut_fingers = false;
 
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
@@ -80,6 +86,12 @@ class FingertipDetector {
   // hand that the wrist cone alone kept from being a candidate, 0 when there was none: a
   // narrower cone finds the same tips unless it is narrower than this.
   float widest_hidden_deg() const { return widest_hidden_; }
+  // Fingers of the last hand that the image border cuts: the extreme of the outline along
+  // the finger lies in the border band, so what shows is where the finger leaves the
+  // frame, not its tip. They are not among the tips.
+  int cut_fingers() const { return cut_fingers_; }
+  // Where cut finger i (< cut_fingers()) meets the border.
+  cv::Point2f cut_finger_end(int i) const { return cut_ends_[i]; }
 
  private:
   void FindPeaks(const cv::Size& frame, const Hand& hand, int step);
@@ -102,7 +114,10 @@ class FingertipDetector {
   std::vector<Fingertip> scratch_;
   std::vector<float> profile_;
   std::vector<Fingertip> tips_;
+  std::vector<cv::Point2f> cut_;  // where the cut fingers leave the frame
   float widest_hidden_ = 0;
+  int cut_fingers_ = 0;
+  std::array<cv::Point2f, 5> cut_ends_{};
 };
 
 }  // namespace handar

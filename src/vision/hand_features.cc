@@ -12,6 +12,7 @@ namespace {
 FingertipParams GestureFingertipParams(const HandFeatureParams& params) {
   FingertipParams gesture = params.fingertips;
   gesture.wrist_exclusion_deg = params.gesture_wrist_exclusion_deg;
+  gesture.keep_cut_fingers = true;
   return gesture;
 }
 
@@ -178,9 +179,13 @@ void HandFeatureExtractor::FindHands(const cv::Mat& input, std::vector<Hand>* ha
   for (int i = 0; i < static_cast<int>(hands->size()); ++i) {
     Hand& hand = (*hands)[i];
     fingertips_.Process(extractor_.region(i), input.size(), hand, &hand.fingertips);
+    hand.cut_fingers = fingertips_.cut_fingers();
+    for (int k = 0; k < hand.cut_fingers; ++k) hand.cut_finger_ends[k] = fingertips_.cut_finger_end(k);
     // A narrower gesture cone admits more contour points only where the wider one hid
     // some beyond it (half a degree spared for rounding); else its tips are the same.
+    // (The gesture's tips also keep the fingers the border cuts.)
     const bool same_tips =
+        hand.cut_fingers == 0 &&
         params_.gesture_wrist_exclusion_deg <= params_.fingertips.wrist_exclusion_deg &&
         fingertips_.widest_hidden_deg() < params_.gesture_wrist_exclusion_deg - 0.5;
     if (same_tips)
@@ -208,6 +213,7 @@ void HandFeatureExtractor::ToInputCoordinates(Hand* hand) const {
   hand->area *= s * s;
   hand->palm_center = map(hand->palm_center);
   hand->palm_radius *= s;
+  for (int k = 0; k < hand->cut_fingers; ++k) hand->cut_finger_ends[k] = map(hand->cut_finger_ends[k]);
   for (auto* tips : {&hand->fingertips, &hand->gesture_fingertips}) {
     for (Fingertip& tip : *tips) {
       tip.position = map(tip.position);

@@ -160,7 +160,8 @@ bool StillBackground::ProtectHand(const Hand& hand, const cv::Mat& region, cv::P
   });
   const double least = std::max(1.0, params_.life_fraction * pixels);
   const bool startup = frames_ <= params_.learn_frames &&
-                       static_cast<int>(hand.fingertips.size()) >= params_.protect_min_tips;
+                       static_cast<int>(hand.fingertips.size()) + hand.cut_fingers >=
+                           params_.protect_min_tips;
   if (moved < least && kept < least && !startup) return false;
 
   SetZero(&skeleton_);

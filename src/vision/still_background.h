@@ -44,8 +44,8 @@ struct StillBackgroundParams {
   // Which hands are protected: one that moved (at least life_fraction of its pixels
   // changed colour in the last life_frames frames), one with at least that share of its
   // pixels protected in the frame before, and, while the model is younger than
-  // learn_frames, one with at least protect_min_tips fingertips (a hand held still from
-  // the first frame).
+  // learn_frames, one with at least protect_min_tips fingertips or fingers the border cuts
+  // (a hand held still from the first frame).
   int life_frames = 30;
   double life_fraction = 0.1;
   int protect_min_tips = 3;

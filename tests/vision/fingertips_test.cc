@@ -513,6 +513,40 @@ TEST(Fingertips, FingersCutOffByTheTopBorder) {
     }
 }
 
+TEST(Fingertips, AFingerTheBorderCutsIsCountedButGivesNoTip) {
+  // The same hands: a finger that leaves the frame shows where it meets the border, not
+  // its tip. The marker's tips are the fingers in view, each at its true tip, and the cut
+  // ones are counted apart; the gesture's tips, which count fingers, keep them all.
+  int scenes = 0;
+  for (double y : {200.0, 230.0})
+    for (double rotation : {-20.0, 0.0, 20.0}) {
+      SilhouetteSpec spec = Spec({{640, 480}, 90}, rotation, HandSide::kRight);
+      spec.palm_center = {320, y};
+      SCOPED_TRACE(Describe(spec, Chain::kColour));
+      cv::Mat mask;
+      const SilhouetteTruth truth = DrawHandSilhouette(spec, &mask);
+      int cut = 0;
+      std::vector<cv::Point2d> seen;
+      for (const cv::Point2d& tip : truth.fingertips) {
+        if (tip.y < 0) ++cut;
+        if (tip.y > 10) seen.push_back(tip);
+      }
+      if (cut + seen.size() != 5u) continue;  // a tip just at the border: either is right
+      ++scenes;
+      const std::vector<Hand> hands = DetectOnFrame(mask, 3);
+      ASSERT_EQ(hands.size(), 1u);
+      const Hand& hand = hands[0];
+      EXPECT_EQ(hand.cut_fingers, cut) << DescribeTips(hand);
+      ASSERT_EQ(hand.fingertips.size(), seen.size()) << DescribeTips(hand);
+      for (const cv::Point2d& tip : seen)
+        EXPECT_LT(NearestTip(hand, tip), FoundTolerance(spec.palm_radius)) << tip;
+      for (int i = 0; i < hand.cut_fingers; ++i) EXPECT_LT(hand.cut_finger_ends[i].y, 4.0f);
+      EXPECT_EQ(ExtendedFingers(hand), 5);
+      EXPECT_EQ(hand.gesture_fingertips.size(), 5u);
+    }
+  EXPECT_GE(scenes, 4);
+}
+
 TEST(Fingertips, TwoHandsOneWithoutThumb) {
   // The hand whose thumb is folded takes the side opposite the one that shows it.
   SilhouetteSpec left = Spec({{640, 480}, 40}, 0, HandSide::kLeft);
