@@ -156,13 +156,41 @@ struct FrameJudgement {
   cv::Mat skin;  // the chain's skin mask at the frame's size
 };
 
+// One JSON line of OUT/frames.jsonl: what the first config made of a frame with the
+// marker hand in view, against the truth.
+std::string FrameLine(const std::string& run, int frame, const FrameScore& s,
+                      const MarkerPosePipeline& pipeline, const HandTruth& marker) {
+  nlohmann::ordered_json truth = nlohmann::ordered_json::array();
+  for (size_t f = 0; f < 5; ++f) {
+    const cv::Point2d& p = marker.fingertips_2d[f];
+    truth.push_back({{"finger", std::string(kFingerNames[f])},
+                     {"at", {RoundTo(p.x, 0.1), RoundTo(p.y, 0.1)}},
+                     {"extended", marker.extended[f]},
+                     {"visible", marker.visible[f]},
+                     {"matched", s.matched_truth[f]}});
+  }
+  nlohmann::ordered_json line = {{"run", run},
+                                 {"frame", frame},
+                                 {"tracked", pipeline.pose().tracked()},
+                                 {"status", std::string(PoseStatusName(pipeline.pose().status))},
+                                 {"hand_found", s.hand_found},
+                                 {"expected", s.expected},
+                                 {"matched", s.matched},
+                                 {"spurious", s.spurious},
+                                 {"truth", truth}};
+  line["hand"] = s.hand_index >= 0 ? HandJson(pipeline.hands()[s.hand_index])
+                                   : nlohmann::ordered_json(nullptr);
+  return line.dump();
+}
+
 // Runs `configs` side by side over the same rendered frames (results in that order). With
 // two, result 1 is a baseline, and its worst frame is also kept as config 0 saw it
-// (RunResult::paired).
+// (RunResult::paired). The first config's frames with the marker in view are appended to
+// `frame_lines`, one JSON line each.
 std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int frames,
                                    const std::vector<const Config*>& configs,
                                    const HandModel& model, const FaceLabels& labels,
-                                   const std::string& label) {
+                                   const std::string& label, std::string* frame_lines) {
   SceneGenerator generator(params, seed);
   const std::vector<cv::Rect> faces = FacesInView(generator, labels);
   const CameraModel camera = CameraOf(generator.camera());
@@ -201,6 +229,7 @@ std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int
         const bool tracked = pipeline.pose().tracked();
         t.tracked += tracked;
         const FrameScore s = ScoreFrame(pipeline.hands(), marker, truth.intrinsics);
+        if (c == 0) *frame_lines += FrameLine(label, i, s, pipeline, marker) + "\n";
         t.found += s.hand_found;
         const bool exact = s.hand_found && s.matched == s.expected && s.spurious == 0;
         if (s.expected > 0) {
@@ -450,13 +479,15 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
   std::map<std::string, Tally> by_photo, by_tone, by_sequence, by_time;
   Tally all, all_baseline;
   std::vector<RunResult> worst, worst_baseline;
+  std::string frame_lines;
   const bool progress = isatty(STDERR_FILENO) != 0;
   const std::vector<PoolRun> pool = PoolRuns(photos, first_seed, last_seed, options.sequences);
   const int runs = static_cast<int>(pool.size());
   int done = 0;
   for (const PoolRun& run : pool) {
     std::vector<RunResult> r = EvaluateRun(PoolRunParams(config.synth, run), run.seed,
-                                           options.frames, configs, model, labels, run.label);
+                                           options.frames, configs, model, labels, run.label,
+                                           &frame_lines);
     const RunResult& main = r[0];
     by_photo[run.photo_name].Add(main.tally);
     by_tone["type " + std::to_string(run.skin_tone)].Add(main.tally);
@@ -520,6 +551,7 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
                        (out / "composites-worst.png").string());
   WriteFileAtomically((out / "summary.json").string(), summary.dump(2) + "\n");
   WriteFileAtomically((out / "table.md").string(), table.str());
+  WriteFileAtomically((out / "frames.jsonl").string(), frame_lines);
   std::cout << table.str();
   return 0;
 }
@@ -545,7 +577,8 @@ void AddEvalHandsCommand(CLI::App& app, int* exit_code) {
       ->check(CLI::ExistingFile);
   command->add_option("--worst", options->worst,
                       "frames in the mosaic of the worst runs (default 12)");
-  command->add_option("--out", options->out, "folder for summary.json, table.md, worst.png")
+  command->add_option("--out", options->out,
+                      "folder for summary.json, table.md, frames.jsonl, worst.png")
       ->required();
   command->add_option("--hands", options->hands,
                       "sign-digit photos (<digit>/ folders) whose hands are pasted over the "

@@ -39,6 +39,7 @@ FrameScore ScoreFrame(const std::vector<Hand>& detected, const HandTruth& truth,
   }
   if (hand == nullptr) return score;
   score.hand_found = true;
+  score.hand_index = static_cast<int>(hand - detected.data());
   score.palm_error_px = best;
   // Greedy matching, nearest pair first.
   struct Pair {
@@ -61,6 +62,7 @@ FrameScore ScoreFrame(const std::vector<Hand>& detected, const HandTruth& truth,
     ++score.matched;
     score.tip_errors_px.push_back(p.d);
     score.matched_id[p.truth] = hand->fingertips[p.tip].id;
+    score.matched_truth[p.truth] = true;
     score.matched_position[p.truth] = cv::Point2d(hand->fingertips[p.tip].position);
   }
   score.spurious = static_cast<int>(std::count(tip_used.begin(), tip_used.end(), false));

@@ -17,9 +17,11 @@ struct FrameScore {
   int spurious = 0;  // detections matched to no true tip
   std::vector<double> tip_errors_px;                  // one per matched tip
   std::array<int, 5> matched_id{-1, -1, -1, -1, -1};  // detection id per true finger, -1 none
+  std::array<bool, 5> matched_truth{};                // the true finger was matched
   std::array<cv::Point2d, 5> matched_position;        // its position (valid when matched)
   double palm_error_px = -1;                          // -1: no hand detected near the true palm
   bool hand_found = false;
+  int hand_index = -1;  // the detected hand scored (nearest the true palm), -1: none
 };
 
 // Scores `detected` (hands of one frame) against `truth`: the detected hand nearest the

@@ -102,6 +102,23 @@ TEST_F(PoolCli, EvalHandsCountsTheFramesOfEveryRun) {
   EXPECT_FALSE(fs::exists(dir_ / "eval" / "before-after.png"));
   EXPECT_FALSE(summary.contains("composites"));
   EXPECT_FALSE(fs::exists(dir_ / "eval" / "composites-worst.png"));
+  // One line per frame in view, whose counts add up to the summary's.
+  std::istringstream lines(Slurp(dir_ / "eval" / "frames.jsonl"));
+  int frames = 0, found = 0, tracked = 0;
+  for (std::string line; std::getline(lines, line);) {
+    const nlohmann::json f = nlohmann::json::parse(line);
+    ++frames;
+    found += f["hand_found"].get<bool>();
+    tracked += f["tracked"].get<bool>();
+    ASSERT_EQ(f["truth"].size(), 5u);
+    int matched = 0;
+    for (const auto& tip : f["truth"]) matched += tip["matched"].get<bool>();
+    EXPECT_EQ(matched, f["matched"].get<int>());
+    EXPECT_EQ(f["hand"].is_null(), !f["hand_found"].get<bool>());
+  }
+  EXPECT_EQ(frames, 12);
+  EXPECT_EQ(found, 12);
+  EXPECT_NEAR(tracked / 12.0, summary["all"]["pose_tracked"].get<double>(), 1e-3);
 }
 
 // Real hands pasted over the pool: each composite counted once overall and once by its

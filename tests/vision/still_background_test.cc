@@ -1,7 +1,7 @@
 // The still camera's background (vision/still_background): a skin-coloured wall that never
 // moves is learned after learn_frames frames and leaves the skin mask, its shadow too; a
 // hand of another colour over it stays; a camera that moves starts the model again; a
-// hand held still keeps its pixels; and through the hand-feature chain, a hand that moves
+// hand held still keeps its pixels, the fingers the border cuts too; and through the hand-feature chain, a hand that moves
 // in front of a learned skin-coloured wall is found alone with its five tips.
 #include <gtest/gtest.h>
 
@@ -185,6 +185,36 @@ TEST(StillBackground, AHandHeldStillKeepsItsPixels) {
       EXPECT_TRUE(hands.empty() || hands[0].area < 0.5 * M_PI * std::pow(480 / 9.0, 2));
     }
   }
+}
+
+TEST(StillBackground, AStillHandWhoseFingersLeaveTheFrameKeepsThem) {
+  // A hand near the camera held still from the first frame, fingers up and three of them
+  // cut by the top border: two tips in view and three cut fingers protect it at the start,
+  // and the cut fingers' capsules keep the skin beyond the palm disc from being learned.
+  const cv::Mat grey(480, 640, CV_8UC3, cv::Scalar(90, 90, 90));
+  SilhouetteSpec spec;
+  spec.palm_radius = 90;
+  spec.palm_center = {320, 230};
+  cv::Mat mask;
+  const SilhouetteTruth truth = DrawHandSilhouette(spec, &mask);
+  int cut = 0;
+  for (const cv::Point2d& tip : truth.fingertips) cut += tip.y < 0;
+  ASSERT_GE(cut, 2);  // the scene is the one described
+  // The skin more than 2.2 palm radii above the palm centre: fingers beyond the palm disc.
+  cv::Mat fingers = mask.clone();
+  const int above = cvRound(spec.palm_center.y - 2.2 * spec.palm_radius);
+  fingers(cv::Rect(0, above, 640, 480 - above)) = 0;
+  const int finger_pixels = cv::countNonZero(fingers);
+  ASSERT_GT(finger_pixels, 2000);
+  HandFeatureExtractor extractor{HandFeatureParams{}};
+  std::vector<Hand> hands;
+  for (int i = 0; i < 20; ++i)
+    extractor.Process(PaintSkin(mask, grey, kSkin, 3.0, 200 + i), &hands, /*sequence=*/true);
+  ASSERT_EQ(hands.size(), 1u);
+  EXPECT_EQ(hands[0].cut_fingers, cut);
+  cv::Mat kept;
+  cv::bitwise_and(extractor.mask(), fingers, kept);
+  EXPECT_GT(cv::countNonZero(kept), 0.95 * finger_pixels);
 }
 
 }  // namespace
