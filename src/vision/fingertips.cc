@@ -89,14 +89,6 @@ void FingertipDetector::Process(const cv::Mat& region, const cv::Size& frame, co
       tips_.push_back(tip);
     }
   }
-  // The cut fingers, one per finger: both scales find each, and the two sides of a cut
-  // finger may be found apart.
-  const float merge = static_cast<float>(params_.merge_distance) * hand.palm_radius;
-  for (size_t i = 0; i < cut_.size() && cut_fingers_ < static_cast<int>(cut_ends_.size()); ++i) {
-    bool seen = false;
-    for (int j = 0; j < cut_fingers_ && !seen; ++j) seen = Length(cut_[i] - cut_ends_[j]) < merge;
-    if (!seen) cut_ends_[cut_fingers_++] = cut_[i];
-  }
   Merge(hand);
   if (params_.split_touching) {
     SplitTouching(hand, step);
@@ -104,6 +96,16 @@ void FingertipDetector::Process(const cv::Mat& region, const cv::Size& frame, co
   }
   Merge(hand);
   DropCurled(region, hand);
+  // The cut fingers, one per finger: both scales find each (one may find its tip just
+  // outside the band: then it is that tip), and the two sides of a cut finger may be found
+  // apart.
+  const float merge = static_cast<float>(params_.merge_distance) * hand.palm_radius;
+  for (size_t i = 0; i < cut_.size() && cut_fingers_ < static_cast<int>(cut_ends_.size()); ++i) {
+    bool seen = false;
+    for (int j = 0; j < cut_fingers_ && !seen; ++j) seen = Length(cut_[i] - cut_ends_[j]) < merge;
+    for (const Fingertip& tip : tips_) seen = seen || Length(cut_[i] - tip.position) < merge;
+    if (!seen) cut_ends_[cut_fingers_++] = cut_[i];
+  }
   *tips = tips_;
 }
 
