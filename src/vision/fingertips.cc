@@ -66,7 +66,7 @@ void FingertipDetector::Process(const cv::Mat& region, const cv::Size& frame, co
   const int wide_step = static_cast<int>(std::lround(params_.wide_scale * step));
   // A finger the frame cuts shows no tip: its peak is the corner where its outline meets
   // the border, and the extreme along its axis lies in the border band.
-  const float margin = static_cast<float>(params_.border_margin * FrameScale(frame.height));
+  const float margin = BorderMargin(frame);
   auto in_band = [&](cv::Point2f p) {
     return p.x < margin - 0.5f || p.y < margin - 0.5f || p.x > frame.width - 0.5f - margin ||
            p.y > frame.height - 0.5f - margin;
@@ -109,13 +109,17 @@ void FingertipDetector::Process(const cv::Mat& region, const cv::Size& frame, co
   *tips = tips_;
 }
 
+float FingertipDetector::BorderMargin(const cv::Size& frame) const {
+  return static_cast<float>(params_.border_margin * FrameScale(frame.height));
+}
+
 void FingertipDetector::FindPeaks(const cv::Size& frame, const Hand& hand, int step) {
   const std::vector<cv::Point>& c = hand.contour;
   const int n = static_cast<int>(c.size());
   const float cos_peak = static_cast<float>(std::cos(params_.max_angle_deg * kDegToRad));
   const float cos_wrist = static_cast<float>(std::cos(params_.wrist_exclusion_deg * kDegToRad));
   const float min_distance = static_cast<float>(params_.min_tip_distance) * hand.palm_radius;
-  const float margin = static_cast<float>(params_.border_margin * FrameScale(frame.height));
+  const float margin = BorderMargin(frame);
   curvature_.resize(n);
   std::vector<uint8_t>& candidate = candidate_;
   candidate.assign(n, 0);

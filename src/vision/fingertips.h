@@ -94,6 +94,8 @@ class FingertipDetector {
   cv::Point2f cut_finger_end(int i) const { return cut_ends_[i]; }
 
  private:
+  // The border band without tips (border_margin, scaled to the frame's height), px.
+  float BorderMargin(const cv::Size& frame) const;
   void FindPeaks(const cv::Size& frame, const Hand& hand, int step);
   Fingertip Refine(const Hand& hand, int index, int step) const;
   cv::Point2f PreciseTip(const cv::Mat& region, const Hand& hand, const Fingertip& tip) const;

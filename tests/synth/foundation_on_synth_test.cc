@@ -167,12 +167,7 @@ TEST(FoundationOnSynth, FiveTipLeftHandsAreNamedLeft) {
         const FrameScore s = ScoreFrame(hands, truth.hands.front(), truth.intrinsics);
         if (s.expected != 5 || s.matched != 5 || s.spurious != 0) continue;
         ++five;
-        const Hand* nearest = &hands.front();
-        for (const Hand& h : hands)
-          if (cv::norm(h.palm_center - cv::Point2f(truth.hands.front().palm_2d)) <
-              cv::norm(nearest->palm_center - cv::Point2f(truth.hands.front().palm_2d)))
-            nearest = &h;
-        left += nearest->side == HandSide::kLeft;
+        left += hands[static_cast<size_t>(s.hand_index)].side == HandSide::kLeft;
       }
     }
   std::printf("%d of %d five-tip frames named left\n", left, five);
