@@ -5,11 +5,12 @@
 // OUT/worst.png (the worst frame of each of the worst runs, with the true hand outlined
 // in green, the labelled faces in magenta and the skin mask tinted red) and, with
 // --baseline, OUT/before-after.png (a second config's worst frames beside the same frames
-// under the first).
+// under the first); with --run-frames, every frame of the runs named so in OUT/runs/.
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -47,6 +48,7 @@ struct EvalHandsOptions {
   int worst = 12;
   std::string hands;    // sign-digit photos to cut hands from (default tests/data/sign-digits)
   int composites = -1;  // real-hand composites; -1: each usable hand once
+  std::string run_frames;  // runs whose name contains this have every frame written
 };
 
 // Counts of one group of frames (a photo, a skin tone, a sequence kind, or all).
@@ -81,10 +83,11 @@ struct WorstFrame {
   cv::Mat thumbnail;
 };
 
-// `skin`: the chain's skin mask at the frame's size.
-cv::Mat Thumbnail(const cv::Mat& bgr, const cv::Mat& truth_mask, const cv::Mat& skin,
-                  const std::vector<Hand>& hands, const std::vector<cv::Rect>& faces,
-                  const std::string& label) {
+// A frame as the chain saw it, at its size: `skin` (the chain's skin mask at the frame's
+// size) tinted red, the true hands outlined in green, the labelled faces in magenta, the
+// fingertips in yellow and each hand's palm disc in cyan.
+cv::Mat Overlay(const cv::Mat& bgr, const cv::Mat& truth_mask, const cv::Mat& skin,
+                const std::vector<Hand>& hands, const std::vector<cv::Rect>& faces) {
   cv::Mat view = bgr.clone();
   cv::Mat tinted;
   cv::addWeighted(view, 0.55, cv::Mat(view.size(), CV_8UC3, cv::Scalar(0, 0, 255)), 0.45, 0,
@@ -94,11 +97,20 @@ cv::Mat Thumbnail(const cv::Mat& bgr, const cv::Mat& truth_mask, const cv::Mat& 
   cv::findContours(truth_mask.clone(), outline, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
   cv::drawContours(view, outline, -1, cv::Scalar(0, 255, 0), 2);
   for (const cv::Rect& face : faces) cv::rectangle(view, face, cv::Scalar(255, 0, 255), 2);
-  for (const Hand& hand : hands)
+  for (const Hand& hand : hands) {
+    cv::circle(view, hand.palm_center, cvRound(hand.palm_radius), cv::Scalar(255, 255, 0), 1);
     for (const Fingertip& tip : hand.fingertips)
       cv::circle(view, tip.position, 5, cv::Scalar(0, 255, 255), -1);
+  }
+  return view;
+}
+
+cv::Mat Thumbnail(const cv::Mat& bgr, const cv::Mat& truth_mask, const cv::Mat& skin,
+                  const std::vector<Hand>& hands, const std::vector<cv::Rect>& faces,
+                  const std::string& label) {
   cv::Mat small;
-  cv::resize(view, small, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
+  cv::resize(Overlay(bgr, truth_mask, skin, hands, faces), small, cv::Size(320, 240), 0, 0,
+             cv::INTER_AREA);
   cv::rectangle(small, {0, 0, 320, 18}, cv::Scalar(0, 0, 0), -1);
   cv::putText(small, label, {4, 13}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255));
   return small;
@@ -186,11 +198,13 @@ std::string FrameLine(const std::string& run, int frame, const FrameScore& s,
 // Runs `configs` side by side over the same rendered frames (results in that order). With
 // two, result 1 is a baseline, and its worst frame is also kept as config 0 saw it
 // (RunResult::paired). The first config's frames with the marker in view are appended to
-// `frame_lines`, one JSON line each.
+// `frame_lines`, one JSON line each. With `frames_dir` set, every frame as the first config
+// saw it is written there (fNNN.png).
 std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int frames,
                                    const std::vector<const Config*>& configs,
                                    const HandModel& model, const FaceLabels& labels,
-                                   const std::string& label, std::string* frame_lines) {
+                                   const std::string& label, std::string* frame_lines,
+                                   const std::string& frames_dir) {
   SceneGenerator generator(params, seed);
   const std::vector<cv::Rect> faces = FacesInView(generator, labels);
   const CameraModel camera = CameraOf(generator.camera());
@@ -256,6 +270,14 @@ std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int
       }
       results[c].tally.Add(t);
       results[c].by_time[TimeGroup(i)].Add(t);
+    }
+    if (!frames_dir.empty()) {
+      cv::Mat skin;
+      cv::resize(pipelines[0]->extractor().mask(), skin, mask.size(), 0, 0, cv::INTER_NEAREST);
+      char name[16];
+      std::snprintf(name, sizeof name, "f%03d.png", i);
+      WritePngAtomically(Overlay(bgr, mask, skin, pipelines[0]->hands(), faces),
+                         (fs::path(frames_dir) / name).string());
     }
     const auto thumbnail = [&](size_t c, const std::string& prefix) {
       return Thumbnail(bgr, mask, judged[c].skin, pipelines[c]->hands(), faces,
@@ -485,9 +507,14 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
   const int runs = static_cast<int>(pool.size());
   int done = 0;
   for (const PoolRun& run : pool) {
+    std::string frames_dir;
+    if (!options.run_frames.empty() && run.label.find(options.run_frames) != std::string::npos) {
+      frames_dir = (fs::path(options.out) / "runs" / run.label).string();
+      fs::create_directories(frames_dir);
+    }
     std::vector<RunResult> r = EvaluateRun(PoolRunParams(config.synth, run), run.seed,
                                            options.frames, configs, model, labels, run.label,
-                                           &frame_lines);
+                                           &frame_lines, frames_dir);
     const RunResult& main = r[0];
     by_photo[run.photo_name].Add(main.tally);
     by_tone["type " + std::to_string(run.skin_tone)].Add(main.tally);
@@ -585,6 +612,9 @@ void AddEvalHandsCommand(CLI::App& app, int* exit_code) {
                       "pool (default: tests/data/sign-digits)");
   command->add_option("--composites", options->composites,
                       "real-hand composites (default: each hand once; 0: none)");
+  command->add_option("--run-frames", options->run_frames,
+                      "write every frame of the runs whose name contains this text to "
+                      "OUT/runs/<run>/ (skin tinted red, truth in green, palm in cyan)");
   AddHandModelOption(command, &options->hand_model);
 }
 

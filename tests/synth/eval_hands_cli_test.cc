@@ -78,7 +78,8 @@ TEST_F(PoolCli, EvalHandsCountsTheFramesOfEveryRun) {
   // seed 3 are types 1 and 2, those of seed 4 shifted by one, types 2 and 3.
   ASSERT_EQ(
       Run("eval-hands --background " + pool.string() +
-          " --seeds 3-4 --sequence static --sequence smooth --frames 3 --composites 0 --out " +
+          " --seeds 3-4 --sequence static --sequence smooth --frames 3 --composites 0 "
+          "--run-frames 'static s3' --out " +
           Path("eval")),
       0)
       << err_;
@@ -119,6 +120,16 @@ TEST_F(PoolCli, EvalHandsCountsTheFramesOfEveryRun) {
   EXPECT_EQ(frames, 12);
   EXPECT_EQ(found, 12);
   EXPECT_NEAR(tracked / 12.0, summary["all"]["pose_tracked"].get<double>(), 1e-3);
+  // --run-frames: every frame of the one run named so, at the frame's size.
+  std::vector<fs::path> runs;
+  for (const auto& entry : fs::directory_iterator(dir_ / "eval" / "runs")) runs.push_back(entry);
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_NE(runs[0].filename().string().find("static s3"), std::string::npos);
+  for (const char* name : {"f000.png", "f001.png", "f002.png"}) {
+    const cv::Mat frame = cv::imread((runs[0] / name).string());
+    EXPECT_EQ(frame.size(), cv::Size(640, 480)) << name;
+  }
+  EXPECT_FALSE(fs::exists(runs[0] / "f003.png"));
 }
 
 // Real hands pasted over the pool: each composite counted once overall and once by its
