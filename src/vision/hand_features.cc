@@ -1,6 +1,8 @@
 #include "vision/hand_features.h"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <opencv2/imgproc.hpp>
 
 #include "core/image_buffer.h"
@@ -28,7 +30,9 @@ HandFeatureExtractor::HandFeatureExtractor(const HandFeatureParams& params)
       extractor_(params.hands),
       fingertips_(params.fingertips),
       gesture_fingertips_(GestureFingertipParams(params)),
-      identifier_(params.identity) {}
+      identifier_(params.identity) {
+  known_.reserve(static_cast<size_t>(params.hands.max_hands));
+}
 
 void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands, bool sequence) {
   CV_Assert(bgr.type() == CV_8UC3 && !bgr.empty());
@@ -92,7 +96,20 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands,
   const double gate = skin.edge_cut_area * static_cast<double>(input->total());
   const double too_big =
       std::max(skin.edge_cut_area, skin.edge_drop_area) * static_cast<double>(input->total());
-  if (!hands->empty() && hands->front().area > gate) CutFromSurroundings(*input, too_big, hands);
+  // A known hand whose region grew is joined to something, whatever the region's size.
+  std::optional<KnownHand> joined;
+  if (sequence && skin.edge_memory_frames > 0)
+    for (const Hand& hand : *hands)
+      for (const KnownHand& known : known_)
+        if (!joined && hand.area > skin.edge_memory_grow * known.area &&
+            cv::pointPolygonTest(hand.contour, known.palm, false) >= 0) {
+          joined = known;
+          joined->region = hand.bbox;
+        }
+  if (!hands->empty() && (hands->front().area > gate || joined))
+    CutFromSurroundings(*input, too_big, joined ? &*joined : nullptr,
+                        hands->front().area > gate, hands);
+  if (sequence) RememberHands(*hands, too_big);
   if (segmenter_.params().adaptive && !hands->empty()) {
     // The confident core: well inside the palm, away from edges and shadows.
     extractor_.CoreMask(0, 0.5, hands->front().palm_radius, &core_);
@@ -129,11 +146,40 @@ void HandFeatureExtractor::RemoveNotHands(bool background) {
   faces_.Remove(&mask_);
 }
 
+void HandFeatureExtractor::RememberHands(const std::vector<Hand>& hands, double too_big) {
+  const SkinParams& skin = segmenter_.params();
+  for (KnownHand& known : known_) ++known.age;
+  known_.erase(std::remove_if(known_.begin(), known_.end(),
+                              [&](const KnownHand& k) { return k.age > skin.edge_memory_frames; }),
+               known_.end());
+  for (const Hand& hand : hands) {
+    if (ExtendedFingers(hand) < skin.edge_memory_fingers || hand.area > too_big) continue;
+    const KnownHand now{hand.palm_center, hand.palm_radius, hand.area, 0, {}};
+    // The same hand as a known one: within that one's palm radius, twice over.
+    auto same = std::find_if(known_.begin(), known_.end(), [&](const KnownHand& k) {
+      return cv::norm(k.palm - now.palm) < 2 * std::max(k.radius, now.radius);
+    });
+    if (same != known_.end())
+      *same = now;
+    else if (static_cast<int>(known_.size()) < params_.hands.max_hands)
+      known_.push_back(now);
+  }
+}
+
 void HandFeatureExtractor::CutFromSurroundings(const cv::Mat& input, double too_big,
+                                               const KnownHand* known, bool whole_frame,
                                                std::vector<Hand>* hands) {
   mask_.copyTo(uncut_);
   const double uncut_area = hands->front().area;
-  segmenter_.CutEdges(input, &mask_);
+  // A known hand's region is cut alone (its box and a margin for Canny's aperture); a
+  // region too large for a hand, with the whole frame.
+  constexpr int kMargin = 4;
+  const cv::Rect area = whole_frame || !known
+                            ? cv::Rect(0, 0, input.cols, input.rows)
+                            : cv::Rect(known->region.x - kMargin, known->region.y - kMargin,
+                                       known->region.width + 2 * kMargin,
+                                       known->region.height + 2 * kMargin);
+  segmenter_.CutEdges(input, area, &mask_);
   FindHands(input, hands);
   // What is still that big is the surroundings (no hand the cut leaves alone is).
   for (const Hand& hand : *hands)
@@ -164,6 +210,18 @@ void HandFeatureExtractor::CutFromSurroundings(const cv::Mat& input, double too_
     }
   }
   FindHands(input, hands);
+  if (known) {
+    // The known hand tells what the cut should leave: a piece at its palm about its size.
+    bool whole = false;
+    for (const Hand& hand : *hands)
+      whole |= hand.area >= segmenter_.params().edge_memory_keep * known->area &&
+               cv::norm(hand.palm_center - known->palm) < 2 * known->radius;
+    if (!whole) {
+      uncut_.copyTo(mask_);
+      FindHands(input, hands);
+    }
+    return;
+  }
   // A cut that parted little from the largest region parted no room from it: only its own
   // creases, which are better left whole.
   const double share = segmenter_.params().edge_undo_share;

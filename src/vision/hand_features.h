@@ -73,10 +73,23 @@ class HandFeatureExtractor {
   // The skin of mask_ that is no hand: the learned still background (when `background`)
   // and the faces.
   void RemoveNotHands(bool background);
+  // A hand of an earlier frame of the sequence that looked whole, at working resolution.
+  struct KnownHand {
+    cv::Point2f palm;
+    float radius = 0;
+    double area = 0;
+    int age = 0;  // frames since it was seen whole
+    cv::Rect region;  // the box of the region it is joined to now
+  };
   // The edge cut (skin.edge_cut_area): mask_ cut along luminance edges, regions larger
   // than `too_big` px dropped, the hands kept closed and grown back to their outline;
   // hands found. Undone when the largest hand keeps skin.edge_undo_share of the region.
-  void CutFromSurroundings(const cv::Mat& input, double too_big, std::vector<Hand>* hands);
+  // With `known`, the cut is kept when the piece at its palm has skin.edge_memory_keep of
+  // its area, and undone otherwise; without `whole_frame` only known->region is cut.
+  void CutFromSurroundings(const cv::Mat& input, double too_big, const KnownHand* known,
+                           bool whole_frame, std::vector<Hand>* hands);
+  // The known hands age; the hands that look whole now are known.
+  void RememberHands(const std::vector<Hand>& hands, double too_big);
 
   HandFeatureParams params_;
   SkinSegmenter segmenter_;
@@ -92,6 +105,7 @@ class HandFeatureExtractor {
   const std::vector<Hand>* hands_ = nullptr;  // its hands, in the input's pixels
   std::vector<cv::Point> offsets_;            // where their regions lie in input_
   cv::Mat uncut_, grown_storage_, scratch_;  // the edge cut
+  std::vector<KnownHand> known_;
   double scale_ = 1;
 };
 

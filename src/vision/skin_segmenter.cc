@@ -168,9 +168,11 @@ void SkinSegmenter::Segment(const cv::Mat& bgr, const Box& box, cv::Mat* mask) {
   CleanUp(bgr.rows, mask, &scratch_);
 }
 
-void SkinSegmenter::CutEdges(const cv::Mat& bgr, cv::Mat* mask) {
+void SkinSegmenter::CutEdges(const cv::Mat& bgr, const cv::Rect& area, cv::Mat* mask) {
   CV_Assert(bgr.type() == CV_8UC3 && mask->size() == bgr.size());
-  cv::cvtColor(bgr, luma_, cv::COLOR_BGR2GRAY);
+  const cv::Rect roi = area & cv::Rect(0, 0, bgr.cols, bgr.rows);
+  if (roi.empty()) return;
+  cv::cvtColor(bgr(roi), luma_, cv::COLOR_BGR2GRAY);
   cv::Canny(luma_, edges_, params_.edge_low, params_.edge_high, 3, true);
   // The skin on either side is traced 8-connected: a diagonal step of the edge would let
   // it through, so each step gets the pixel that makes the line 4-connected.
@@ -183,7 +185,8 @@ void SkinSegmenter::CutEdges(const cv::Mat& bgr, cv::Mat* mask) {
     }
   }
   if (params_.edge_width > 0) SquareDilate(params_.edge_width, &edges_, &scratch_);
-  cv::subtract(*mask, edges_, *mask);
+  cv::Mat part = (*mask)(roi);
+  cv::subtract(part, edges_, part);
 }
 
 void SkinSegmenter::UseTable(const cv::Mat* table, cv::Vec4i bounds) {

@@ -69,6 +69,13 @@ struct SkinParams {
   double edge_drop_area = 0.35;   // still larger after the cut: the room, dropped
   int edge_close = 3;             // closing of the hands kept before they grow back, px
   double edge_undo_share = 0.4;   // a cut whose hand keeps this share of the region is undone
+  // In a sequence: a hand that looked whole (edge_memory_fingers fingers, no larger than
+  // edge_drop_area) is known for edge_memory_frames frames; a region holding its palm that
+  // grew past edge_memory_grow times its area is cut whatever its size, and the cut is
+  // kept when the piece at its palm has at least edge_memory_keep of its area.
+  int edge_memory_frames = 15;    // 0: off
+  int edge_memory_fingers = 4;
+  double edge_memory_grow = 1, edge_memory_keep = 0.6;
 
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
@@ -118,6 +125,14 @@ struct SkinParams {
     v("edge_undo_share", self.edge_undo_share, RealRange{0, 1},
       "a cut whose largest hand keeps at least this share of the region's area is undone: it "
       "parted no room, only the hand's creases (1: never undone)");
+    v("edge_memory_frames", self.edge_memory_frames, IntRange{0, 1000},
+      "in a sequence, frames a hand that looked whole is known to the edge cut (0: off)");
+    v("edge_memory_fingers", self.edge_memory_fingers, IntRange{1, 5},
+      "extended fingers (tips and fingers the border cuts) of a hand that looks whole");
+    v("edge_memory_grow", self.edge_memory_grow, RealRange{0, 100},
+      "a region holding a known hand's palm that grew past this many times its area is cut");
+    v("edge_memory_keep", self.edge_memory_keep, RealRange{0, 10},
+      "the cut of a known hand is kept when the piece at its palm has this share of its area");
   }
   void CheckConsistency(const std::string& section) const;
 };
@@ -134,8 +149,9 @@ class SkinSegmenter {
   void Process(const cv::Mat& bgr, cv::Mat* mask);
   // Process() with the bright bound, for frames in which BrightEdgeShare() finds a pale hand.
   void ProcessBright(const cv::Mat& bgr, cv::Mat* mask);
-  // The edge cut: skin of `mask` (Process()'s output for `bgr`) on luminance edges removed.
-  void CutEdges(const cv::Mat& bgr, cv::Mat* mask);
+  // The edge cut: skin of `mask` (Process()'s output for `bgr`) on luminance edges removed,
+  // within `area` of the frame (the edges found there alone).
+  void CutEdges(const cv::Mat& bgr, const cv::Rect& area, cv::Mat* mask);
   // Whether the bright bound waits for a pale hand.
   bool bright_gated() const {
     return params_.bright_extension > 0 && params_.bright_pale_fraction > 0;

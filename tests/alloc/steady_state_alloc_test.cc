@@ -88,11 +88,15 @@ const std::vector<cv::Mat>& Frames() {
   return frames;
 }
 
-// The chain without the face search: OpenCV's cascade allocates on the frames it runs
-// (every single image, every faces.every_frames-th frame of a sequence; docs/vision.md).
+// The chain without the face search and the edge cut: OpenCV's cascade allocates on the
+// frames it runs (every single image, every faces.every_frames-th frame of a sequence),
+// and OpenCV's Canny on the frames the edge cut runs (a region over skin.edge_cut_area of
+// the frame, or in a sequence one that holds a known hand's palm and grew: most frames of
+// a moving hand; docs/vision.md). No hand in these frames is that large.
 HandFeatureParams WithoutFaceSearch() {
   HandFeatureParams params;
   params.faces.enabled = false;
+  params.skin.edge_memory_frames = 0;
   return params;
 }
 

@@ -85,5 +85,52 @@ TEST(EdgeCut, AHandAloneIsNotCut) {
   EXPECT_EQ(a[0].fingertips.size(), b[0].fingertips.size());
 }
 
+TEST(EdgeCut, AKnownHandIsCutFromAPatchThatJoinsItInASequence) {
+  // A hand seen alone for five frames; then a skin-coloured patch, brighter than the hand
+  // and far too small for the size gate, touches its palm. The region that holds the known
+  // hand's palm grew: it is cut, and the hand keeps its area and its five tips. Without the
+  // memory the patch stays joined to it.
+  SilhouetteSpec spec;
+  spec.palm_radius = 480 / 9.0;
+  spec.palm_center = {640 * 0.5, 480 * 0.62};
+  cv::Mat mask;
+  const SilhouetteTruth truth = DrawHandSilhouette(spec, &mask);
+  const cv::Scalar skin(105, 140, 196);
+  const cv::Mat grey(480, 640, CV_8UC3, cv::Scalar(90, 90, 90));
+  cv::Mat patched = grey.clone();
+  const cv::Rect patch(cvRound(spec.palm_center.x + 0.7 * spec.palm_radius),
+                       cvRound(spec.palm_center.y - 0.2 * spec.palm_radius), 120, 90);
+  patched(patch) = cv::Scalar(150, 182, 226);
+  ASSERT_LT(patch.area() + cv::countNonZero(mask), 0.15 * 640 * 480);  // under the size gate
+
+  const auto run = [&](int memory_frames, std::vector<Hand>* hands) {
+    HandFeatureParams params;
+    params.background.enabled = false;
+    params.faces.enabled = false;
+    params.skin.edge_memory_frames = memory_frames;
+    HandFeatureExtractor extractor(params);
+    for (int i = 0; i < 10; ++i)
+      extractor.Process(PaintSkin(mask, i < 5 ? grey : patched, skin, 3.0, 40 + i), hands,
+                        /*sequence=*/true);
+  };
+  const double alone = cv::countNonZero(mask);
+  std::vector<Hand> hands;
+  run(0, &hands);
+  ASSERT_FALSE(hands.empty());
+  EXPECT_GT(hands[0].area, alone + 0.5 * patch.area());  // joined
+
+  run(15, &hands);
+  ASSERT_FALSE(hands.empty());
+  const Hand& hand = hands[0];
+  EXPECT_NEAR(hand.area, alone, 0.1 * alone);
+  ASSERT_EQ(hand.fingertips.size(), 5u);
+  for (const cv::Point2d& tip : truth.fingertips) {
+    double nearest = 1e9;
+    for (const Fingertip& found : hand.fingertips)
+      nearest = std::min(nearest, cv::norm(cv::Point2d(found.position) - tip));
+    EXPECT_LT(nearest, 4.0) << tip;
+  }
+}
+
 }  // namespace
 }  // namespace handar
