@@ -101,11 +101,12 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands,
   if (sequence && skin.edge_memory_frames > 0)
     for (const Hand& hand : *hands)
       for (const KnownHand& known : known_)
-        if (!joined && hand.area > skin.edge_memory_grow * known.area &&
+        if (!joined && (known.cut || hand.area > skin.edge_memory_grow * known.area) &&
             cv::pointPolygonTest(hand.contour, known.palm, false) >= 0) {
           joined = known;
           joined->region = hand.bbox;
         }
+  known_cut_ = false;
   if (!hands->empty() && (hands->front().area > gate || joined))
     CutFromSurroundings(*input, too_big, joined ? &*joined : nullptr,
                         hands->front().area > gate, hands);
@@ -154,7 +155,7 @@ void HandFeatureExtractor::RememberHands(const std::vector<Hand>& hands, double 
                known_.end());
   for (const Hand& hand : hands) {
     if (ExtendedFingers(hand) < skin.edge_memory_fingers || hand.area > too_big) continue;
-    const KnownHand now{hand.palm_center, hand.palm_radius, hand.area, 0, {}};
+    const KnownHand now{hand.palm_center, hand.palm_radius, hand.area, 0, known_cut_, {}};
     // The same hand as a known one: within that one's palm radius, twice over.
     auto same = std::find_if(known_.begin(), known_.end(), [&](const KnownHand& k) {
       return cv::norm(k.palm - now.palm) < 2 * std::max(k.radius, now.radius);
@@ -220,6 +221,7 @@ void HandFeatureExtractor::CutFromSurroundings(const cv::Mat& input, double too_
       uncut_.copyTo(mask_);
       FindHands(input, hands);
     }
+    known_cut_ = whole;
     return;
   }
   // A cut that parted little from the largest region parted no room from it: only its own

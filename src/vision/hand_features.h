@@ -79,7 +79,9 @@ class HandFeatureExtractor {
     float radius = 0;
     double area = 0;
     int age = 0;  // frames since it was seen whole
-    cv::Rect region;  // the box of the region it is joined to now
+    bool cut = false;  // its last frame kept the cut: it is cut again, so a still hand
+                       // keeps one outline
+    cv::Rect region;   // the box of the region it is joined to now
   };
   // The edge cut (skin.edge_cut_area): mask_ cut along luminance edges, regions larger
   // than `too_big` px dropped, the hands kept closed and grown back to their outline;
@@ -106,6 +108,7 @@ class HandFeatureExtractor {
   std::vector<cv::Point> offsets_;            // where their regions lie in input_
   cv::Mat uncut_, grown_storage_, scratch_;  // the edge cut
   std::vector<KnownHand> known_;
+  bool known_cut_ = false;  // this frame kept the cut of a known hand
   double scale_ = 1;
 };
 
