@@ -73,7 +73,7 @@ struct SkinParams {
   // edge_drop_area) is known for edge_memory_frames frames; a region holding its palm that
   // grew past edge_memory_grow times its area is cut whatever its size, and the cut is
   // kept when the piece at its palm has at least edge_memory_keep of its area.
-  int edge_memory_frames = 15;    // 0: off
+  int edge_memory_frames = 0;     // 0: off (the default: see docs/vision.md)
   int edge_memory_fingers = 4;
   double edge_memory_grow = 1, edge_memory_keep = 0.6;
 
