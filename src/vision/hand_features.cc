@@ -110,7 +110,7 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands,
   if (!hands->empty() && (hands->front().area > gate || joined))
     CutFromSurroundings(*input, too_big, joined ? &*joined : nullptr,
                         hands->front().area > gate, hands);
-  if (sequence) RememberHands(*hands, too_big);
+  if (sequence && skin.edge_memory_frames > 0) RememberHands(*hands, too_big);
   if (segmenter_.params().adaptive && !hands->empty()) {
     // The confident core: well inside the palm, away from edges and shadows.
     extractor_.CoreMask(0, 0.5, hands->front().palm_radius, &core_);
