@@ -11,6 +11,8 @@
 namespace handar {
 namespace {
 
+constexpr int kFingers = 5;  // a hand's
+
 FingertipParams GestureFingertipParams(const HandFeatureParams& params) {
   FingertipParams gesture = params.fingertips;
   gesture.wrist_exclusion_deg = params.gesture_wrist_exclusion_deg;
@@ -97,7 +99,10 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands,
   const double too_big =
       std::max(skin.edge_cut_area, skin.edge_drop_area) * static_cast<double>(input->total());
   // A known hand whose region grew is joined to something, whatever the region's size.
+  // A region that shows all five fingers and is not clearly more than the hand could only
+  // be cut along its creases (CutFromSurroundings would undo it): it is not cut.
   std::optional<KnownHand> joined;
+  bool looks_whole = false;
   if (sequence && skin.edge_memory_frames > 0)
     for (const Hand& hand : *hands)
       for (const KnownHand& known : known_)
@@ -105,9 +110,11 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands,
             cv::pointPolygonTest(hand.contour, known.palm, false) >= 0) {
           joined = known;
           joined->region = hand.bbox;
+          looks_whole = ExtendedFingers(hand) >= kFingers &&
+                        hand.area <= skin.edge_memory_joined * known.area;
         }
   known_cut_ = false;
-  if (!hands->empty() && (hands->front().area > gate || joined))
+  if (!hands->empty() && (hands->front().area > gate || (joined && !looks_whole)))
     CutFromSurroundings(*input, too_big, joined ? &*joined : nullptr,
                         hands->front().area > gate, hands);
   if (sequence && skin.edge_memory_frames > 0) RememberHands(*hands, too_big);
@@ -172,6 +179,16 @@ void HandFeatureExtractor::CutFromSurroundings(const cv::Mat& input, double too_
                                                std::vector<Hand>* hands) {
   mask_.copyTo(uncut_);
   const double uncut_area = hands->front().area;
+  // The known hand's region before the cut: its extended fingers and its area.
+  int joined_fingers = 0;
+  double joined_area = 0;
+  if (known)
+    for (const Hand& hand : *hands)
+      if (cv::pointPolygonTest(hand.contour, known->palm, false) >= 0) {
+        joined_fingers = ExtendedFingers(hand);
+        joined_area = hand.area;
+        break;
+      }
   // A known hand's region is cut alone (its box and a margin for Canny's aperture); a
   // region too large for a hand, with the whole frame.
   constexpr int kMargin = 4;
@@ -212,11 +229,17 @@ void HandFeatureExtractor::CutFromSurroundings(const cv::Mat& input, double too_
   }
   FindHands(input, hands);
   if (known) {
-    // The known hand tells what the cut should leave: a piece at its palm about its size.
+    // The known hand tells what the cut should leave: a piece at its palm about its size,
+    // which shows more of the hand's five fingers than the region did, unless the region
+    // was clearly more than the hand. A lone hand whose area grew a little is cut only along
+    // its creases: it keeps its region.
+    const SkinParams& skin = segmenter_.params();
+    const bool grown = joined_area > skin.edge_memory_joined * known->area;
     bool whole = false;
     for (const Hand& hand : *hands)
-      whole |= hand.area >= segmenter_.params().edge_memory_keep * known->area &&
-               cv::norm(hand.palm_center - known->palm) < 2 * known->radius;
+      whole |= hand.area >= skin.edge_memory_keep * known->area &&
+               cv::norm(hand.palm_center - known->palm) < 2 * known->radius &&
+               (grown || (joined_fingers < kFingers && ExtendedFingers(hand) > joined_fingers));
     if (!whole) {
       uncut_.copyTo(mask_);
       FindHands(input, hands);

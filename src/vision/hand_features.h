@@ -87,7 +87,9 @@ class HandFeatureExtractor {
   // than `too_big` px dropped, the hands kept closed and grown back to their outline;
   // hands found. Undone when the largest hand keeps skin.edge_undo_share of the region.
   // With `known`, the cut is kept when the piece at its palm has skin.edge_memory_keep of
-  // its area, and undone otherwise; without `whole_frame` only known->region is cut.
+  // its area and more extended fingers than the region had, or the region was
+  // skin.edge_memory_joined times that area; it is undone otherwise. Without `whole_frame`
+  // only known->region is cut.
   void CutFromSurroundings(const cv::Mat& input, double too_big, const KnownHand* known,
                            bool whole_frame, std::vector<Hand>* hands);
   // The known hands age; the hands that look whole now are known.

@@ -72,10 +72,13 @@ struct SkinParams {
   // In a sequence: a hand that looked whole (edge_memory_fingers fingers, no larger than
   // edge_drop_area) is known for edge_memory_frames frames; a region holding its palm that
   // grew past edge_memory_grow times its area is cut whatever its size, and the cut is
-  // kept when the piece at its palm has at least edge_memory_keep of its area.
-  int edge_memory_frames = 0;     // 0: off (the default: see docs/vision.md)
+  // kept when the piece at its palm has at least edge_memory_keep of its area and either
+  // more extended fingers than the region had (fewer than five) or the region was
+  // edge_memory_joined times the hand's area; a region of five fingers and no more than
+  // that area is not cut.
+  int edge_memory_frames = 15;    // 0: off
   int edge_memory_fingers = 4;
-  double edge_memory_grow = 1, edge_memory_keep = 0.6;
+  double edge_memory_grow = 1, edge_memory_keep = 0.6, edge_memory_joined = 1.2;
 
   template <class Self, class V>
   static void Fields(Self& self, V& v) {
@@ -133,6 +136,9 @@ struct SkinParams {
       "a region holding a known hand's palm that grew past this many times its area is cut");
     v("edge_memory_keep", self.edge_memory_keep, RealRange{0, 10},
       "the cut of a known hand is kept when the piece at its palm has this share of its area");
+    v("edge_memory_joined", self.edge_memory_joined, RealRange{0, 100},
+      "and when that piece shows more extended fingers than the region did, or the region was "
+      "this many times the known hand's area (a lone hand is not cut along its creases)");
   }
   void CheckConsistency(const std::string& section) const;
 };

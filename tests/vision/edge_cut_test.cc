@@ -4,6 +4,8 @@
 // frame; with it, the hand is found alone with its five tips where they are drawn.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <opencv2/imgproc.hpp>
 
 #include "synth/silhouette.h"
@@ -127,6 +129,63 @@ TEST(EdgeCut, AKnownHandIsCutFromAPatchThatJoinsItInASequence) {
   for (const cv::Point2d& tip : truth.fingertips) {
     double nearest = 1e9;
     for (const Fingertip& found : hand.fingertips)
+      nearest = std::min(nearest, cv::norm(cv::Point2d(found.position) - tip));
+    EXPECT_LT(nearest, 4.0) << tip;
+  }
+}
+
+TEST(EdgeCut, AKnownHandThatGrowsAloneKeepsItsFingers) {
+  // A hand alone that comes nearer the camera: its region grows a little every frame, so
+  // the known hand's region is cut. Dark creases at the roots of the index and middle
+  // fingers part three fingers from the palm there; the palm's piece still has most of the
+  // hand's area but fewer fingers than the region had, so the cut is undone and every
+  // frame keeps all five tips. Keeping every cut that leaves edge_memory_keep of the area
+  // (edge_memory_joined 1) loses the fingers in some frames.
+  const cv::Mat grey(480, 640, CV_8UC3, cv::Scalar(90, 90, 90));
+  const cv::Scalar skin(105, 140, 196);
+  const auto frame = [&](int i, SilhouetteTruth* truth) {
+    SilhouetteSpec spec;
+    spec.palm_radius = 480 / 10.0 * std::pow(1.02, i);
+    spec.palm_center = {640 * 0.5, 480 * 0.62};
+    cv::Mat mask;
+    *truth = DrawHandSilhouette(spec, &mask);
+    cv::Mat painted = PaintSkin(mask, grey, skin, 3.0, 60 + i);
+    cv::Mat crease = cv::Mat::zeros(mask.size(), CV_8UC1);
+    for (int f = 1; f <= 2; ++f) {
+      const cv::Point2d along = truth->fingertips[f] - truth->palm_center;
+      const cv::Point2d d = along / cv::norm(along), across(-d.y, d.x);
+      const cv::Point2d root = truth->palm_center + 1.15 * spec.palm_radius * d;
+      cv::line(crease, root - 0.4 * spec.palm_radius * across,
+               root + 0.4 * spec.palm_radius * across, cv::Scalar(255), 5);
+    }
+    painted.setTo(skin * 0.7, crease & mask);
+    return painted;
+  };
+  // The frames whose largest hand shows five tips; `hands` and `truth` of the last one.
+  const auto run = [&](double joined, std::vector<Hand>* hands, SilhouetteTruth* truth) {
+    HandFeatureParams params;
+    params.background.enabled = false;
+    params.faces.enabled = false;
+    params.skin.edge_memory_frames = 15;
+    params.skin.edge_memory_joined = joined;
+    HandFeatureExtractor extractor(params);
+    int whole = 0;
+    for (int i = 0; i < 8; ++i) {
+      extractor.Process(frame(i, truth), hands, /*sequence=*/true);
+      whole += !hands->empty() && hands->front().fingertips.size() == 5;
+    }
+    return whole;
+  };
+  std::vector<Hand> hands;
+  SilhouetteTruth truth;
+  EXPECT_LE(run(1.0, &hands, &truth), 6);  // cut along the creases
+
+  EXPECT_EQ(run(HandFeatureParams().skin.edge_memory_joined, &hands, &truth), 8);
+  ASSERT_FALSE(hands.empty());
+  ASSERT_EQ(hands[0].fingertips.size(), 5u);
+  for (const cv::Point2d& tip : truth.fingertips) {
+    double nearest = 1e9;
+    for (const Fingertip& found : hands[0].fingertips)
       nearest = std::min(nearest, cv::norm(cv::Point2d(found.position) - tip));
     EXPECT_LT(nearest, 4.0) << tip;
   }
