@@ -101,18 +101,15 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands,
   // A known hand whose region grew is joined to something, whatever the region's size.
   // A region that shows all five fingers and is not clearly more than the hand could only
   // be cut along its creases (CutFromSurroundings would undo it): it is not cut.
-  std::optional<KnownHand> joined;
-  bool looks_whole = false;
+  std::optional<JoinedHand> joined;
   if (sequence && skin.edge_memory_frames > 0)
     for (const Hand& hand : *hands)
       for (const KnownHand& known : known_)
         if (!joined && (known.cut || hand.area > skin.edge_memory_grow * known.area) &&
-            cv::pointPolygonTest(hand.contour, known.palm, false) >= 0) {
-          joined = known;
-          joined->region = hand.bbox;
-          looks_whole = ExtendedFingers(hand) >= kFingers &&
-                        hand.area <= skin.edge_memory_joined * known.area;
-        }
+            cv::pointPolygonTest(hand.contour, known.palm, false) >= 0)
+          joined = JoinedHand{known, hand.bbox, hand.area, ExtendedFingers(hand)};
+  const bool looks_whole = joined && joined->fingers >= kFingers &&
+                           joined->area <= skin.edge_memory_joined * joined->known.area;
   known_cut_ = false;
   if (!hands->empty() && (hands->front().area > gate || (joined && !looks_whole)))
     CutFromSurroundings(*input, too_big, joined ? &*joined : nullptr,
@@ -162,7 +159,7 @@ void HandFeatureExtractor::RememberHands(const std::vector<Hand>& hands, double 
                known_.end());
   for (const Hand& hand : hands) {
     if (ExtendedFingers(hand) < skin.edge_memory_fingers || hand.area > too_big) continue;
-    const KnownHand now{hand.palm_center, hand.palm_radius, hand.area, 0, known_cut_, {}};
+    const KnownHand now{hand.palm_center, hand.palm_radius, hand.area, 0, known_cut_};
     // The same hand as a known one: within that one's palm radius, twice over.
     auto same = std::find_if(known_.begin(), known_.end(), [&](const KnownHand& k) {
       return cv::norm(k.palm - now.palm) < 2 * std::max(k.radius, now.radius);
@@ -175,28 +172,18 @@ void HandFeatureExtractor::RememberHands(const std::vector<Hand>& hands, double 
 }
 
 void HandFeatureExtractor::CutFromSurroundings(const cv::Mat& input, double too_big,
-                                               const KnownHand* known, bool whole_frame,
+                                               const JoinedHand* joined, bool whole_frame,
                                                std::vector<Hand>* hands) {
   mask_.copyTo(uncut_);
   const double uncut_area = hands->front().area;
-  // The known hand's region before the cut: its extended fingers and its area.
-  int joined_fingers = 0;
-  double joined_area = 0;
-  if (known)
-    for (const Hand& hand : *hands)
-      if (cv::pointPolygonTest(hand.contour, known->palm, false) >= 0) {
-        joined_fingers = ExtendedFingers(hand);
-        joined_area = hand.area;
-        break;
-      }
   // A known hand's region is cut alone (its box and a margin for Canny's aperture); a
   // region too large for a hand, with the whole frame.
   constexpr int kMargin = 4;
-  const cv::Rect area = whole_frame || !known
+  const cv::Rect area = whole_frame || !joined
                             ? cv::Rect(0, 0, input.cols, input.rows)
-                            : cv::Rect(known->region.x - kMargin, known->region.y - kMargin,
-                                       known->region.width + 2 * kMargin,
-                                       known->region.height + 2 * kMargin);
+                            : cv::Rect(joined->box.x - kMargin, joined->box.y - kMargin,
+                                       joined->box.width + 2 * kMargin,
+                                       joined->box.height + 2 * kMargin);
   segmenter_.CutEdges(input, area, &mask_);
   FindHands(input, hands);
   // What is still that big is the surroundings (no hand the cut leaves alone is).
@@ -228,18 +215,19 @@ void HandFeatureExtractor::CutFromSurroundings(const cv::Mat& input, double too_
     }
   }
   FindHands(input, hands);
-  if (known) {
+  if (joined) {
     // The known hand tells what the cut should leave: a piece at its palm about its size,
     // which shows more of the hand's five fingers than the region did, unless the region
     // was clearly more than the hand. A lone hand whose area grew a little is cut only along
     // its creases: it keeps its region.
     const SkinParams& skin = segmenter_.params();
-    const bool grown = joined_area > skin.edge_memory_joined * known->area;
+    const KnownHand& known = joined->known;
+    const bool grown = joined->area > skin.edge_memory_joined * known.area;
     bool whole = false;
     for (const Hand& hand : *hands)
-      whole |= hand.area >= skin.edge_memory_keep * known->area &&
-               cv::norm(hand.palm_center - known->palm) < 2 * known->radius &&
-               (grown || (joined_fingers < kFingers && ExtendedFingers(hand) > joined_fingers));
+      whole |= hand.area >= skin.edge_memory_keep * known.area &&
+               cv::norm(hand.palm_center - known.palm) < 2 * known.radius &&
+               (grown || (joined->fingers < kFingers && ExtendedFingers(hand) > joined->fingers));
     if (!whole) {
       uncut_.copyTo(mask_);
       FindHands(input, hands);

@@ -81,16 +81,22 @@ class HandFeatureExtractor {
     int age = 0;  // frames since it was seen whole
     bool cut = false;  // its last frame kept the cut: it is cut again, so a still hand
                        // keeps one outline
-    cv::Rect region;   // the box of the region it is joined to now
+  };
+  // The region of this frame that holds a known hand's palm, before the cut.
+  struct JoinedHand {
+    KnownHand known;
+    cv::Rect box;
+    double area = 0;
+    int fingers = 0;  // extended
   };
   // The edge cut (skin.edge_cut_area): mask_ cut along luminance edges, regions larger
   // than `too_big` px dropped, the hands kept closed and grown back to their outline;
   // hands found. Undone when the largest hand keeps skin.edge_undo_share of the region.
-  // With `known`, the cut is kept when the piece at its palm has skin.edge_memory_keep of
-  // its area and more extended fingers than the region had, or the region was
-  // skin.edge_memory_joined times that area; it is undone otherwise. Without `whole_frame`
-  // only known->region is cut.
-  void CutFromSurroundings(const cv::Mat& input, double too_big, const KnownHand* known,
+  // With `joined`, the cut is kept when the piece at the known palm has
+  // skin.edge_memory_keep of the known area and more extended fingers than the region had,
+  // or the region was skin.edge_memory_joined times that area; it is undone otherwise.
+  // Without `whole_frame` only joined->box is cut.
+  void CutFromSurroundings(const cv::Mat& input, double too_big, const JoinedHand* joined,
                            bool whole_frame, std::vector<Hand>* hands);
   // The known hands age; the hands that look whole now are known.
   void RememberHands(const std::vector<Hand>& hands, double too_big);
