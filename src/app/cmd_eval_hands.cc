@@ -18,6 +18,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "app/cli_common.h"
 #include "app/json_out.h"
@@ -67,6 +69,13 @@ struct Tally {
   int missed = 0;    // the hand found, some true tips not
   int spurious = 0;  // the hand found, tips where no true tip is
   std::vector<double> tip_errors;
+  // Frames with the marker in view and no pose, by the pose stage's status; of them, no
+  // hand at the true palm, the tips a pose starts from there (four true tips found and
+  // none where no tip is), and the hand at the palm named the other side.
+  struct Untracked {
+    int frames = 0, no_hand = 0, tips_there = 0, other_side = 0;
+  };
+  std::map<std::string, Untracked> untracked;
 
   void Add(const Tally& t) {
     frames += t.frames, tracked += t.tracked, found += t.found, counted += t.counted;
@@ -74,6 +83,11 @@ struct Tally {
     face_frames += t.face_frames, on_face += t.on_face;
     unmasked += t.unmasked, joined += t.joined, missed += t.missed, spurious += t.spurious;
     tip_errors.insert(tip_errors.end(), t.tip_errors.begin(), t.tip_errors.end());
+    for (const auto& [status, u] : t.untracked) {
+      Untracked& mine = untracked[status];
+      mine.frames += u.frames, mine.no_hand += u.no_hand;
+      mine.tips_there += u.tips_there, mine.other_side += u.other_side;
+    }
   }
 };
 
@@ -224,6 +238,8 @@ std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int
     for (size_t c = 0; c < configs.size(); ++c) {
       MarkerPosePipeline& pipeline = *pipelines[c];
       pipeline.Process(bgr, truth.t, label);
+      const HandSide marker_side =
+          configs[c]->pose.marker_side == "left" ? HandSide::kLeft : HandSide::kRight;
       FrameJudgement& j = judged[c];
       j = FrameJudgement{};
       Tally& t = j.tally;
@@ -245,6 +261,15 @@ std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int
         const FrameScore s = ScoreFrame(pipeline.hands(), marker, truth.intrinsics);
         if (c == 0) *frame_lines += FrameLine(label, i, s, pipeline, marker) + "\n";
         t.found += s.hand_found;
+        if (!tracked) {
+          Tally::Untracked& u = t.untracked[std::string(PoseStatusName(pipeline.pose().status))];
+          ++u.frames;
+          u.no_hand += !s.hand_found;
+          u.tips_there += s.hand_found && s.matched >= 4 && s.spurious == 0;
+          const HandSide side =
+              s.hand_found ? pipeline.hands()[s.hand_index].side : HandSide::kUnknown;
+          u.other_side += side != HandSide::kUnknown && side != marker_side;
+        }
         const bool exact = s.hand_found && s.matched == s.expected && s.spurious == 0;
         if (s.expected > 0) {
           ++t.counted;
@@ -309,6 +334,32 @@ nlohmann::ordered_json TallyJson(const Tally& t) {
           {"inexact_joined", t.joined},
           {"inexact_tips_missed", t.missed},
           {"inexact_tips_spurious", t.spurious}};
+}
+
+nlohmann::ordered_json UntrackedJson(const Tally& t) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  for (const auto& [status, u] : t.untracked)
+    out[status] = {{"frames", u.frames},
+                   {"no_hand", u.no_hand},
+                   {"tips_there", u.tips_there},
+                   {"other_side", u.other_side}};
+  return out;
+}
+
+// Why the pose was not tracked: the pose stage's statuses, most frames first.
+void UntrackedRows(const Tally& t, std::ostringstream* table) {
+  *table << "\n| why no pose | frames | no hand at the palm | four true tips, none spurious | "
+            "hand named the other side |\n|---|---|---|---|---|\n";
+  std::vector<std::pair<std::string, Tally::Untracked>> rows(t.untracked.begin(),
+                                                               t.untracked.end());
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const auto& a, const auto& b) { return a.second.frames > b.second.frames; });
+  char line[256];
+  for (const auto& [status, u] : rows) {
+    std::snprintf(line, sizeof line, "| %s | %d | %d | %d | %d |\n", status.c_str(), u.frames,
+                  u.no_hand, u.tips_there, u.other_side);
+    *table << line;
+  }
 }
 
 // Why counts were not exact, per group: the frames can have several reasons.
@@ -540,6 +591,7 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
                                     {"runs", runs},
                                     {"photos", photos.size()}};
   summary["all"] = TallyJson(all);
+  summary["untracked"] = UntrackedJson(all);
   if (!options.baseline.empty()) summary["baseline"] = TallyJson(all_baseline);
   for (const auto& [key, groups] : {std::pair{"by_photo", &by_photo},
                                     {"by_skin_tone", &by_tone},
@@ -552,6 +604,7 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
     TableRows("baseline", {{fs::path(options.baseline).filename().string(), all_baseline}},
               &table);
   InexactRows({{"all runs", all}}, &table);
+  UntrackedRows(all, &table);
   TableRows("sequence", by_sequence, &table);
   TableRows("since the run began", by_time, &table);
   TableRows("skin tone", by_tone, &table);

@@ -4,7 +4,9 @@
 // tables count the frames.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -106,11 +108,20 @@ TEST_F(PoolCli, EvalHandsCountsTheFramesOfEveryRun) {
   // One line per frame in view, whose counts add up to the summary's.
   std::istringstream lines(Slurp(dir_ / "eval" / "frames.jsonl"));
   int frames = 0, found = 0, tracked = 0;
+  std::map<std::string, std::array<int, 4>> untracked;  // frames, no hand, tips there, other side
   for (std::string line; std::getline(lines, line);) {
     const nlohmann::json f = nlohmann::json::parse(line);
     ++frames;
     found += f["hand_found"].get<bool>();
     tracked += f["tracked"].get<bool>();
+    if (!f["tracked"].get<bool>()) {
+      std::array<int, 4>& u = untracked[f["status"].get<std::string>()];
+      ++u[0];
+      u[1] += !f["hand_found"].get<bool>();
+      u[2] += f["hand_found"].get<bool>() && f["matched"].get<int>() >= 4 &&
+              f["spurious"].get<int>() == 0;
+      u[3] += !f["hand"].is_null() && f["hand"]["side"] == "right";
+    }
     ASSERT_EQ(f["truth"].size(), 5u);
     int matched = 0;
     for (const auto& tip : f["truth"]) matched += tip["matched"].get<bool>();
@@ -120,6 +131,19 @@ TEST_F(PoolCli, EvalHandsCountsTheFramesOfEveryRun) {
   EXPECT_EQ(frames, 12);
   EXPECT_EQ(found, 12);
   EXPECT_NEAR(tracked / 12.0, summary["all"]["pose_tracked"].get<double>(), 1e-3);
+  // Why no pose: the untracked frames by status, as the frame lines tell them.
+  ASSERT_EQ(summary["untracked"].size(), untracked.size());
+  int untracked_frames = 0;
+  for (const auto& [status, row] : summary["untracked"].items())
+    untracked_frames += row["frames"].get<int>();
+  EXPECT_EQ(untracked_frames, frames - tracked);
+  for (const auto& [status, u] : untracked) {
+    const nlohmann::json& row = summary["untracked"][status];
+    EXPECT_EQ(row["frames"], u[0]) << status;
+    EXPECT_EQ(row["no_hand"], u[1]) << status;
+    EXPECT_EQ(row["tips_there"], u[2]) << status;
+    EXPECT_EQ(row["other_side"], u[3]) << status;
+  }
   // --run-frames: every frame of the one run named so, at the frame's size.
   std::vector<fs::path> runs;
   for (const auto& entry : fs::directory_iterator(dir_ / "eval" / "runs")) runs.push_back(entry);
