@@ -194,6 +194,7 @@ HandPoseEstimator::HandPoseEstimator(const HandPoseParams& params, const HandMod
 void HandPoseEstimator::Reset() {
   ResetMotion();
   has_anchor_ = false;
+  has_refused_ = false;
   was_drawn_ = false;
 }
 
@@ -487,20 +488,39 @@ void HandPoseEstimator::Process(double t, const PoseObservation& observation, Ha
   }
   // The gate: a recent drawn pose is where the hand can have turned from since.
   const bool recent = has_anchor_ && t - anchor_t_ <= params_.hold_s;
+  bool restart = false;
   if (pose->status == PoseStatus::kTracked && params_.gate) {
+    const bool could_start = best.inliers >= params_.acquire_inliers &&
+                             (pose->mirror_ratio <= params_.acquire_mirror_ratio ||
+                              pose->mirror_deg <= params_.acquire_mirror_deg);
+    const Eigen::Quaterniond rotation(best.rotation);
     if (recent) {
       Eigen::Quaterniond from = anchor_rotation_;
       if (params_.gate_predict && params_.smooth) filter_.PredictRotation(t, &from);
-      const double turn = AngleBetween(Eigen::Quaterniond(best.rotation), from);
+      const double turn = AngleBetween(rotation, from);
       const double allowed =
           params_.turn_slack_deg + params_.max_turn_deg_per_s * std::max(t - anchor_t_, 0.0);
-      if (turn * 180 / M_PI > allowed) pose->status = PoseStatus::kTooFast;
-    } else if (best.inliers < params_.acquire_inliers ||
-               (pose->mirror_ratio > params_.acquire_mirror_ratio &&
-                pose->mirror_deg > params_.acquire_mirror_deg)) {
+      if (turn * 180 / M_PI > allowed) {
+        // A fit that could start a track by itself, agreeing with the one refused the
+        // frame before, is the hand having turned: it starts the track afresh.
+        const bool agrees =
+            has_refused_ &&
+            AngleBetween(rotation, refused_rotation_) * 180 / M_PI <=
+                params_.turn_slack_deg +
+                    params_.max_turn_deg_per_s * std::max(t - refused_t_, 0.0);
+        restart = params_.gate_restart && could_start && agrees;
+        if (!restart) {
+          pose->status = PoseStatus::kTooFast;
+          has_refused_ = could_start;
+          refused_t_ = t;
+          refused_rotation_ = rotation;
+        }
+      }
+    } else if (!could_start) {
       pose->status = PoseStatus::kUnconfirmed;
     }
   }
+  if (pose->status != PoseStatus::kTooFast) has_refused_ = false;
   if (pose->status != PoseStatus::kTracked) {
     if (++lost_frames_ > params_.max_lost_frames) ResetMotion();
     if (recent) {  // the last drawn pose stands in, less trusted as it ages
@@ -518,7 +538,7 @@ void HandPoseEstimator::Process(double t, const PoseObservation& observation, Ha
     was_drawn_ = pose->drawn();
     return;
   }
-  if (lost_frames_ > params_.max_lost_frames) ResetMotion();
+  if (lost_frames_ > params_.max_lost_frames || restart) ResetMotion();
   pose->state = PoseState::kTracked;
   pose->opacity = 1;
   pose->found = !was_drawn_;

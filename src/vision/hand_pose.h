@@ -67,6 +67,7 @@ struct HandPoseParams {
   double turn_slack_deg = 6;        // a turn any frame may show (detector scatter)
   double hold_s = 0.3;              // the last drawn pose is held this long, s
   bool gate_predict = true;         // the gate measures the turn from the predicted rotation
+  bool gate_restart = true;         // two refused fits in a row that agree and could start a track do
   int acquire_inliers = 5;          // points a pose needs with no recent pose to follow
   double acquire_mirror_ratio = 0.1;  // ... and at most this mirror_ratio (HandPose) when
   double acquire_mirror_deg = 10;     // the mirrored pose turns more than this from it
@@ -114,6 +115,8 @@ struct HandPoseParams {
       "the projected palm centre lies within this many palm radii of the seen one (0: off)");
     v("gate_predict", self.gate_predict,
       "the gate measures a turn from the rotation the filter predicts, not the last drawn one");
+    v("gate_restart", self.gate_restart,
+      "two fits in a row refused as too fast, agreeing and each fit to start a track, start one");
     v("acquire_inliers", self.acquire_inliers, IntRange{4, 6},
       "inlier points a pose needs when no recent pose is held (first sight, after a loss)");
     v("acquire_mirror_ratio", self.acquire_mirror_ratio, RealRange{0, 1},
@@ -259,6 +262,11 @@ class HandPoseEstimator {
   // The last drawn measured pose (filtered), when and how confidently it was drawn.
   bool has_anchor_ = false;
   double anchor_t_ = 0, anchor_confidence_ = 0;
+  // The last fit the gate refused for turning too fast, while it stays one that could start
+  // a track (the restart of gate_restart).
+  bool has_refused_ = false;
+  double refused_t_ = 0;
+  Eigen::Quaterniond refused_rotation_ = Eigen::Quaterniond::Identity();
   Eigen::Quaterniond anchor_rotation_;
   cv::Vec3d anchor_rvec_, anchor_tvec_;
   bool anchor_palm_faces_camera_ = false;

@@ -302,27 +302,36 @@ TEST(HandPose, LossAndReacquisition) {
   EXPECT_LT(cv::norm(pose.tvec - moved), 1e-3);
 }
 
+// The pose of rvec turned by `deg` about the hand's finger axis (its y).
+cv::Vec3d TurnedAboutFingers(const cv::Vec3d& rvec, double deg) {
+  cv::Matx33d r, turn;
+  cv::Rodrigues(rvec, r);
+  cv::Rodrigues(cv::Vec3d(0, deg * M_PI / 180, 0), turn);
+  cv::Vec3d turned;
+  cv::Rodrigues(r * turn, turned);
+  return turned;
+}
+
 // The gate: the pose of a frame that turns further from the drawn one than a hand can
 // turn is not drawn; the drawn pose is held, and the track goes on when the tips agree
-// with it again.
+// with it again (without the restart, which would take the turned pose in the second
+// frame, below).
 TEST(HandPoseGate, ATurnNoHandMakesIsHeldNotDrawn) {
   const HandModel model = DefaultModel();
   const CameraModel camera = TestCamera();
   std::mt19937 rng(11);
   cv::Vec3d rvec, tvec;
   RandomPose(&rng, 20, 420, true, &rvec, &tvec);
-  HandPoseEstimator estimator(HandPoseParams{}, model, camera);
+  HandPoseParams params;
+  params.gate_restart = false;
+  HandPoseEstimator estimator(params, model, camera);
   HandPose pose;
   for (int f = 0; f < 10; ++f)
     estimator.Process(f / 30.0, Observe(model, camera, rvec, tvec, 0.3, &rng), &pose);
   ASSERT_TRUE(pose.tracked());
   const cv::Vec3d drawn = pose.rvec;
   // The same hand turned by 60 degrees about its finger axis in one frame.
-  cv::Matx33d r, turn;
-  cv::Rodrigues(rvec, r);
-  cv::Rodrigues(cv::Vec3d(0, 60 * M_PI / 180, 0), turn);
-  cv::Vec3d turned;
-  cv::Rodrigues(r * turn, turned);
+  const cv::Vec3d turned = TurnedAboutFingers(rvec, 60);
   for (int f = 10; f < 13; ++f) {
     estimator.Process(f / 30.0, Observe(model, camera, turned, tvec, 0.3, &rng), &pose);
     EXPECT_FALSE(pose.tracked()) << f;
@@ -334,6 +343,50 @@ TEST(HandPoseGate, ATurnNoHandMakesIsHeldNotDrawn) {
   estimator.Process(13 / 30.0, Observe(model, camera, rvec, tvec, 0.3, &rng), &pose);
   EXPECT_TRUE(pose.tracked());
   EXPECT_LT(RotationErrorDeg(pose.rvec, rvec), 2.0);
+}
+
+// The restart: a turned pose that could start a track by itself (five points, a clear
+// mirror) and that the next frame measures again is the hand: it is drawn from the second
+// frame, and the track goes on from it. One frame of it alone is held; one that cannot
+// start a track (four tips and no palm centre) is held however long it lasts.
+TEST(HandPoseGate, ATurnMeasuredTwiceStartsTheTrackAfresh) {
+  const HandModel model = DefaultModel();
+  const CameraModel camera = TestCamera();
+  std::mt19937 rng(11);
+  cv::Vec3d rvec, tvec;
+  RandomPose(&rng, 20, 420, true, &rvec, &tvec);
+  const cv::Vec3d turned = TurnedAboutFingers(rvec, 60);
+  for (const bool four : {false, true}) {
+    HandPoseEstimator estimator(HandPoseParams{}, model, camera);
+    HandPose pose;
+    int f = 0;
+    for (; f < 10; ++f)
+      estimator.Process(f / 30.0, Observe(model, camera, rvec, tvec, 0.3, &rng), &pose);
+    ASSERT_TRUE(pose.tracked());
+    const cv::Vec3d drawn = pose.rvec;
+    // One frame turned, one back, then the turned pose frame after frame.
+    const auto observe = [&](const cv::Vec3d& r) {
+      PoseObservation obs = Observe(model, camera, r, tvec, 0.3, &rng);
+      if (four && r == turned) obs.present[4] = obs.present[kPalmPoint] = false;
+      return obs;
+    };
+    estimator.Process(f++ / 30.0, observe(turned), &pose);
+    EXPECT_EQ(pose.status, PoseStatus::kTooFast) << four;
+    estimator.Process(f++ / 30.0, observe(rvec), &pose);
+    EXPECT_TRUE(pose.tracked()) << four;
+    estimator.Process(f++ / 30.0, observe(turned), &pose);
+    EXPECT_EQ(pose.status, PoseStatus::kTooFast) << four;
+    EXPECT_LT(RotationErrorDeg(pose.rvec, drawn), 2.0) << four;
+    for (int k = 0; k < 4; ++k) {
+      estimator.Process(f++ / 30.0, observe(turned), &pose);
+      if (four) {
+        EXPECT_EQ(pose.status, PoseStatus::kTooFast) << k;
+      } else {
+        EXPECT_TRUE(pose.tracked()) << k;
+        EXPECT_LT(RotationErrorDeg(pose.rvec, turned), 2.0) << k;
+      }
+    }
+  }
 }
 
 // A hand turning steadily at 150 deg/s (the synthetic flip sequence turns at up to 151) is
