@@ -61,13 +61,15 @@ struct HandPoseParams {
   int max_lost_frames = 5;        // frames without a pose before filter and prior reset
   // The anchor that never flips: while a drawn pose is recent, a measured pose that turns
   // from it faster than a hand turns is not drawn; the last drawn pose is held instead for
-  // at most hold_s. With no recent pose, one is drawn only from acquire_inliers points.
+  // at most hold_s. With no recent pose, one is drawn only from acquire_inliers points. A
+  // refused pose that could start a track so and agrees with the one refused the frame
+  // before restarts the track (gate_restart).
   bool gate = true;
   double max_turn_deg_per_s = 120;  // turn beyond the predicted one (sequences: at most 162)
   double turn_slack_deg = 6;        // a turn any frame may show (detector scatter)
   double hold_s = 0.3;              // the last drawn pose is held this long, s
   bool gate_predict = true;         // the gate measures the turn from the predicted rotation
-  bool gate_restart = true;         // two refused fits in a row that agree and could start a track do
+  bool gate_restart = true;         // two agreeing refused fits that could start a track do
   int acquire_inliers = 5;          // points a pose needs with no recent pose to follow
   double acquire_mirror_ratio = 0.1;  // ... and at most this mirror_ratio (HandPose) when
   double acquire_mirror_deg = 10;     // the mirrored pose turns more than this from it
