@@ -144,7 +144,7 @@ int RunCalibrateHand(const HandOptions& options, const Config& config) {
   const BoardSpec board = options.board.spec();
   ChessboardDetector detector(config.calibration, board);
   HandFeatureExtractor extractor(config.features);
-  const HandSide marker = config.pose.marker_side == "left" ? HandSide::kLeft : HandSide::kRight;
+  const HandSide marker = MarkerSide(config);
   std::vector<HandCalibrationView> views;
   std::vector<Hand> hands;
   for (const std::string& path : ExpandImages(options.images)) {

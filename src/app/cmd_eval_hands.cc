@@ -238,8 +238,6 @@ std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int
     for (size_t c = 0; c < configs.size(); ++c) {
       MarkerPosePipeline& pipeline = *pipelines[c];
       pipeline.Process(bgr, truth.t, label);
-      const HandSide marker_side =
-          configs[c]->pose.marker_side == "left" ? HandSide::kLeft : HandSide::kRight;
       FrameJudgement& j = judged[c];
       j = FrameJudgement{};
       Tally& t = j.tally;
@@ -268,7 +266,7 @@ std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int
           u.tips_there += s.hand_found && s.matched >= 4 && s.spurious == 0;
           const HandSide side =
               s.hand_found ? pipeline.hands()[s.hand_index].side : HandSide::kUnknown;
-          u.other_side += side != HandSide::kUnknown && side != marker_side;
+          u.other_side += side != HandSide::kUnknown && side != pipeline.marker_side();
         }
         const bool exact = s.hand_found && s.matched == s.expected && s.spurious == 0;
         if (s.expected > 0) {

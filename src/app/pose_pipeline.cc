@@ -7,6 +7,10 @@
 
 namespace handar {
 
+HandSide MarkerSide(const Config& config) {
+  return config.pose.marker_side == "left" ? HandSide::kLeft : HandSide::kRight;
+}
+
 const Hand* FindMarkerHand(const std::vector<Hand>& hands, HandSide marker_side) {
   for (const Hand& hand : hands)
     if (hand.side == marker_side) return &hand;
@@ -33,7 +37,7 @@ MarkerPosePipeline::MarkerPosePipeline(const Config& config, const HandModel& mo
     : config_(config),
       camera_(camera),
       track_(track),
-      marker_side_(config.pose.marker_side == "left" ? HandSide::kLeft : HandSide::kRight),
+      marker_side_(MarkerSide(config)),
       extractor_(config.features),
       estimator_(config.pose, model, camera) {}
 

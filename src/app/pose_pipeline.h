@@ -23,6 +23,7 @@ class MarkerPosePipeline {
 
   const HandPose& pose() const { return pose_; }
   const Hand* marker_hand() const { return marker_; }  // null when none was found
+  HandSide marker_side() const { return marker_side_; }
   const std::vector<Hand>& hands() const { return hands_; }
   const HandPoseEstimator& estimator() const { return estimator_; }
   const HandFeatureExtractor& extractor() const { return extractor_; }
@@ -44,6 +45,8 @@ class MarkerPosePipeline {
   float last_radius_ = 0;
 };
 
+// The side of the marker hand that `config` (pose.marker_side) names.
+HandSide MarkerSide(const Config& config);
 // The hand used as the marker: the one of `marker_side`; else a lone hand of unknown side
 // that shows the four fingertips a pose can start from; else null (a lone hand of the
 // other side, or of fewer fingers, is the gesture hand).
