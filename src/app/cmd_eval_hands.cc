@@ -69,11 +69,12 @@ struct Tally {
   int missed = 0;    // the hand found, some true tips not
   int spurious = 0;  // the hand found, tips where no true tip is
   std::vector<double> tip_errors;
-  // Frames with the marker in view and no pose, by the pose stage's status; of them, no
+  // Frames with the marker in view and no pose, by the pose stage's status; of them, those
+  // showing fewer than four of its extended fingertips (in the image and not hidden), no
   // hand at the true palm, the tips a pose starts from there (four true tips found and
   // none where no tip is), and the hand at the palm named the other side.
   struct Untracked {
-    int frames = 0, no_hand = 0, tips_there = 0, other_side = 0;
+    int frames = 0, few_in_view = 0, no_hand = 0, tips_there = 0, other_side = 0;
   };
   std::map<std::string, Untracked> untracked;
 
@@ -85,7 +86,7 @@ struct Tally {
     tip_errors.insert(tip_errors.end(), t.tip_errors.begin(), t.tip_errors.end());
     for (const auto& [status, u] : t.untracked) {
       Untracked& mine = untracked[status];
-      mine.frames += u.frames, mine.no_hand += u.no_hand;
+      mine.frames += u.frames, mine.few_in_view += u.few_in_view, mine.no_hand += u.no_hand;
       mine.tips_there += u.tips_there, mine.other_side += u.other_side;
     }
   }
@@ -262,6 +263,9 @@ std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int
         if (!tracked) {
           Tally::Untracked& u = t.untracked[std::string(PoseStatusName(pipeline.pose().status))];
           ++u.frames;
+          int in_view = 0;
+          for (int f = 0; f < 5; ++f) in_view += marker.extended[f] && marker.visible[f];
+          u.few_in_view += in_view < 4;
           u.no_hand += !s.hand_found;
           u.tips_there += s.hand_found && s.matched >= 4 && s.spurious == 0;
           const HandSide side =
@@ -338,6 +342,7 @@ nlohmann::ordered_json UntrackedJson(const Tally& t) {
   nlohmann::ordered_json out = nlohmann::ordered_json::object();
   for (const auto& [status, u] : t.untracked)
     out[status] = {{"frames", u.frames},
+                   {"few_in_view", u.few_in_view},
                    {"no_hand", u.no_hand},
                    {"tips_there", u.tips_there},
                    {"other_side", u.other_side}};
@@ -346,16 +351,17 @@ nlohmann::ordered_json UntrackedJson(const Tally& t) {
 
 // Why the pose was not tracked: the pose stage's statuses, most frames first.
 void UntrackedRows(const Tally& t, std::ostringstream* table) {
-  *table << "\n| why no pose | frames | no hand at the palm | four true tips, none spurious | "
-            "hand named the other side |\n|---|---|---|---|---|\n";
+  *table << "\n| why no pose | frames | under four tips in view | no hand at the palm | "
+            "four true tips, none spurious | hand named the other side |\n"
+            "|---|---|---|---|---|---|\n";
   std::vector<std::pair<std::string, Tally::Untracked>> rows(t.untracked.begin(),
                                                                t.untracked.end());
   std::stable_sort(rows.begin(), rows.end(),
                    [](const auto& a, const auto& b) { return a.second.frames > b.second.frames; });
   char line[256];
   for (const auto& [status, u] : rows) {
-    std::snprintf(line, sizeof line, "| %s | %d | %d | %d | %d |\n", status.c_str(), u.frames,
-                  u.no_hand, u.tips_there, u.other_side);
+    std::snprintf(line, sizeof line, "| %s | %d | %d | %d | %d | %d |\n", status.c_str(),
+                  u.frames, u.few_in_view, u.no_hand, u.tips_there, u.other_side);
     *table << line;
   }
 }

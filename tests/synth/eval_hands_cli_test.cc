@@ -74,6 +74,33 @@ TEST_F(PoolCli, BadPoolsAreOneErrorLineAndWriteNothing) {
   EXPECT_FALSE(fs::exists(dir_ / "out_seeds"));
 }
 
+// Seed 104 places the hand with fingers beyond the image from its first frame: the
+// untracked frames showing fewer than four fingertips are counted as the truth tells them.
+TEST_F(PoolCli, EvalHandsCountsTheFramesShowingFewTips) {
+  ASSERT_EQ(Run("eval-hands --background " + Pool().string() +
+                " --seeds 104 --sequence static --frames 3 --composites 0 --out " + Path("few")),
+            0)
+      << err_;
+  const nlohmann::json summary = nlohmann::json::parse(Slurp(dir_ / "few" / "summary.json"));
+  std::istringstream lines(Slurp(dir_ / "few" / "frames.jsonl"));
+  int frames = 0, few = 0;
+  for (std::string line; std::getline(lines, line);) {
+    const nlohmann::json f = nlohmann::json::parse(line);
+    ++frames;
+    int in_view = 0;
+    for (const auto& tip : f["truth"])
+      in_view += tip["extended"].get<bool>() && tip["visible"].get<bool>();
+    few += in_view < 4 && !f["tracked"].get<bool>();
+  }
+  EXPECT_EQ(frames, 3);
+  EXPECT_EQ(few, 3);
+  int counted = 0;
+  for (const auto& [status, row] : summary["untracked"].items())
+    counted += row["few_in_view"].get<int>();
+  EXPECT_EQ(counted, few);
+  EXPECT_NE(out_.find("| under four tips in view |"), std::string::npos) << out_;
+}
+
 TEST_F(PoolCli, EvalHandsCountsTheFramesOfEveryRun) {
   const fs::path pool = Pool();
   // Two seeds, two kinds: four runs of 3 frames, the two photos in turn; the skin tones of
@@ -108,19 +135,26 @@ TEST_F(PoolCli, EvalHandsCountsTheFramesOfEveryRun) {
   // One line per frame in view, whose counts add up to the summary's.
   std::istringstream lines(Slurp(dir_ / "eval" / "frames.jsonl"));
   int frames = 0, found = 0, tracked = 0;
-  std::map<std::string, std::array<int, 4>> untracked;  // frames, no hand, tips there, other side
+  // frames, under four tips in view, no hand, tips there, other side
+  std::map<std::string, std::array<int, 5>> untracked;
+  int few_in_view = 0;
   for (std::string line; std::getline(lines, line);) {
     const nlohmann::json f = nlohmann::json::parse(line);
     ++frames;
     found += f["hand_found"].get<bool>();
     tracked += f["tracked"].get<bool>();
+    int in_view = 0;
+    for (const auto& tip : f["truth"])
+      in_view += tip["extended"].get<bool>() && tip["visible"].get<bool>();
     if (!f["tracked"].get<bool>()) {
-      std::array<int, 4>& u = untracked[f["status"].get<std::string>()];
+      std::array<int, 5>& u = untracked[f["status"].get<std::string>()];
       ++u[0];
-      u[1] += !f["hand_found"].get<bool>();
-      u[2] += f["hand_found"].get<bool>() && f["matched"].get<int>() >= 4 &&
+      u[1] += in_view < 4;
+      few_in_view += in_view < 4;
+      u[2] += !f["hand_found"].get<bool>();
+      u[3] += f["hand_found"].get<bool>() && f["matched"].get<int>() >= 4 &&
               f["spurious"].get<int>() == 0;
-      u[3] += !f["hand"].is_null() && f["hand"]["side"] == "right";
+      u[4] += !f["hand"].is_null() && f["hand"]["side"] == "right";
     }
     ASSERT_EQ(f["truth"].size(), 5u);
     int matched = 0;
@@ -140,10 +174,12 @@ TEST_F(PoolCli, EvalHandsCountsTheFramesOfEveryRun) {
   for (const auto& [status, u] : untracked) {
     const nlohmann::json& row = summary["untracked"][status];
     EXPECT_EQ(row["frames"], u[0]) << status;
-    EXPECT_EQ(row["no_hand"], u[1]) << status;
-    EXPECT_EQ(row["tips_there"], u[2]) << status;
-    EXPECT_EQ(row["other_side"], u[3]) << status;
+    EXPECT_EQ(row["few_in_view"], u[1]) << status;
+    EXPECT_EQ(row["no_hand"], u[2]) << status;
+    EXPECT_EQ(row["tips_there"], u[3]) << status;
+    EXPECT_EQ(row["other_side"], u[4]) << status;
   }
+  EXPECT_EQ(few_in_view, 0);  // these runs show every fingertip
   // --run-frames: every frame of the one run named so, at the frame's size.
   std::vector<fs::path> runs;
   for (const auto& entry : fs::directory_iterator(dir_ / "eval" / "runs")) runs.push_back(entry);
