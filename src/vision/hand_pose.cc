@@ -195,6 +195,7 @@ void HandPoseEstimator::Reset() {
   ResetMotion();
   has_anchor_ = false;
   has_refused_ = false;
+  start_count_ = 0;
   was_drawn_ = false;
 }
 
@@ -516,10 +517,11 @@ void HandPoseEstimator::Process(double t, const PoseObservation& observation, Ha
           refused_rotation_ = rotation;
         }
       }
-    } else if (!could_start) {
+    } else if (!could_start && !StartEarned(t, best, rotation)) {
       pose->status = PoseStatus::kUnconfirmed;
     }
   }
+  if (pose->status != PoseStatus::kUnconfirmed) start_count_ = 0;
   if (pose->status != PoseStatus::kTooFast) has_refused_ = false;
   if (pose->status != PoseStatus::kTracked) {
     if (++lost_frames_ > params_.max_lost_frames) ResetMotion();
@@ -560,6 +562,37 @@ void HandPoseEstimator::Process(double t, const PoseObservation& observation, Ha
   anchor_tvec_ = pose->tvec;
   anchor_palm_faces_camera_ = pose->palm_faces_camera;
   anchor_confidence_ = pose->confidence;
+}
+
+bool HandPoseEstimator::StartEarned(double t, const Candidate& best,
+                                    const Eigen::Quaterniond& rotation) {
+  // (A tracked fit has four inliers or more; one without a mirror needs no help.)
+  if (params_.acquire_frames <= 1 || best.mirror_cost >= 1e30) {
+    start_count_ = 0;
+    return false;
+  }
+  const bool agrees =
+      start_count_ > 0 && t - start_t_ <= params_.hold_s &&
+      AngleBetween(rotation, start_rotation_) * 180 / M_PI <=
+          params_.turn_slack_deg + params_.max_turn_deg_per_s * std::max(t - start_t_, 0.0);
+  if (!agrees) start_count_ = 0;
+  if (start_count_ == params_.acquire_frames) {  // the oldest leaves the window
+    std::copy(start_lead_.begin() + 1, start_lead_.begin() + start_count_, start_lead_.begin());
+    std::copy(start_cost_.begin() + 1, start_cost_.begin() + start_count_, start_cost_.begin());
+    --start_count_;
+  }
+  start_lead_[start_count_] = best.mirror_cost - best.cost;
+  start_cost_[start_count_] = best.cost + 1;
+  ++start_count_;
+  start_t_ = t;
+  start_rotation_ = rotation;
+  if (start_count_ < 2) return false;
+  // One frame starts a track when (cost + 1) <= ratio (mirror + 1), i.e. when its lead is
+  // at least (1 / ratio - 1) (cost + 1): the frames' leads add, against their mean cost.
+  double lead = 0, cost = 0;
+  for (int i = 0; i < start_count_; ++i) lead += start_lead_[i], cost += start_cost_[i];
+  const double ratio = std::max(params_.acquire_mirror_ratio, 1e-9);
+  return lead >= (1 / ratio - 1) * cost / start_count_;
 }
 
 void HandPoseEstimator::Project(const cv::Vec3d& rvec, const cv::Vec3d& tvec,

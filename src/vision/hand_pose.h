@@ -48,6 +48,8 @@
 
 namespace handar {
 
+inline constexpr int kMaxAcquireFrames = 8;  // HandPoseParams::acquire_frames at most
+
 struct HandPoseParams {
   double inlier_px = 8;           // a point farther than this from its projection is an outlier
   double clean_px = 3;            // all points this close: no outlier search
@@ -73,6 +75,11 @@ struct HandPoseParams {
   int acquire_inliers = 5;          // points a pose needs with no recent pose to follow
   double acquire_mirror_ratio = 0.1;  // ... and at most this mirror_ratio (HandPose) when
   double acquire_mirror_deg = 10;     // the mirrored pose turns more than this from it
+  // A start may also be earned over consecutive frames: fits (of four inliers or more)
+  // that agree as the gate's turn allows each add their lead over the mirror, and up to
+  // acquire_frames of them start a track when their leads add up to what one frame needs
+  // (acquire_mirror_ratio) against their mean cost. 1: a single frame decides.
+  int acquire_frames = 1;
   // The palm check: the model's palm centre, projected, within this many palm radii of the
   // observed palm centre (0: no check). A pose fitted to wrong tips puts it elsewhere.
   double palm_check_radii = 0.5;
@@ -125,6 +132,8 @@ struct HandPoseParams {
       "largest cost ratio to the mirrored solution for a pose with no recent pose held");
     v("acquire_mirror_deg", self.acquire_mirror_deg, RealRange{0, 180},
       "a mirrored solution closer than this to the pose is no ambiguity, deg");
+    v("acquire_frames", self.acquire_frames, IntRange{1, kMaxAcquireFrames},
+      "consecutive agreeing fits whose summed lead over the mirror may start a track");
     v("smooth", self.smooth, "filter the output pose over frames");
     v("filter_min_cutoff_hz", self.filter_min_cutoff_hz, RealRange{0.01, 1000},
       "pose filter cut-off when the prediction explains the measured pose, Hz");
@@ -239,6 +248,9 @@ class HandPoseEstimator {
   void Score(Candidate* c) const;
   bool Better(const Candidate& a, const Candidate& b) const;  // a preferred over b
   bool SolveWithOutliers(Candidate* result);
+  // Whether `best` (rotation `rotation`), which cannot start a track alone, earns a start
+  // with the agreeing fits of the frames before (acquire_frames); it joins them.
+  bool StartEarned(double t, const Candidate& best, const Eigen::Quaterniond& rotation);
   // The named order, and when it does not fit cleanly (or there are no names) the other
   // orderings of the tips along the hand; the chosen one is left in present_/normalized_.
   bool SolveOrderings(const PoseObservation& observation, int tips, Candidate* best);
@@ -269,6 +281,13 @@ class HandPoseEstimator {
   bool has_refused_ = false;
   double refused_t_ = 0;
   Eigen::Quaterniond refused_rotation_ = Eigen::Quaterniond::Identity();
+  // The fits of the frames before that could not start a track alone but agree with each
+  // other (acquire_frames): the newest's time and rotation, each one's lead over its mirror
+  // and its cost (+ 1 px^2), oldest first.
+  int start_count_ = 0;
+  double start_t_ = 0;
+  Eigen::Quaterniond start_rotation_ = Eigen::Quaterniond::Identity();
+  std::array<double, kMaxAcquireFrames> start_lead_{}, start_cost_{};
   Eigen::Quaterniond anchor_rotation_;
   cv::Vec3d anchor_rvec_, anchor_tvec_;
   bool anchor_palm_faces_camera_ = false;

@@ -443,6 +443,50 @@ TEST(HandPoseGate, FourPointsCarryATrackButStartNone) {
   }
 }
 
+// Four points of one frame start no track, but frames that agree add their fits' lead over
+// the mirror (acquire_frames): a still hand seen with four tips starts one within that many
+// frames, at its pose. Frames that do not agree (the hand seen turned by 60 degrees every
+// other frame) add nothing, and a single frame decides alone with acquire_frames 1.
+TEST(HandPoseGate, FourPointsStartATrackWhenAgreeingFramesAddUp) {
+  const HandModel model = DefaultModel();
+  const CameraModel camera = TestCamera();
+  // A view (tilted by up to 40 degrees) whose four-point fit beats its mirror frame after
+  // frame at 0.3 px of scatter; four points alone never start a track, however clear.
+  std::mt19937 rng(14);
+  cv::Vec3d rvec, tvec;
+  RandomPose(&rng, 40, 450, true, &rvec, &tvec);
+  const cv::Vec3d turned = TurnedAboutFingers(rvec, 60);
+  const auto four = [&](const cv::Vec3d& r) {
+    PoseObservation obs = Observe(model, camera, r, tvec, 0.3, &rng);
+    obs.present[0] = false;  // the thumb hidden
+    obs.present[kPalmPoint] = false;
+    return obs;
+  };
+  for (const int frames : {1, 5}) {
+    HandPoseParams params;
+    params.acquire_frames = frames;
+    for (const bool alternate : {false, true}) {
+      HandPoseEstimator estimator(params, model, camera);
+      HandPose pose;
+      int first = -1;
+      for (int f = 0; f < 8 && first < 0; ++f) {
+        estimator.Process(f / 30.0, four(alternate && f % 2 ? turned : rvec), &pose);
+        if (pose.tracked())
+          first = f;
+        else
+          EXPECT_EQ(pose.status, PoseStatus::kUnconfirmed) << frames << " " << f;
+      }
+      if (frames == 1 || alternate) {
+        EXPECT_EQ(first, -1) << frames << " " << alternate;
+      } else {
+        EXPECT_GE(first, 1);  // never the first frame alone
+        EXPECT_LT(first, frames);
+        EXPECT_LT(RotationErrorDeg(pose.raw_rvec, rvec), 3.0);
+      }
+    }
+  }
+}
+
 // The palm check: tips that fit a pose putting the palm centre a palm radius away from
 // the seen palm are no pose.
 TEST(HandPoseGate, APalmAwayFromTheFittedOneIsNoPose) {
