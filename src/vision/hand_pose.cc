@@ -498,17 +498,10 @@ void HandPoseEstimator::Process(double t, const PoseObservation& observation, Ha
     if (recent) {
       Eigen::Quaterniond from = anchor_rotation_;
       if (params_.gate_predict && params_.smooth) filter_.PredictRotation(t, &from);
-      const double turn = AngleBetween(rotation, from);
-      const double allowed =
-          params_.turn_slack_deg + params_.max_turn_deg_per_s * std::max(t - anchor_t_, 0.0);
-      if (turn * 180 / M_PI > allowed) {
+      if (!WithinTurn(rotation, from, t - anchor_t_)) {
         // A fit that could start a track by itself, agreeing with the one refused the
         // frame before, is the hand having turned: it starts the track afresh.
-        const bool agrees =
-            has_refused_ &&
-            AngleBetween(rotation, refused_rotation_) * 180 / M_PI <=
-                params_.turn_slack_deg +
-                    params_.max_turn_deg_per_s * std::max(t - refused_t_, 0.0);
+        const bool agrees = has_refused_ && WithinTurn(rotation, refused_rotation_, t - refused_t_);
         restart = params_.gate_restart && could_start && agrees;
         if (!restart) {
           pose->status = PoseStatus::kTooFast;
@@ -564,6 +557,12 @@ void HandPoseEstimator::Process(double t, const PoseObservation& observation, Ha
   anchor_confidence_ = pose->confidence;
 }
 
+bool HandPoseEstimator::WithinTurn(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b,
+                                   double dt) const {
+  return AngleBetween(a, b) * 180 / M_PI <=
+         params_.turn_slack_deg + params_.max_turn_deg_per_s * std::max(dt, 0.0);
+}
+
 bool HandPoseEstimator::StartEarned(double t, const Candidate& best,
                                     const Eigen::Quaterniond& rotation) {
   // (A tracked fit has four inliers or more; one without a mirror needs no help.)
@@ -571,10 +570,8 @@ bool HandPoseEstimator::StartEarned(double t, const Candidate& best,
     start_count_ = 0;
     return false;
   }
-  const bool agrees =
-      start_count_ > 0 && t - start_t_ <= params_.hold_s &&
-      AngleBetween(rotation, start_rotation_) * 180 / M_PI <=
-          params_.turn_slack_deg + params_.max_turn_deg_per_s * std::max(t - start_t_, 0.0);
+  const bool agrees = start_count_ > 0 && t - start_t_ <= params_.hold_s &&
+                      WithinTurn(rotation, start_rotation_, t - start_t_);
   if (!agrees) start_count_ = 0;
   if (start_count_ == params_.acquire_frames) {  // the oldest leaves the window
     std::copy(start_lead_.begin() + 1, start_lead_.begin() + start_count_, start_lead_.begin());

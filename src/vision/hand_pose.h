@@ -248,6 +248,9 @@ class HandPoseEstimator {
   void Score(Candidate* c) const;
   bool Better(const Candidate& a, const Candidate& b) const;  // a preferred over b
   bool SolveWithOutliers(Candidate* result);
+  // Whether `a` is within the turn a hand can make from `b` in `dt` seconds (the gate's
+  // turn_slack_deg + max_turn_deg_per_s * dt).
+  bool WithinTurn(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b, double dt) const;
   // Whether `best` (rotation `rotation`), which cannot start a track alone, earns a start
   // with the agreeing fits of the frames before (acquire_frames); it joins them.
   bool StartEarned(double t, const Candidate& best, const Eigen::Quaterniond& rotation);
