@@ -204,7 +204,8 @@ std::string FrameLine(const std::string& run, int frame, const FrameScore& s,
                                  {"expected", s.expected},
                                  {"matched", s.matched},
                                  {"spurious", s.spurious},
-                                 {"truth", truth}};
+                                 {"truth", truth},
+                                 {"palm", {RoundTo(marker.palm_2d.x, 0.1), RoundTo(marker.palm_2d.y, 0.1)}}};
   line["hand"] = s.hand_index >= 0 ? HandJson(pipeline.hands()[s.hand_index])
                                    : nlohmann::ordered_json(nullptr);
   return line.dump();

@@ -66,6 +66,7 @@ void MarkerPosePipeline::Process(const cv::Mat& frame, double t, const std::stri
   if (marker_)
     observation =
         ObservationFromHand(*marker_, marker_side_, config_.features.identity.palm_faces_camera);
+  if (marker_) observation.depth = extractor_.Depth(static_cast<int>(marker_ - hands_.data()));
   estimator_.Process(t, observation, &pose_);
   // Five fingertips that fit the hand model at once: this hand's colour is learned.
   bool five = pose_.tracked() && pose_.reproj_px <= config_.features.colour.confirm_rms_px;

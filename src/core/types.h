@@ -51,6 +51,18 @@ struct Hand {
   float side_confidence = 0;  // 0 = a guess, 1 = certain
 };
 
+// How deep inside a hand's region a point lies: the region's distance transform (to the
+// nearest pixel outside it), sampled on a grid of `cell`-pixel cells. An image point p
+// falls in cell (p - origin) / cell; a cell's value times `cell` is the distance in
+// pixels. `distance` shares the extractor's buffer: valid until its next frame.
+struct RegionDepth {
+  cv::Mat distance;  // CV_32FC1; empty: unknown
+  cv::Point2f origin;
+  float cell = 1;
+  // The depth at `p` in pixels (nearest cell; 0 outside the grid or when unknown).
+  float At(cv::Point2f p) const;
+};
+
 // The hand's extended fingers as a count: the tips seen and the fingers the border cuts.
 inline int ExtendedFingers(const Hand& hand) {
   return static_cast<int>(hand.fingertips.size()) + hand.cut_fingers;

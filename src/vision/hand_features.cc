@@ -146,6 +146,18 @@ void HandFeatureExtractor::ConfirmHand(int index) {
                 offsets_[index]);
 }
 
+RegionDepth HandFeatureExtractor::Depth(int index) const {
+  // The distance grid's cells (1 px margin) are shrink x shrink working pixels from the
+  // region's box; working pixel centres map to the input's as in ToInputCoordinates.
+  RegionDepth depth;
+  depth.distance = extractor_.distance(index);
+  const float s = static_cast<float>(1 / scale_);
+  depth.cell = static_cast<float>(extractor_.distance_shrink(index)) * s;
+  const cv::Point2f box(offsets_[index] + cv::Point(1, 1));
+  depth.origin = box * s - cv::Point2f(0.5f, 0.5f) * (1 + depth.cell);
+  return depth;
+}
+
 void HandFeatureExtractor::RemoveNotHands(bool background) {
   if (background) background_.Remove(&mask_);
   faces_.Remove(&mask_);

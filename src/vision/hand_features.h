@@ -59,6 +59,10 @@ class HandFeatureExtractor {
   // fingertips agree with the hand model. Its colour is learned (vision/hand_colour).
   void ConfirmHand(int index);
 
+  // How deep inside its region each point of hand `index` of the last Process() lies,
+  // in the input image's pixels (vision/hand_extractor's distance transform).
+  RegionDepth Depth(int index) const;
+
   const cv::Mat& mask() const { return mask_; }  // skin mask at working resolution
   double working_scale() const { return scale_; }
   SkinSegmenter& segmenter() { return segmenter_; }

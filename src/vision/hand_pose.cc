@@ -205,6 +205,10 @@ void HandPoseEstimator::ResetMotion() {
   filter_.Reset();
 }
 
+// A hand's palm radius (the depth of its distance transform) over the length from the
+// palm centre to the middle fingertip: median 0.354 on the synthetic scenes' clean frames.
+constexpr double kPalmRadiusShare = 0.35;
+
 void HandPoseEstimator::Score(Candidate* c) const {
   c->inliers = 0;
   c->clean = 0;
@@ -232,11 +236,31 @@ void HandPoseEstimator::Score(Candidate* c) const {
   }
   c->rms_px = c->inliers > 0 ? std::sqrt(sum / c->inliers) : 1e300;
   c->on_palm = true;
+  c->near_palm = true;
   if (palm_check_px_ > 0) {
     const Eigen::Vector3d x = c->rotation * model_points_[kPalmPoint] + c->translation;
     const double dx = (x.x() / x.z() - normalized_[kPalmPoint].x()) * camera_.fx();
     const double dy = (x.y() / x.z() - normalized_[kPalmPoint].y()) * camera_.fy();
     c->on_palm = x.z() > 1e-6 && dx * dx + dy * dy <= palm_check_px_ * palm_check_px_;
+    c->near_palm = c->on_palm;
+    // Five points within clean_px: a fit to a spurious tip keeps its palm in the hand as
+    // often (a forearm is as deep as a palm), and only the nearness refuses it.
+    if (!c->on_palm && params_.palm_depth_share > 0 && !depth_.distance.empty() &&
+        x.z() > 1e-6 && c->clean >= 5) {
+      // The palm is about kPalmRadiusShare of the palm-to-middle-tip length wide: the
+      // projected palm centre must lie that deep (times the share) in the hand's region.
+      // (Looked up at the undistorted projection: a few pixels off under strong
+      // distortion, against a palm tens of pixels deep.)
+      const Eigen::Vector3d m =
+          c->rotation * model_points_[static_cast<int>(Finger::kMiddle)] + c->translation;
+      const auto pixel = [&](const Eigen::Vector3d& v) {
+        return cv::Point2f(static_cast<float>(camera_.fx() * v.x() / v.z() + camera_.cx()),
+                           static_cast<float>(camera_.fy() * v.y() / v.z() + camera_.cy()));
+      };
+      const cv::Point2f palm = pixel(x);
+      const double radius = m.z() > 1e-6 ? kPalmRadiusShare * cv::norm(pixel(m) - palm) : 0;
+      c->on_palm = depth_.At(palm) >= params_.palm_depth_share * radius;
+    }
   }
   const double distance = c->translation.norm();
   c->valid = c->translation.z() > 0 && distance >= params_.min_distance_mm &&
@@ -246,6 +270,7 @@ void HandPoseEstimator::Score(Candidate* c) const {
 bool HandPoseEstimator::Better(const Candidate& a, const Candidate& b) const {
   if (a.valid != b.valid) return a.valid;
   if (a.on_palm != b.on_palm) return a.on_palm;
+  if (a.near_palm != b.near_palm) return a.near_palm;  // near the seen palm over deep in it
   const double low = std::min(a.cost, b.cost), high = std::max(a.cost, b.cost);
   // Within the ambiguity (or both near exact) the previous pose decides.
   if (has_prior_ && a.inliers == b.inliers && high <= params_.ambiguity_ratio * low + 1.0) {
@@ -465,6 +490,7 @@ void HandPoseEstimator::Process(double t, const PoseObservation& observation, Ha
   palm_check_px_ = observation.present[kPalmPoint] && observation.palm_radius_px > 0
                        ? params_.palm_check_radii * observation.palm_radius_px
                        : 0;
+  depth_ = observation.depth;
 
   Candidate best;
   const bool solved = n >= 4 && SolveOrderings(observation, tips, &best);

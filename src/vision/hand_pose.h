@@ -83,6 +83,13 @@ struct HandPoseParams {
   // The palm check: the model's palm centre, projected, within this many palm radii of the
   // observed palm centre (0: no check). A pose fitted to wrong tips puts it elsewhere.
   double palm_check_radii = 0.5;
+  // ... or, when the hand region's depth is known (PoseObservation::depth), the projected
+  // palm centre lies deep inside the region: at least this share of the palm radius the
+  // fit itself gives the hand (0: the distance alone), for fits of five points within
+  // clean_px. A region joined to a face, a wall or a fruit of skin's colour has its
+  // deepest point, the seen palm centre, there; the hand's own palm is still deep. A fit
+  // near the seen palm centre is preferred to one only deep in the region.
+  double palm_depth_share = 0.45;
   bool smooth = true;             // PoseFilter on the output pose
   // Measured on synthetic scenes (make eval-pose and the static sequence): the still hand's
   // anchor within 0.3 px RMS, a steadily moving one predicted rather than trailed.
@@ -122,6 +129,9 @@ struct HandPoseParams {
       "how long the last drawn pose is held when no trusted pose comes, s");
     v("palm_check_radii", self.palm_check_radii, RealRange{0, 100},
       "the projected palm centre lies within this many palm radii of the seen one (0: off)");
+    v("palm_depth_share", self.palm_depth_share, RealRange{0, 10},
+      "or the projected palm centre lies this share of the fit's palm radius deep in the hand "
+      "region (0: off)");
     v("gate_predict", self.gate_predict,
       "the gate measures a turn from the rotation the filter predicts, not the last drawn one");
     v("gate_restart", self.gate_restart,
@@ -158,6 +168,7 @@ struct PoseObservation {
   bool order_known = true;
   float palm_radius_px = 0;  // the palm's inscribed radius (0: unknown)
   int facing_hint = 0;  // +1 palm toward the camera, -1 back, 0 unknown (identity stage)
+  RegionDepth depth;    // how deep inside the hand's region a point lies (empty: unknown)
 };
 
 // The observation of `hand`: named tips at their finger's slot; four or five unnamed
@@ -240,6 +251,7 @@ class HandPoseEstimator {
     double cost = 1e300;  // sum of squared errors, each capped at inlier_px^2 (MSAC)
     bool valid = false;
     bool on_palm = true;  // the palm check holds (or there is none)
+    bool near_palm = true;  // ... by the distance to the seen palm centre
     double mirror_cost = 1e300;  // the other planar solution's cost on the same points
     double mirror_angle = 0;     // and its rotation's angle from this one, rad
   };
@@ -267,6 +279,7 @@ class HandPoseEstimator {
   std::array<Eigen::Vector2d, kPosePoints> normalized_{};
   std::array<bool, kPosePoints> present_{};
   double palm_check_px_ = 0;  // this frame's palm check distance (0: none)
+  RegionDepth depth_;         // this frame's hand region depth
   std::vector<cv::Point2f> pixel_buffer_, undistorted_buffer_;
   bool has_distortion_ = false;
   cv::Matx33d inverse_camera_matrix_;

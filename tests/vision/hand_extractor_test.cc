@@ -3,13 +3,15 @@
 // equals cv::resize(INTER_AREA) and threshold of the inside padded to whole cells, its
 // distances equal cv::distanceTransform's, and the core mask equals the compare / resize
 // (INTER_NEAREST) / copyMakeBorder chain, on random masks with large regions, holes and
-// regions touching the border.
+// regions touching the border. And HandFeatureExtractor::Depth, the region's depth in the
+// input image's pixels, against a skin-coloured disc's known radius.
 #include "vision/hand_extractor.h"
 
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/hand_features.h"
 #include "vision/random_mask.h"
 
 namespace handar {
@@ -101,6 +103,39 @@ TEST(HandExtractor, EmptyMaskGivesNoHands) {
   std::vector<Hand> hands(2);
   extractor.Process(cv::Mat::zeros(48, 64, CV_8UC1), &hands);
   EXPECT_TRUE(hands.empty());
+}
+
+// The region's depth looked up in input pixels: a disc's centre lies its radius deep, a
+// point half way out half of it, a point outside none; on a frame the distance transform
+// takes whole (radius 60), one it shrinks 3 times (radius 150) and a thumbnail the colour
+// chain upsamples twice (radius 15 on 160x120).
+TEST(HandFeatureExtractor, RegionDepthIsTheDistanceToTheRegionsEdge) {
+  struct Case {
+    cv::Size size;
+    cv::Point2f centre;
+    float radius;
+  };
+  for (const Case& c : {Case{{640, 480}, {300, 220}, 60}, Case{{640, 480}, {320, 240}, 150},
+                        Case{{160, 120}, {70, 60}, 15}}) {
+    SCOPED_TRACE(testing::Message() << c.size << " radius " << c.radius);
+    cv::Mat bgr(c.size, CV_8UC3, cv::Scalar(200, 60, 40));  // blue: no skin
+    cv::circle(bgr, c.centre, cvRound(c.radius), cv::Scalar(105, 140, 196), cv::FILLED);
+    HandFeatureParams params;
+    params.faces.enabled = false;
+    HandFeatureExtractor extractor(params);
+    std::vector<Hand> hands;
+    extractor.Process(bgr, &hands);
+    ASSERT_EQ(hands.size(), 1u);
+    const RegionDepth depth = extractor.Depth(0);
+    const float tolerance = std::max(2.0f, 1.5f * depth.cell);  // a shrunk grid: a cell and a half
+    EXPECT_NEAR(depth.At(hands[0].palm_center), hands[0].palm_radius, 0.5f);
+    EXPECT_NEAR(depth.At(c.centre), c.radius, tolerance);
+    EXPECT_NEAR(depth.At(c.centre + cv::Point2f(c.radius / 2, 0)), c.radius / 2, tolerance);
+    EXPECT_NEAR(depth.At(c.centre - cv::Point2f(0, c.radius / 2)), c.radius / 2, tolerance);
+    EXPECT_EQ(depth.At(c.centre + cv::Point2f(c.radius + 2 * tolerance, 0)), 0.0f);
+    EXPECT_EQ(depth.At({-50, -50}), 0.0f);
+  }
+  EXPECT_EQ(RegionDepth{}.At({10, 10}), 0.0f);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <opencv2/imgproc.hpp>
 
 #include "tests/vision/pose_test_util.h"
 
@@ -506,6 +507,61 @@ TEST(HandPoseGate, APalmAwayFromTheFittedOneIsNoPose) {
   estimator.Process(0, obs, &pose);
   EXPECT_EQ(pose.status, PoseStatus::kOffPalm);
   EXPECT_FALSE(pose.drawn());
+}
+
+// A hand region joined to a wall of skin's colour: its deepest point, the seen palm
+// centre, lies in the wall, far from the hand's palm. A fit whose projected palm lies deep
+// in the region (at least palm_depth_share of the fit's own palm radius) passes the palm
+// check; one whose palm falls outside the region does not, nor does any without the
+// region's depth.
+TEST(HandPoseGate, AFitWhosePalmLiesDeepInAJoinedRegionIsAPose) {
+  const HandModel model = DefaultModel();
+  const CameraModel camera = TestCamera();
+  std::mt19937 rng(14);
+  cv::Vec3d rvec, tvec;
+  RandomPose(&rng, 20, 450, true, &rvec, &tvec);
+  PoseObservation obs = Observe(model, camera, rvec, tvec, 0.3, &rng);
+  const cv::Point2f palm = obs.points[kPalmPoint];
+  const float radius =
+      0.35f * static_cast<float>(cv::norm(obs.points[static_cast<int>(Finger::kMiddle)] - palm));
+  // The palm disc, and a wall beyond it that is deeper: the seen palm centre moves there.
+  cv::Mat region(camera.image_size, CV_8UC1, cv::Scalar(0));
+  cv::circle(region, palm, cvRound(radius), 255, cv::FILLED);
+  const cv::Rect wall(cvRound(palm.x + 0.5f * radius), cvRound(palm.y - 2 * radius),
+                      cvRound(4 * radius), cvRound(4 * radius));
+  cv::rectangle(region, wall, 255, cv::FILLED);
+  obs.points[kPalmPoint] = cv::Point2f(wall.x + 2 * radius, wall.y + 2 * radius);
+  obs.palm_radius_px = 2 * radius;
+  cv::Mat distance;
+  cv::distanceTransform(region, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  ASSERT_NEAR(distance.at<float>(cvRound(obs.points[kPalmPoint].y), cvRound(obs.points[kPalmPoint].x)),
+              2 * radius, 1.5);
+  HandPoseEstimator estimator(HandPoseParams{}, model, camera);
+  HandPose pose;
+  estimator.Process(0, obs, &pose);  // no depth: the palm check alone refuses it
+  EXPECT_EQ(pose.status, PoseStatus::kOffPalm);
+  obs.depth.distance = distance;
+  estimator.Reset();
+  estimator.Process(0, obs, &pose);
+  ASSERT_TRUE(pose.tracked()) << PoseStatusName(pose.status);
+  EXPECT_LT(RotationErrorDeg(pose.rvec, rvec), 2.0);
+  // The hand's palm cut out of the region: the fit's palm lies outside it.
+  cv::circle(region, palm, cvRound(radius), 0, cv::FILLED);
+  cv::rectangle(region, wall, 255, cv::FILLED);
+  cv::distanceTransform(region, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  obs.depth.distance = distance;
+  estimator.Reset();
+  estimator.Process(0, obs, &pose);
+  EXPECT_EQ(pose.status, PoseStatus::kOffPalm);
+  // And with the depth test turned off.
+  HandPoseParams off;
+  off.palm_depth_share = 0;
+  cv::circle(region, palm, cvRound(radius), 255, cv::FILLED);
+  cv::distanceTransform(region, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  obs.depth.distance = distance;
+  HandPoseEstimator without(off, model, camera);
+  without.Process(0, obs, &pose);
+  EXPECT_EQ(pose.status, PoseStatus::kOffPalm);
 }
 
 TEST(HandPose, ParamsAreValidated) {
