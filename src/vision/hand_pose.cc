@@ -243,8 +243,9 @@ void HandPoseEstimator::Score(Candidate* c) const {
     const double dy = (x.y() / x.z() - normalized_[kPalmPoint].y()) * camera_.fy();
     c->on_palm = x.z() > 1e-6 && dx * dx + dy * dy <= palm_check_px_ * palm_check_px_;
     c->near_palm = c->on_palm;
-    // Five points within clean_px: a fit to a spurious tip keeps its palm in the hand as
-    // often (a forearm is as deep as a palm), and only the nearness refuses it.
+    // Only for fits of five points within clean_px: a fit that takes in a spurious tip
+    // often puts its palm inside the hand too (a forearm is as deep as a palm), and only
+    // the nearness refuses it.
     if (!c->on_palm && params_.palm_depth_share > 0 && !depth_.distance.empty() &&
         x.z() > 1e-6 && c->clean >= 5) {
       // The palm is about kPalmRadiusShare of the palm-to-middle-tip length wide: the
