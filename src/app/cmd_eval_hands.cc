@@ -205,7 +205,7 @@ std::string FrameLine(const std::string& run, int frame, const FrameScore& s,
                                  {"matched", s.matched},
                                  {"spurious", s.spurious},
                                  {"truth", truth},
-                                 {"palm", {RoundTo(marker.palm_2d.x, 0.1), RoundTo(marker.palm_2d.y, 0.1)}}};
+                                 {"palm", PointJson(marker.palm_2d)}};
   line["hand"] = s.hand_index >= 0 ? HandJson(pipeline.hands()[s.hand_index])
                                    : nlohmann::ordered_json(nullptr);
   return line.dump();

@@ -259,8 +259,9 @@ void HandPoseEstimator::Score(Candidate* c) const {
                            static_cast<float>(camera_.fy() * v.y() / v.z() + camera_.cy()));
       };
       const cv::Point2f palm = pixel(x);
-      const double radius = m.z() > 1e-6 ? kPalmRadiusShare * cv::norm(pixel(m) - palm) : 0;
-      c->on_palm = depth_.At(palm) >= params_.palm_depth_share * radius;
+      c->on_palm = m.z() > 1e-6 && depth_.At(palm) >= params_.palm_depth_share *
+                                                          kPalmRadiusShare *
+                                                          cv::norm(pixel(m) - palm);
     }
   }
   const double distance = c->translation.norm();

@@ -534,8 +534,8 @@ TEST(HandPoseGate, AFitWhosePalmLiesDeepInAJoinedRegionIsAPose) {
   obs.palm_radius_px = 2 * radius;
   cv::Mat distance;
   cv::distanceTransform(region, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  ASSERT_NEAR(distance.at<float>(cvRound(obs.points[kPalmPoint].y), cvRound(obs.points[kPalmPoint].x)),
-              2 * radius, 1.5);
+  const cv::Point seen(cvRound(obs.points[kPalmPoint].x), cvRound(obs.points[kPalmPoint].y));
+  ASSERT_NEAR(distance.at<float>(seen), 2 * radius, 1.5);
   HandPoseEstimator estimator(HandPoseParams{}, model, camera);
   HandPose pose;
   estimator.Process(0, obs, &pose);  // no depth: the palm check alone refuses it
