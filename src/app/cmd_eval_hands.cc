@@ -186,7 +186,8 @@ struct FrameJudgement {
 // One JSON line of OUT/frames.jsonl: what the first config made of a frame with the
 // marker hand in view, against the truth.
 std::string FrameLine(const std::string& run, int frame, const FrameScore& s,
-                      const MarkerPosePipeline& pipeline, const HandTruth& marker) {
+                      const MarkerPosePipeline& pipeline, const HandTruth& marker,
+                      bool false_hand, bool on_face) {
   nlohmann::ordered_json truth = nlohmann::ordered_json::array();
   for (size_t f = 0; f < 5; ++f) {
     const cv::Point2d& p = marker.fingertips_2d[f];
@@ -205,7 +206,9 @@ std::string FrameLine(const std::string& run, int frame, const FrameScore& s,
                                  {"matched", s.matched},
                                  {"spurious", s.spurious},
                                  {"truth", truth},
-                                 {"palm", PointJson(marker.palm_2d)}};
+                                 {"palm", PointJson(marker.palm_2d)},
+                                 {"false_hand", false_hand},
+                                 {"on_face", on_face}};
   line["hand"] = s.hand_index >= 0 ? HandJson(pipeline.hands()[s.hand_index])
                                    : nlohmann::ordered_json(nullptr);
   return line.dump();
@@ -259,7 +262,7 @@ std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int
         const bool tracked = pipeline.pose().tracked();
         t.tracked += tracked;
         const FrameScore s = ScoreFrame(pipeline.hands(), marker, truth.intrinsics);
-        if (c == 0) *frame_lines += FrameLine(label, i, s, pipeline, marker) + "\n";
+        if (c == 0) *frame_lines += FrameLine(label, i, s, pipeline, marker, false_hand, on_face) + "\n";
         t.found += s.hand_found;
         if (!tracked) {
           Tally::Untracked& u = t.untracked[std::string(PoseStatusName(pipeline.pose().status))];

@@ -198,7 +198,26 @@ void HandFeatureExtractor::CutFromSurroundings(const cv::Mat& input, double too_
                                        joined->box.height + 2 * kMargin);
   segmenter_.CutEdges(input, area, &mask_);
   FindHands(input, hands);
-  // What is still that big is the surroundings (no hand the cut leaves alone is).
+  // What is still that big is cut again alone, with fainter edges (a hand whose outline is
+  // faint against a sand or skin-coloured wall), then what is still that big is the
+  // surroundings (no hand the cut leaves alone is).
+  const double recut = segmenter_.params().edge_recut_scale;
+  bool recut_any = false;
+  for (const Hand& hand : *hands) {
+    if (recut <= 0 || hand.area <= too_big) continue;
+    recut_region_.create(mask_.size(), CV_8UC1);
+    SetZero(&recut_region_);
+    cv::drawContours(recut_region_, std::vector<std::vector<cv::Point>>{hand.contour}, 0,
+                     cv::Scalar(255), cv::FILLED);
+    cv::bitwise_and(recut_region_, mask_, recut_region_);
+    cv::subtract(mask_, recut_region_, mask_);
+    const cv::Rect box(hand.bbox.x - kMargin, hand.bbox.y - kMargin, hand.bbox.width + 2 * kMargin,
+                       hand.bbox.height + 2 * kMargin);
+    segmenter_.CutEdges(input, box, &recut_region_, recut);
+    cv::bitwise_or(mask_, recut_region_, mask_);
+    recut_any = true;
+  }
+  if (recut_any) FindHands(input, hands);
   for (const Hand& hand : *hands)
     if (hand.area > too_big)
       cv::drawContours(mask_, std::vector<std::vector<cv::Point>>{hand.contour}, 0, cv::Scalar(0),

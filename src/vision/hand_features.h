@@ -118,7 +118,7 @@ class HandFeatureExtractor {
   cv::Mat input_;                 // the last sequence frame's working image (a header)
   const std::vector<Hand>* hands_ = nullptr;  // its hands, in the input's pixels
   std::vector<cv::Point> offsets_;            // where their regions lie in input_
-  cv::Mat uncut_, grown_storage_, scratch_;  // the edge cut
+  cv::Mat uncut_, grown_storage_, scratch_, recut_region_;  // the edge cut
   std::vector<KnownHand> known_;
   bool known_cut_ = false;  // this frame kept the cut of a known hand
   double scale_ = 1;

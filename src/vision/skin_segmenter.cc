@@ -168,12 +168,13 @@ void SkinSegmenter::Segment(const cv::Mat& bgr, const Box& box, cv::Mat* mask) {
   CleanUp(bgr.rows, mask, &scratch_);
 }
 
-void SkinSegmenter::CutEdges(const cv::Mat& bgr, const cv::Rect& area, cv::Mat* mask) {
+void SkinSegmenter::CutEdges(const cv::Mat& bgr, const cv::Rect& area, cv::Mat* mask,
+                             double scale) {
   CV_Assert(bgr.type() == CV_8UC3 && mask->size() == bgr.size());
   const cv::Rect roi = area & cv::Rect(0, 0, bgr.cols, bgr.rows);
   if (roi.empty()) return;
   cv::cvtColor(bgr(roi), luma_, cv::COLOR_BGR2GRAY);
-  cv::Canny(luma_, edges_, params_.edge_low, params_.edge_high, 3, true);
+  cv::Canny(luma_, edges_, scale * params_.edge_low, scale * params_.edge_high, 3, true);
   // The skin on either side is traced 8-connected: a diagonal step of the edge would let
   // it through, so each step gets the pixel that makes the line 4-connected.
   for (int y = 0; y + 1 < edges_.rows; ++y) {

@@ -69,6 +69,10 @@ struct SkinParams {
   double edge_drop_area = 0.35;   // still larger after the cut: the room, dropped
   int edge_close = 3;             // closing of the hands kept before they grow back, px
   double edge_undo_share = 0.4;   // a cut whose hand keeps this share of the region is undone
+  // A region still larger than edge_drop_area after the cut is cut again, alone, with the
+  // Canny thresholds times edge_recut_scale (0, the default: dropped at once), before it is
+  // dropped (docs/vision.md, step 4, says what it gains and costs).
+  double edge_recut_scale = 0;
   // In a sequence: a hand that looked whole (edge_memory_fingers fingers, no larger than
   // edge_drop_area) is known for edge_memory_frames frames; a region holding its palm that
   // grew past edge_memory_grow times its area is cut whatever its size, and the cut is
@@ -125,6 +129,9 @@ struct SkinParams {
       "(at least edge_cut_area)");
     v("edge_close", self.edge_close, IntRange{0, 16},
       "closing radius of the hands the edge cut keeps before they grow back, px (0: none)");
+    v("edge_recut_scale", self.edge_recut_scale, RealRange{0, 1},
+      "a region still larger than edge_drop_area after the cut is cut again alone with the Canny "
+      "thresholds times this before it is dropped (0: dropped at once)");
     v("edge_undo_share", self.edge_undo_share, RealRange{0, 1},
       "a cut whose largest hand keeps at least this share of the region's area is undone: it "
       "parted no room, only the hand's creases (1: never undone)");
@@ -157,7 +164,8 @@ class SkinSegmenter {
   void ProcessBright(const cv::Mat& bgr, cv::Mat* mask);
   // The edge cut: skin of `mask` (Process()'s output for `bgr`) on luminance edges removed,
   // within `area` of the frame (the edges found there alone).
-  void CutEdges(const cv::Mat& bgr, const cv::Rect& area, cv::Mat* mask);
+  // `scale` multiplies the Canny thresholds.
+  void CutEdges(const cv::Mat& bgr, const cv::Rect& area, cv::Mat* mask, double scale = 1);
   // Whether the bright bound waits for a pale hand.
   bool bright_gated() const {
     return params_.bright_extension > 0 && params_.bright_pale_fraction > 0;

@@ -1,7 +1,8 @@
 // The edge cut of the hand-feature chain (skin.edge_cut_area): a hand painted in front of
 // a skin-coloured wall, brighter than the hand, on a synthetic silhouette whose fingertips
 // are known exactly. Without the cut, hand and wall are one region that fills most of the
-// frame; with it, the hand is found alone with its five tips where they are drawn.
+// frame; with it, the hand is found alone with its five tips where they are drawn. A wall
+// too faint for the cut is cut again with fainter edges (skin.edge_recut_scale).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,8 +21,8 @@ struct WallScene {
 };
 
 // An open right hand whose palm overlaps the wall's edge; the wall (the left 60 % of a
-// grey frame) is in the skin box, about 40 grey levels brighter than the hand.
-WallScene HandBeforeAWall() {
+// grey frame) is in the skin box, by default about 40 grey levels brighter than the hand.
+WallScene HandBeforeAWall(cv::Scalar wall_bgr = cv::Scalar(150, 182, 226)) {
   SilhouetteSpec spec;
   spec.palm_radius = 480 / 9.0;
   spec.palm_center = {640 * 0.55, 480 * 0.62};
@@ -30,9 +31,19 @@ WallScene HandBeforeAWall() {
   WallScene scene;
   scene.truth = DrawHandSilhouette(spec, &mask);
   cv::Mat background(480, 640, CV_8UC3, cv::Scalar(90, 90, 90));
-  background(cv::Rect(0, 0, 384, 480)) = cv::Scalar(150, 182, 226);
+  background(cv::Rect(0, 0, 384, 480)) = wall_bgr;
   scene.frame = PaintSkin(mask, background, cv::Scalar(105, 140, 196), 3.0, 5);
   return scene;
+}
+
+// Each true fingertip has a found one within 4 px.
+void ExpectTipsAt(const Hand& hand, const SilhouetteTruth& truth) {
+  for (const cv::Point2d& tip : truth.fingertips) {
+    double nearest = 1e9;
+    for (const Fingertip& found : hand.fingertips)
+      nearest = std::min(nearest, cv::norm(cv::Point2d(found.position) - tip));
+    EXPECT_LT(nearest, 4.0) << tip;
+  }
 }
 
 TEST(EdgeCut, AHandBeforeASkinColouredWallIsFoundAloneWithItsTips) {
@@ -56,12 +67,34 @@ TEST(EdgeCut, AHandBeforeASkinColouredWallIsFoundAloneWithItsTips) {
   EXPECT_LT(hand.area, 0.2 * frame_area);
   EXPECT_LT(cv::norm(cv::Point2d(hand.palm_center) - scene.truth.palm_center), 8.0);
   ASSERT_EQ(hand.fingertips.size(), 5u);
-  for (const cv::Point2d& tip : scene.truth.fingertips) {
-    double nearest = 1e9;
-    for (const Fingertip& found : hand.fingertips)
-      nearest = std::min(nearest, cv::norm(cv::Point2d(found.position) - tip));
-    EXPECT_LT(nearest, 4.0) << tip;
-  }
+  ExpectTipsAt(hand, scene.truth);
+}
+
+TEST(EdgeCut, AHandBeforeAFaintWallIsCutAgainWithFainterEdges) {
+  // The wall only about 14 grey levels brighter than the hand: the cut's Canny thresholds
+  // keep too little of the outline between them, the region stays larger than the drop
+  // gate and, without the second cut, is dropped with the hand in it. Cut again alone with
+  // the thresholds halved, the hand is found alone with its five tips.
+  const WallScene scene = HandBeforeAWall(cv::Scalar(121, 155, 207));
+  const double frame_area = 640.0 * 480.0;
+  const auto run = [&](double recut_scale, std::vector<Hand>* hands) {
+    HandFeatureParams params;
+    params.skin.edge_recut_scale = recut_scale;
+    HandFeatureExtractor extractor(params);
+    extractor.Process(scene.frame, hands);
+  };
+  std::vector<Hand> hands;
+  run(0, &hands);
+  for (const Hand& hand : hands)  // no hand near the true palm
+    EXPECT_GT(cv::norm(cv::Point2d(hand.palm_center) - scene.truth.palm_center), 30.0);
+
+  run(0.5, &hands);
+  ASSERT_EQ(hands.size(), 1u);
+  const Hand& hand = hands[0];
+  EXPECT_LT(hand.area, 0.2 * frame_area);
+  EXPECT_LT(cv::norm(cv::Point2d(hand.palm_center) - scene.truth.palm_center), 8.0);
+  ASSERT_EQ(hand.fingertips.size(), 5u);
+  ExpectTipsAt(hand, scene.truth);
 }
 
 TEST(EdgeCut, AHandAloneIsNotCut) {
@@ -126,12 +159,7 @@ TEST(EdgeCut, AKnownHandIsCutFromAPatchThatJoinsItInASequence) {
   const Hand& hand = hands[0];
   EXPECT_NEAR(hand.area, alone, 0.1 * alone);
   ASSERT_EQ(hand.fingertips.size(), 5u);
-  for (const cv::Point2d& tip : truth.fingertips) {
-    double nearest = 1e9;
-    for (const Fingertip& found : hand.fingertips)
-      nearest = std::min(nearest, cv::norm(cv::Point2d(found.position) - tip));
-    EXPECT_LT(nearest, 4.0) << tip;
-  }
+  ExpectTipsAt(hand, truth);
 }
 
 TEST(EdgeCut, AKnownHandThatGrowsAloneKeepsItsFingers) {
@@ -183,12 +211,7 @@ TEST(EdgeCut, AKnownHandThatGrowsAloneKeepsItsFingers) {
   EXPECT_EQ(run(HandFeatureParams().skin.edge_memory_joined, &hands, &truth), 8);
   ASSERT_FALSE(hands.empty());
   ASSERT_EQ(hands[0].fingertips.size(), 5u);
-  for (const cv::Point2d& tip : truth.fingertips) {
-    double nearest = 1e9;
-    for (const Fingertip& found : hands[0].fingertips)
-      nearest = std::min(nearest, cv::norm(cv::Point2d(found.position) - tip));
-    EXPECT_LT(nearest, 4.0) << tip;
-  }
+  ExpectTipsAt(hands[0], truth);
 }
 
 }  // namespace
