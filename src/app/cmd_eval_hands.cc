@@ -262,7 +262,8 @@ std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int
         const bool tracked = pipeline.pose().tracked();
         t.tracked += tracked;
         const FrameScore s = ScoreFrame(pipeline.hands(), marker, truth.intrinsics);
-        if (c == 0) *frame_lines += FrameLine(label, i, s, pipeline, marker, false_hand, on_face) + "\n";
+        if (c == 0)
+          *frame_lines += FrameLine(label, i, s, pipeline, marker, false_hand, on_face) + "\n";
         t.found += s.hand_found;
         if (!tracked) {
           Tally::Untracked& u = t.untracked[std::string(PoseStatusName(pipeline.pose().status))];
