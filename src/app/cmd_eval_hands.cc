@@ -51,7 +51,11 @@ struct EvalHandsOptions {
   std::string hands;    // sign-digit photos to cut hands from (default tests/data/sign-digits)
   int composites = -1;  // real-hand composites; -1: each usable hand once
   std::string run_frames;  // runs whose name contains this have every frame written
+  std::string face_labels;  // the faces of the photos (default assets/background_faces.tsv)
 };
+
+// A labelled face counts as found when a face the detector holds covers this share of it.
+constexpr double kFaceFoundShare = 0.3;
 
 // Counts of one group of frames (a photo, a skin tone, a sequence kind, or all).
 struct Tally {
@@ -63,6 +67,9 @@ struct Tally {
   int false_hand = 0;   // frames with a hand reported off every true hand
   int face_frames = 0;  // frames with a labelled face in view
   int on_face = 0;      // of those, with a hand reported on a face (off every true hand)
+  // Labelled faces in view, summed over the frames, and of them those the face detector
+  // held in that frame (a face of its own over at least kFaceFoundShare of the label).
+  int faces_in_view = 0, faces_held = 0;
   // Of the counted frames whose count is not exact, why (a frame can have several):
   int unmasked = 0;  // under half of the true hand is skin in the mask
   int joined = 0;    // the skin region over the hand reaches beyond it by half its area
@@ -82,6 +89,7 @@ struct Tally {
     frames += t.frames, tracked += t.tracked, found += t.found, counted += t.counted;
     count_exact += t.count_exact, false_hand += t.false_hand;
     face_frames += t.face_frames, on_face += t.on_face;
+    faces_in_view += t.faces_in_view, faces_held += t.faces_held;
     unmasked += t.unmasked, joined += t.joined, missed += t.missed, spurious += t.spurious;
     tip_errors.insert(tip_errors.end(), t.tip_errors.begin(), t.tip_errors.end());
     for (const auto& [status, u] : t.untracked) {
@@ -257,6 +265,21 @@ std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int
       t.false_hand += false_hand;
       t.face_frames += !faces.empty();
       t.on_face += on_face;
+      const double to_frame = 1 / pipeline.extractor().working_scale();
+      const std::vector<cv::Rect> held = pipeline.extractor().faces().faces();
+      for (const cv::Rect& label_box : faces) {
+        const cv::Rect in_frame = label_box & cv::Rect(0, 0, bgr.cols, bgr.rows);
+        if (in_frame.empty()) continue;
+        ++t.faces_in_view;
+        for (const cv::Rect& h : held) {
+          const cv::Rect box(cvRound(h.x * to_frame), cvRound(h.y * to_frame),
+                             cvRound(h.width * to_frame), cvRound(h.height * to_frame));
+          if ((box & in_frame).area() >= kFaceFoundShare * in_frame.area()) {
+            ++t.faces_held;
+            break;
+          }
+        }
+      }
       if (marker.in_view) {
         ++t.frames;
         const bool tracked = pipeline.pose().tracked();
@@ -337,6 +360,8 @@ nlohmann::ordered_json TallyJson(const Tally& t) {
           {"false_hand_frames", t.false_hand},
           {"face_frames", t.face_frames},
           {"hand_on_face_frames", t.on_face},
+          {"labelled_faces_in_view", t.faces_in_view},
+          {"labelled_faces_found", t.faces_held},
           {"inexact_unmasked", t.unmasked},
           {"inexact_joined", t.joined},
           {"inexact_tips_missed", t.missed},
@@ -367,6 +392,18 @@ void UntrackedRows(const Tally& t, std::ostringstream* table) {
   for (const auto& [status, u] : rows) {
     std::snprintf(line, sizeof line, "| %s | %d | %d | %d | %d | %d |\n", status.c_str(),
                   u.frames, u.few_in_view, u.no_hand, u.tips_there, u.other_side);
+    *table << line;
+  }
+}
+
+// How often the face detector held the labelled faces in view, per group.
+void FaceRows(const std::map<std::string, Tally>& groups, std::ostringstream* table) {
+  *table << "\n| faces | labelled faces in view (over the frames) | held by the face detector |\n"
+            "|---|---|---|\n";
+  char line[256];
+  for (const auto& [name, t] : groups) {
+    std::snprintf(line, sizeof line, "| %s | %d | %.1f %% |\n", name.c_str(), t.faces_in_view,
+                  Percent(t.faces_held, t.faces_in_view));
     *table << line;
   }
 }
@@ -549,7 +586,7 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
     if (cutouts.empty()) throw InputError(hands + ": no hand cuts out of these photos");
   }
   const HandModel model = LoadHandModel(options.hand_model);
-  const FaceLabels labels = LoadFaceLabels();
+  const FaceLabels labels = LoadFaceLabels(options.face_labels);
   std::vector<const Config*> configs = {&config};
   Config baseline;
   if (!options.baseline.empty()) {
@@ -614,6 +651,7 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
               &table);
   InexactRows({{"all runs", all}}, &table);
   UntrackedRows(all, &table);
+  FaceRows({{"all runs", all}}, &table);
   TableRows("sequence", by_sequence, &table);
   TableRows("since the run began", by_time, &table);
   TableRows("skin tone", by_tone, &table);
@@ -677,6 +715,9 @@ void AddEvalHandsCommand(CLI::App& app, int* exit_code) {
   command->add_option("--run-frames", options->run_frames,
                       "write every frame of the runs whose name contains this text to "
                       "OUT/runs/<run>/ (skin tinted red, truth in green, palm in cyan)");
+  command->add_option("--face-labels", options->face_labels,
+                      "the labelled faces of the photos, a line each: file name, tab, "
+                      "x,y,width,height boxes (default: assets/background_faces.tsv)");
   AddHandModelOption(command, &options->hand_model);
 }
 

@@ -224,6 +224,39 @@ TEST_F(PoolCli, EvalHandsPastesRealHandsOverThePool) {
   EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
+// The labelled faces in view and how many the face detector held, frame by frame: over a
+// photo whose face is labelled (tests/data/faces), in the view of seed 26 (most seeds zoom
+// into the small photo past its face), the cascade's finer pyramid step finds it at the
+// first search and holds it; with faces off none is held. A bad label file is one error
+// line before anything is written.
+TEST_F(PoolCli, EvalHandsCountsTheLabelledFacesTheDetectorHolds) {
+  const fs::path pool = dir_ / "faces";
+  fs::create_directories(pool);
+  fs::copy_file(DataPath("tests/data/faces/dahlgren.jpg"), pool / "dahlgren.jpg");
+  test::WriteFile(dir_ / "faces.tsv", "dahlgren.jpg\t63,49,110,110\n");
+  test::WriteFile(dir_ / "fine.json", R"({"faces": {"scale_step": 1.1}})");
+  test::WriteFile(dir_ / "off.json", R"({"faces": {"enabled": false}})");
+  const std::string scenes = " --background " + pool.string() + " --face-labels " +
+                             Path("faces.tsv") + " --seeds 26 --sequence static --frames 6 " +
+                             "--composites 0";
+  ASSERT_EQ(Run("eval-hands --config " + Path("fine.json") + scenes + " --out " + Path("on")), 0)
+      << err_;
+  EXPECT_NE(out_.find("| faces | labelled faces in view"), std::string::npos) << out_;
+  ASSERT_EQ(Run("eval-hands --config " + Path("off.json") + scenes + " --out " + Path("off")), 0)
+      << err_;
+  const nlohmann::json on = nlohmann::json::parse(Slurp(dir_ / "on" / "summary.json"))["all"];
+  const nlohmann::json off = nlohmann::json::parse(Slurp(dir_ / "off" / "summary.json"))["all"];
+  EXPECT_EQ(on["labelled_faces_in_view"], 6);
+  EXPECT_EQ(on["labelled_faces_found"], 6);
+  EXPECT_EQ(off["labelled_faces_in_view"], 6);
+  EXPECT_EQ(off["labelled_faces_found"], 0);
+  test::WriteFile(dir_ / "bad.tsv", "dahlgren.jpg\t63,49,110\n");
+  ExpectInputError("eval-hands --face-labels " + Path("bad.tsv") + " --background " +
+                       pool.string() + " --seeds 500 --frames 1 --out " + Path("bad"),
+                   "bad.tsv");
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
 // A baseline config runs beside the one under test over the same frames: its figures are
 // those of a run of its own, and its worst frames stand beside the same frames after.
 TEST_F(PoolCli, ABaselineRunsBesideTheConfigUnderTest) {
