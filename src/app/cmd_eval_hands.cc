@@ -265,21 +265,18 @@ std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int
       t.false_hand += false_hand;
       t.face_frames += !faces.empty();
       t.on_face += on_face;
+      // The labelled faces are clipped to the frame already; the held ones are in the
+      // chain's working pixels.
+      std::vector<cv::Rect> held = pipeline.extractor().faces().faces();
       const double to_frame = 1 / pipeline.extractor().working_scale();
-      const std::vector<cv::Rect> held = pipeline.extractor().faces().faces();
-      for (const cv::Rect& label_box : faces) {
-        const cv::Rect in_frame = label_box & cv::Rect(0, 0, bgr.cols, bgr.rows);
-        if (in_frame.empty()) continue;
-        ++t.faces_in_view;
-        for (const cv::Rect& h : held) {
-          const cv::Rect box(cvRound(h.x * to_frame), cvRound(h.y * to_frame),
-                             cvRound(h.width * to_frame), cvRound(h.height * to_frame));
-          if ((box & in_frame).area() >= kFaceFoundShare * in_frame.area()) {
-            ++t.faces_held;
-            break;
-          }
-        }
-      }
+      for (cv::Rect& h : held)
+        h = cv::Rect(cvRound(h.x * to_frame), cvRound(h.y * to_frame),
+                     cvRound(h.width * to_frame), cvRound(h.height * to_frame));
+      t.faces_in_view += static_cast<int>(faces.size());
+      for (const cv::Rect& label_box : faces)
+        t.faces_held += std::any_of(held.begin(), held.end(), [&](const cv::Rect& h) {
+          return (h & label_box).area() >= kFaceFoundShare * label_box.area();
+        });
       if (marker.in_view) {
         ++t.frames;
         const bool tracked = pipeline.pose().tracked();
