@@ -52,7 +52,11 @@ struct EvalHandsOptions {
   int composites = -1;  // real-hand composites; -1: each usable hand once
   std::string run_frames;  // runs whose name contains this have every frame written
   std::string face_labels;  // the faces of the photos (default assets/background_faces.tsv)
+  bool hands_alone = false;  // the rendered hands over flat grey: the stages after the skin
 };
+
+// The grey that stands in for the room with --hands-alone: neutral chrominance, no skin.
+const cv::Scalar kAloneGrey(90, 90, 90);
 
 // A labelled face counts as found when a face the detector holds covers this share of it.
 constexpr double kFaceFoundShare = 0.3;
@@ -226,12 +230,13 @@ std::string FrameLine(const std::string& run, int frame, const FrameScore& s,
 // two, result 1 is a baseline, and its worst frame is also kept as config 0 saw it
 // (RunResult::paired). The first config's frames with the marker in view are appended to
 // `frame_lines`, one JSON line each. With `frames_dir` set, every frame as the first config
-// saw it is written there (fNNN.png).
+// saw it is written there (fNNN.png). With `hands_alone` the chains see the rendered hands
+// over flat grey (their exact masks), the room gone.
 std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int frames,
                                    const std::vector<const Config*>& configs,
                                    const HandModel& model, const FaceLabels& labels,
                                    const std::string& label, std::string* frame_lines,
-                                   const std::string& frames_dir) {
+                                   const std::string& frames_dir, bool hands_alone) {
   SceneGenerator generator(params, seed);
   const std::vector<cv::Rect> faces = FacesInView(generator, labels);
   const CameraModel camera = CameraOf(generator.camera());
@@ -239,12 +244,18 @@ std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int
   for (const Config* config : configs)
     pipelines.push_back(std::make_unique<MarkerPosePipeline>(*config, model, camera, true));
   std::vector<RunResult> results(configs.size());
-  cv::Mat bgr, mask, near_truth;
+  cv::Mat bgr, mask, near_truth, alone;
   FrameTruth truth;
   const cv::Mat grow = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(9, 9));
   std::vector<FrameJudgement> judged(configs.size());
   for (int i = 0; i < frames; ++i) {
     generator.Render(i, &bgr, &mask, &truth);
+    if (hands_alone) {
+      alone.create(bgr.size(), bgr.type());
+      alone.setTo(kAloneGrey);
+      bgr.copyTo(alone, mask);
+      cv::swap(alone, bgr);
+    }
     // A hand reported where no true hand is: its palm centre off every hand's mask.
     cv::dilate(mask, near_truth, grow);
     const HandTruth& marker = truth.hands.front();
@@ -608,7 +619,7 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
     }
     std::vector<RunResult> r = EvaluateRun(PoolRunParams(config.synth, run), run.seed,
                                            options.frames, configs, model, labels, run.label,
-                                           &frame_lines, frames_dir);
+                                           &frame_lines, frames_dir, options.hands_alone);
     const RunResult& main = r[0];
     by_photo[run.photo_name].Add(main.tally);
     by_tone["type " + std::to_string(run.skin_tone)].Add(main.tally);
@@ -633,6 +644,7 @@ int RunEvalHands(const EvalHandsOptions& options, const Config& config) {
                                     {"frames_per_run", options.frames},
                                     {"runs", runs},
                                     {"photos", photos.size()}};
+  summary["hands_alone"] = options.hands_alone;
   summary["all"] = TallyJson(all);
   summary["untracked"] = UntrackedJson(all);
   if (!options.baseline.empty()) summary["baseline"] = TallyJson(all_baseline);
@@ -715,6 +727,9 @@ void AddEvalHandsCommand(CLI::App& app, int* exit_code) {
   command->add_option("--face-labels", options->face_labels,
                       "the labelled faces of the photos, a line each: file name, tab, "
                       "x,y,width,height boxes (default: assets/background_faces.tsv)");
+  command->add_flag("--hands-alone", options->hands_alone,
+                    "the rendered hands over flat grey (their exact masks, no room): what the "
+                    "stages after the skin mask make of them; the composites are unchanged");
   AddHandModelOption(command, &options->hand_model);
 }
 

@@ -257,6 +257,32 @@ TEST_F(PoolCli, EvalHandsCountsTheLabelledFacesTheDetectorHolds) {
   EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
+// --hands-alone: the rendered hands over flat grey, so the chain sees their exact masks.
+// Over a portrait (skin and a face beside the hand) the room is gone from the frames and
+// nothing but the hand is reported; the frames written show the grey where the room was.
+TEST_F(PoolCli, EvalHandsWithTheHandsAloneSeesNoRoom) {
+  const fs::path pool = dir_ / "portrait";
+  fs::create_directories(pool);
+  fs::copy_file(DataPath("tests/data/faces/dahlgren.jpg"), pool / "dahlgren.jpg");
+  ASSERT_EQ(Run("eval-hands --hands-alone --background " + pool.string() +
+                " --seeds 26 --sequence static --frames 4 --composites 0 --run-frames s26 --out " +
+                Path("alone")),
+            0)
+      << err_;
+  const nlohmann::json summary = nlohmann::json::parse(Slurp(dir_ / "alone" / "summary.json"));
+  EXPECT_EQ(summary["hands_alone"], true);
+  EXPECT_EQ(summary["all"]["frames_in_view"], 4);
+  EXPECT_EQ(summary["all"]["false_hand_frames"], 0);
+  EXPECT_EQ(summary["all"]["hand_found"], 1.0);
+  const fs::path runs = dir_ / "alone" / "runs";
+  ASSERT_TRUE(fs::is_directory(runs));
+  const fs::path run = fs::directory_iterator(runs)->path();
+  const cv::Mat frame = cv::imread((run / "f000.png").string());
+  ASSERT_FALSE(frame.empty());
+  // The top-left corner lies far from the hand: the grey, untouched by the overlays.
+  EXPECT_EQ(frame.at<cv::Vec3b>(2, 2), cv::Vec3b(90, 90, 90));
+}
+
 // A baseline config runs beside the one under test over the same frames: its figures are
 // those of a run of its own, and its worst frames stand beside the same frames after.
 TEST_F(PoolCli, ABaselineRunsBesideTheConfigUnderTest) {
