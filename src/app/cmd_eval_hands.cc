@@ -55,9 +55,6 @@ struct EvalHandsOptions {
   bool hands_alone = false;  // the rendered hands over flat grey: the stages after the skin
 };
 
-// The grey that stands in for the room with --hands-alone: neutral chrominance, no skin.
-const cv::Scalar kAloneGrey(90, 90, 90);
-
 // A labelled face counts as found when a face the detector holds covers this share of it.
 constexpr double kFaceFoundShare = 0.3;
 
@@ -250,12 +247,7 @@ std::vector<RunResult> EvaluateRun(const SynthParams& params, uint64_t seed, int
   std::vector<FrameJudgement> judged(configs.size());
   for (int i = 0; i < frames; ++i) {
     generator.Render(i, &bgr, &mask, &truth);
-    if (hands_alone) {
-      alone.create(bgr.size(), bgr.type());
-      alone.setTo(kAloneGrey);
-      bgr.copyTo(alone, mask);
-      cv::swap(alone, bgr);
-    }
+    if (hands_alone) KeepHandsAlone(mask, &bgr, &alone);
     // A hand reported where no true hand is: its palm centre off every hand's mask.
     cv::dilate(mask, near_truth, grow);
     const HandTruth& marker = truth.hands.front();

@@ -370,6 +370,8 @@ void AddEvalPoseCommand(CLI::App& app, int* exit_code) {
       exit_code, [options, pool](const Config& config) {
         if (options->scenes.empty() == pool->seeds.empty())
           throw InputError("eval-pose: give either --scenes or --seeds");
+        if (!options->scenes.empty() && pool->hands_alone)
+          throw InputError("eval-pose: --hands-alone needs --seeds (it redraws rendered runs)");
         if (!options->scenes.empty()) return RunEvalPose(*options, config);
         pool->out = options->out;
         pool->hand_model = options->hand_model;
@@ -388,6 +390,9 @@ void AddEvalPoseCommand(CLI::App& app, int* exit_code) {
                       "with --seeds: a config file run side by side (its figures, and the "
                       "worst run's plot before and after)")
       ->check(CLI::ExistingFile);
+  command->add_flag("--hands-alone", pool->hands_alone,
+                    "with --seeds: the rendered hands over flat grey (their exact masks, no "
+                    "room): the pose on a perfect segmentation");
   command->add_option("--out", options->out, "folder for the summary, table and plot")->required();
   command->add_option("--max-frames", options->max_frames, "evaluate at most this many frames");
   command->add_flag("--static", options->is_static, "the hand holds still: report anchor jitter");

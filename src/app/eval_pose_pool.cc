@@ -28,17 +28,18 @@ namespace fs = std::filesystem;
 std::vector<std::vector<PoseFrame>> EvaluatePoseRun(const SynthParams& params, uint64_t seed,
                                                 int frames,
                                                 const std::vector<const Config*>& configs,
-                                                const HandModel& model) {
+                                                const HandModel& model, bool hands_alone) {
   SceneGenerator generator(params, seed);
   const CameraModel camera = CameraOf(generator.camera());
   std::vector<std::unique_ptr<MarkerPosePipeline>> pipelines;
   for (const Config* config : configs)
     pipelines.push_back(std::make_unique<MarkerPosePipeline>(*config, model, camera, true));
   std::vector<std::vector<PoseFrame>> results(configs.size());
-  cv::Mat bgr, mask;
+  cv::Mat bgr, mask, alone;
   FrameTruth truth;
   for (int i = 0; i < frames; ++i) {
     generator.Render(i, &bgr, &mask, &truth);
+    if (hands_alone) KeepHandsAlone(mask, &bgr, &alone);
     const HandTruth& marker = truth.hands.front();
     for (size_t c = 0; c < configs.size(); ++c) {
       MarkerPosePipeline& pipeline = *pipelines[c];
@@ -128,7 +129,8 @@ int RunEvalPosePool(const PosePoolOptions& options, const Config& config) {
   int done = 0;
   for (const PoolRun& run : pool) {
     std::vector<std::vector<PoseFrame>> r =
-        EvaluatePoseRun(PoolRunParams(config.synth, run), run.seed, options.frames, configs, model);
+        EvaluatePoseRun(PoolRunParams(config.synth, run), run.seed, options.frames, configs, model,
+                        options.hands_alone);
     const PoseTally t = TallyRun(r[0]);
     by_sequence[run.sequence].Add(t);
     by_tone["type " + std::to_string(run.skin_tone)].Add(t);
@@ -147,6 +149,7 @@ int RunEvalPosePool(const PosePoolOptions& options, const Config& config) {
                                     {"runs", pool.size()},
                                     {"photos", photos.size()},
                                     {"flip_threshold_deg", kFlipDeg}};
+  summary["hands_alone"] = options.hands_alone;
   summary["all"] = PoseTallyJson(all);
   if (!options.baseline.empty()) summary["baseline"] = PoseTallyJson(all_baseline);
   for (const auto& [key, groups] : {std::pair{"by_sequence", &by_sequence},

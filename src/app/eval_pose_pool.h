@@ -20,6 +20,7 @@ struct PosePoolOptions {
   std::vector<std::string> sequences;    // empty: every kind
   std::string out, hand_model;
   std::string baseline;  // a config file run beside the one under test
+  bool hands_alone = false;  // the rendered hands over flat grey (pool_runs.h)
 };
 
 int RunEvalPosePool(const PosePoolOptions& options, const Config& config);

@@ -1,6 +1,7 @@
 #include "app/pool_runs.h"
 
 #include <filesystem>
+#include <opencv2/core.hpp>
 #include <sstream>
 
 #include "core/errors.h"
@@ -61,6 +62,13 @@ CameraModel CameraOf(const CameraIntrinsics& k) {
   camera.camera_matrix = cv::Matx33d(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
   camera.image_size = {k.width, k.height};
   return camera;
+}
+
+void KeepHandsAlone(const cv::Mat& mask, cv::Mat* bgr, cv::Mat* scratch) {
+  scratch->create(bgr->size(), bgr->type());
+  scratch->setTo(cv::Scalar(90, 90, 90));
+  bgr->copyTo(*scratch, mask);
+  cv::swap(*scratch, *bgr);
 }
 
 }  // namespace handar

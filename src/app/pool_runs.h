@@ -38,4 +38,8 @@ SynthParams PoolRunParams(const SynthParams& base, const PoolRun& run);
 // The pinhole camera of synthetic frames (no distortion).
 CameraModel CameraOf(const CameraIntrinsics& k);
 
+// `--hands-alone`: the rendered hands of `bgr` (where `mask` is set) over flat grey
+// (90, 90, 90: neutral, no skin), the room gone; `scratch` is reused between frames.
+void KeepHandsAlone(const cv::Mat& mask, cv::Mat* bgr, cv::Mat* scratch);
+
 }  // namespace handar

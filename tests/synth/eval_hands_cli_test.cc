@@ -69,6 +69,8 @@ TEST_F(PoolCli, BadPoolsAreOneErrorLineAndWriteNothing) {
   ExpectInputError("eval-hands --seeds 9-3 --out " + Path("out_seeds"), "--seeds");
   ExpectInputError("eval-pose --seeds 9-3 --out " + Path("out_seeds"), "--seeds");
   ExpectInputError("eval-pose --out " + Path("out_seeds"), "either --scenes or --seeds");
+  ExpectInputError("eval-pose --hands-alone --scenes " + Path("x") + " --out " + Path("out_seeds"),
+                   "--hands-alone needs --seeds");
   ExpectInputError("eval-pose --seeds 3 --scenes " + Path("x") + " --out " + Path("out_seeds"),
                    "either --scenes or --seeds");
   EXPECT_FALSE(fs::exists(dir_ / "out_seeds"));
@@ -281,6 +283,14 @@ TEST_F(PoolCli, EvalHandsWithTheHandsAloneSeesNoRoom) {
   ASSERT_FALSE(frame.empty());
   // The top-left corner lies far from the hand: the grey, untouched by the overlays.
   EXPECT_EQ(frame.at<cv::Vec3b>(2, 2), cv::Vec3b(90, 90, 90));
+  // The pose over the same runs: flagged in its summary, every frame judged.
+  ASSERT_EQ(Run("eval-pose --hands-alone --background " + pool.string() +
+                " --seeds 26 --sequence static --frames 4 --out " + Path("pose")),
+            0)
+      << err_;
+  const nlohmann::json pose = nlohmann::json::parse(Slurp(dir_ / "pose" / "summary.json"));
+  EXPECT_EQ(pose["hands_alone"], true);
+  EXPECT_EQ(pose["all"]["frames_in_view"], 4);
 }
 
 // A baseline config runs beside the one under test over the same frames: its figures are
