@@ -1,7 +1,6 @@
 #include "app/pool_runs.h"
 
 #include <filesystem>
-#include <opencv2/core.hpp>
 #include <sstream>
 
 #include "core/errors.h"
@@ -66,7 +65,7 @@ CameraModel CameraOf(const CameraIntrinsics& k) {
 
 void KeepHandsAlone(const cv::Mat& mask, cv::Mat* bgr, cv::Mat* scratch) {
   scratch->create(bgr->size(), bgr->type());
-  scratch->setTo(cv::Scalar(90, 90, 90));
+  scratch->setTo(cv::Scalar(kHandsAloneGrey[0], kHandsAloneGrey[1], kHandsAloneGrey[2]));
   bgr->copyTo(*scratch, mask);
   cv::swap(*scratch, *bgr);
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -39,7 +40,8 @@ SynthParams PoolRunParams(const SynthParams& base, const PoolRun& run);
 CameraModel CameraOf(const CameraIntrinsics& k);
 
 // `--hands-alone`: the rendered hands of `bgr` (where `mask` is set) over flat grey
-// (90, 90, 90: neutral, no skin), the room gone; `scratch` is reused between frames.
+// (kHandsAloneGrey: neutral, no skin), the room gone; `scratch` is reused between frames.
+inline const cv::Vec3b kHandsAloneGrey(90, 90, 90);
 void KeepHandsAlone(const cv::Mat& mask, cv::Mat* bgr, cv::Mat* scratch);
 
 }  // namespace handar

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "app/pool_runs.h"
 #include "core/paths.h"
 #include "support/cli_test.h"
 
@@ -282,7 +283,7 @@ TEST_F(PoolCli, EvalHandsWithTheHandsAloneSeesNoRoom) {
   const cv::Mat frame = cv::imread((run / "f000.png").string());
   ASSERT_FALSE(frame.empty());
   // The top-left corner lies far from the hand: the grey, untouched by the overlays.
-  EXPECT_EQ(frame.at<cv::Vec3b>(2, 2), cv::Vec3b(90, 90, 90));
+  EXPECT_EQ(frame.at<cv::Vec3b>(2, 2), kHandsAloneGrey);
   // The pose over the same runs: flagged in its summary, every frame judged.
   ASSERT_EQ(Run("eval-pose --hands-alone --background " + pool.string() +
                 " --seeds 26 --sequence static --frames 4 --out " + Path("pose")),
