@@ -8,7 +8,7 @@ export CCACHE_NOHASHDIR ?= 1
 
 .PHONY: all deps configure build demo demo-strip test bench soak eval eval-gestures eval-synth eval-pose eval-thermal eval-numpad eval-contacts clean
 .PHONY: backgrounds eval-hands eval-hands-tune eval-pose-pool eval-pose-pool-tune eval-occlusion eval-occlusion-tune
-.PHONY: eval-gestures-pool eval-gestures-pool-tune templates
+.PHONY: eval-gestures-pool eval-gestures-pool-tune templates hand-map
 .PHONY: test-asan fuzz tidy
 
 all: build
@@ -126,6 +126,10 @@ $(BUILD)/templates-sign-digits/index.json: scripts/make-default-templates.sh | b
 # Rebuilds the shipped gesture store (templates/) with record-templates.
 templates: build
 	scripts/make-default-templates.sh $(BUILD)
+
+# Retrains the hand map network (assets/hand_map.onnx) on the pool's tuning half.
+hand-map: build backgrounds
+	scripts/train-hand-map.sh $(BUILD)
 
 # Thermal touch: Kurz's Table 1 protocol on simulated sequences, ours vs the 4.2 baseline.
 eval-thermal: build

@@ -64,6 +64,23 @@ void Segmentation(benchmark::State& state, cv::Size size, const HandFeatureParam
   }
 }
 
+// The hand map alone (on whatever the config says): the network, its map and the gate.
+void Map(benchmark::State& state, cv::Size size, const HandFeatureParams& params) {
+  const cv::Mat frame = BenchFrame(size, BenchScene::kSkinWall);
+  HandMapParams on = params.map;
+  on.enabled = true;
+  HandMap map(on);
+  SkinSegmenter segmenter(params.skin);
+  cv::Mat skin, mask, hand;
+  segmenter.Process(frame, &skin);
+  for (auto _ : state) {
+    map.Process(frame, &hand);
+    skin.copyTo(mask);
+    map.Gate(hand, &mask);
+    benchmark::DoNotOptimize(mask.data);
+  }
+}
+
 void HandFeatures(benchmark::State& state, cv::Size size, const HandFeatureParams& params,
                   BenchScene scene) {
   const cv::Mat frame = BenchFrame(size, scene);
@@ -152,6 +169,7 @@ void RegisterVisionBenchmarks(const HandFeatureParams& params, int repetitions) 
     const std::pair<const char*, Stage> stages[] = {
         {"reference_cvtcolor", [s, params](benchmark::State& st) { Reference(st, s, params); }},
         {"skin_segmentation", [s, params](benchmark::State& st) { Segmentation(st, s, params); }},
+        {"hand_map", [s, params](benchmark::State& st) { Map(st, s, params); }},
         {"hand_features",
          [s, params](benchmark::State& st) { HandFeatures(st, s, params, BenchScene::kRoom); }},
         {"hand_features_pale",

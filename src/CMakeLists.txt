@@ -44,6 +44,7 @@ add_library(handar_vision STATIC
   vision/capsule.cc
   vision/hand_colour.cc
   vision/faces.cc
+  vision/hand_map.cc
   vision/hand_extractor.cc
   vision/fingertips.cc
   vision/finger_identity.cc
@@ -63,7 +64,7 @@ add_library(handar_vision STATIC
   vision/chamfer_distance.cc
   vision/upsample.cc)
 target_link_libraries(handar_vision PUBLIC handar_core Eigen3::Eigen ${OpenCV_LIBS} opencv_calib3d
-  opencv_objdetect)
+  opencv_objdetect opencv_dnn)
 
 add_library(handar_gesture STATIC
   gesture/hand_template.cc

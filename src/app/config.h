@@ -50,6 +50,7 @@ void ForEachSection(Self& config, F&& f) {
   f("background", config.features.background);
   f("hand_colour", config.features.colour);
   f("faces", config.features.faces);
+  f("hand_map", config.features.map);
   f("hands", config.features.hands);
   f("fingertips", config.features.fingertips);
   f("identity", config.features.identity);

@@ -29,6 +29,7 @@ HandFeatureExtractor::HandFeatureExtractor(const HandFeatureParams& params)
       colour_(params.colour, {params.skin.cb_min, params.skin.cb_max, params.skin.cr_min,
                               params.skin.cr_max}),
       faces_(params.faces),
+      map_(params.map),
       extractor_(params.hands),
       fingertips_(params.fingertips),
       gesture_fingertips_(GestureFingertipParams(params)),
@@ -52,6 +53,11 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands,
   segmenter_.UseTable(colour && colour_.learned() ? &colour_.table() : nullptr, colour_.bounds());
   if (learn) background_.Observe(*input);
   segmenter_.Process(*input, &mask_);
+  // The hand map gates the colour: skin the network does not see as a hand leaves the mask.
+  if (map_.enabled()) {
+    map_.Process(*input, &hand_map_);
+    map_.Gate(hand_map_, &mask_);
+  }
   // Between searches the faces held leave the mask at once; a search needs the hands
   // found without them: a face where a hand shows its fingers is that hand (spread fingers
   // look like a face to the cascade), and the other faces leave the mask after it.
@@ -78,6 +84,7 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands,
                                      seed, reach, near, &mask_);
   }
   if (grown) {
+    if (map_.enabled()) map_.Gate(hand_map_, &mask_);
     RemoveNotHands(learn);
     FindHands(*input, hands);
   }
@@ -89,6 +96,7 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands,
                                  hands->front().bbox.tl() - cv::Point(1, 1)) >=
           segmenter_.params().bright_pale_fraction) {
     segmenter_.ProcessBright(*input, &mask_);
+    if (map_.enabled()) map_.Gate(hand_map_, &mask_);
     RemoveNotHands(learn);
     FindHands(*input, hands);
   }

@@ -15,6 +15,7 @@
 #include "vision/fingertips.h"
 #include "vision/hand_colour.h"
 #include "vision/hand_extractor.h"
+#include "vision/hand_map.h"
 #include "vision/skin_segmenter.h"
 #include "vision/still_background.h"
 #include "vision/upsample.h"
@@ -26,6 +27,7 @@ struct HandFeatureParams {
   StillBackgroundParams background;
   HandColourParams colour;
   FaceParams faces;
+  HandMapParams map;
   HandExtractorParams hands;
   FingertipParams fingertips;
   FingerIdentityParams identity;
@@ -64,6 +66,8 @@ class HandFeatureExtractor {
   RegionDepth Depth(int index) const;
 
   const cv::Mat& mask() const { return mask_; }  // skin mask at working resolution
+  // The hand map of the last frame (empty when hand_map is off), working resolution.
+  const cv::Mat& hand_map() const { return hand_map_; }
   double working_scale() const { return scale_; }
   SkinSegmenter& segmenter() { return segmenter_; }
   const StillBackground& background() const { return background_; }
@@ -110,11 +114,12 @@ class HandFeatureExtractor {
   StillBackground background_;
   HandColour colour_;
   FaceExcluder faces_;
+  HandMap map_;
   HandExtractor extractor_;
   FingertipDetector fingertips_, gesture_fingertips_;
   FingerIdentifier identifier_;
   LinearUpsampler upsampler_;
-  cv::Mat working_, mask_, core_;
+  cv::Mat working_, mask_, core_, hand_map_;
   cv::Mat input_;                 // the last sequence frame's working image (a header)
   const std::vector<Hand>* hands_ = nullptr;  // its hands, in the input's pixels
   std::vector<cv::Point> offsets_;            // where their regions lie in input_

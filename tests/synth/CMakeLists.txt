@@ -8,6 +8,7 @@ add_executable(handar_synth_tests
   eval_occlusion_cli_test.cc
   hand_composite_test.cc
   foundation_on_synth_test.cc
+  hand_map_on_synth_test.cc
   hand_model_on_synth_test.cc)
 target_link_libraries(handar_synth_tests PRIVATE handar_app handar_cli_test_support handar_hand_model_fit GTest::gtest
   GTest::gtest_main)
