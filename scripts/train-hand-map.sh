@@ -14,7 +14,7 @@ runs="${2:-1080}"
 epochs="${3:-40}"
 out="${4:-assets/hand_map.onnx}"
 first="${5:-7000}"
-composites="${6:-1500}"
+composites="${6:-3000}"
 pool="${POOL:-$build/backgrounds/tune}"
 for tool in "$build/handar" "$build/tools/handar_make_composites"; do
   [ -x "$tool" ] || { echo "train-hand-map: $tool not built (run make build)" >&2; exit 1; }

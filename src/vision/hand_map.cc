@@ -49,18 +49,9 @@ void HandMap::Process(const cv::Mat& bgr, cv::Mat* map) {
       .copyTo(blob_);
   net_->net.setInput(blob_);
   const cv::Mat out = net_->net.forward();  // 1x1xHxW logits, one per 2x2 input cell
-  cv::Mat(out.size[2], out.size[3], CV_32F, const_cast<float*>(out.ptr<float>())).copyTo(grid_);
+  const cv::Mat logits(out.size[2], out.size[3], CV_32F, const_cast<float*>(out.ptr<float>()));
   const double t = params_.threshold, cut = std::log(t / (1 - t));
-  if (params_.fill_holes) {
-    // A cell the map leaves out but encloses (a highlight on the palm, a crease the
-    // network doubts) is hand: the cells not reached from the grid's border are filled.
-    cv::compare(grid_, cut, cells_, cv::CMP_GE);
-    cv::copyMakeBorder(cells_, outside_, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
-    cv::floodFill(outside_, cv::Point(0, 0), 255);
-    const cv::Mat inside = outside_(cv::Rect(1, 1, cells_.cols, cells_.rows));
-    grid_.setTo(cut + 1, inside == 0);
-  }
-  cv::resize(grid_, up_, bgr.size(), 0, 0, cv::INTER_LINEAR);
+  cv::resize(logits, up_, bgr.size(), 0, 0, cv::INTER_LINEAR);
   cv::compare(up_, cut, *map, cv::CMP_GE);
   const int grow = static_cast<int>(std::lround(params_.grow * FrameScale(bgr.rows)));
   if (grow > 0)

@@ -24,7 +24,6 @@ struct HandMapParams {
   bool enabled = false;
   double threshold = 0.5;    // a cell is hand when its probability is at least this
   double grow = 2;           // the map grown by this many px (480-line frame) at its edge
-  bool fill_holes = true;    // cells the map encloses are hand
   // A skin region with at least this share of its pixels in the map is kept whole (a
   // lone hand keeps the highlights and creases the network doubts); the others keep only
   // their pixels in the map (a hand joined to a wall or face parts from it). 1: every
@@ -40,7 +39,6 @@ struct HandMapParams {
     v("threshold", self.threshold, RealRange{0.01, 0.99},
       "probability at which a cell of the map is hand");
     v("grow", self.grow, RealRange{0, 32}, "growth of the map at its edge, px at 480 lines");
-    v("fill_holes", self.fill_holes, "cells the map encloses are hand");
     v("keep_share", self.keep_share, RealRange{0, 1},
       "a skin region with this share of its pixels in the map is kept whole (1: none)");
   }
@@ -70,7 +68,7 @@ class HandMap {
   struct Network;  // the dnn module's net, kept out of this header
   HandMapParams params_;
   std::unique_ptr<Network> net_;
-  cv::Mat small_, blob_, grid_, up_, cells_, outside_, labels_;
+  cv::Mat small_, blob_, up_, labels_;
   std::vector<int> area_, inside_;
 };
 

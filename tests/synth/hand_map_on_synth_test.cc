@@ -99,10 +99,10 @@ TEST(HandMap, CoversTheHandAndLittleOfTheRoom) {
   const double recall = held / hand, precision = held / shown;
   std::printf("hand map: recall %.3f, precision %.3f; skin that is hand: box %.3f, gated %.3f\n",
               recall, precision, skin_hand / skin, gated_hand / gated);
-  // Reached: recall 0.988, precision 0.822; the box 0.633, gated 0.877.
+  // Reached: recall 0.989, precision 0.897; the box 0.633, gated 0.954.
   EXPECT_GT(recall, 0.95);
-  EXPECT_GT(precision, 0.75);
-  EXPECT_GT(gated_hand / gated, skin_hand / skin + 0.15);
+  EXPECT_GT(precision, 0.8);
+  EXPECT_GT(gated_hand / gated, skin_hand / skin + 0.2);
 }
 
 }  // namespace
