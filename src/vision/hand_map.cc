@@ -21,14 +21,26 @@ HandMap::HandMap(const HandMapParams& params) : params_(params) {
   const std::string path =
       params_.model.empty() ? DataPath("assets/hand_map.onnx") : params_.model;
   net_ = std::make_unique<Network>();
+  const std::string error = "hand_map: cannot read the network " + path;
   try {
     net_->net = cv::dnn::readNetFromONNX(path);
   } catch (const cv::Exception&) {
-    throw InputError("hand_map.model: cannot read the network " + path);
+    throw InputError(error);
   }
-  if (net_->net.empty()) throw InputError("hand_map.model: cannot read the network " + path);
+  if (net_->net.empty()) throw InputError(error);
   net_->net.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
   net_->net.setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
+  // One frame's worth, so a network of another shape is refused here, not mid-run.
+  cv::Mat probe;
+  try {
+    net_->net.setInput(cv::Mat(std::vector<int>{1, 3, kInputRows, 160}, CV_32F, cv::Scalar(0)));
+    probe = net_->net.forward();
+  } catch (const cv::Exception&) {
+    throw InputError(error + ": it does not take a 3-channel frame");
+  }
+  if (probe.dims != 4 || probe.size[1] != 1 || probe.size[2] != kInputRows / 2 ||
+      probe.size[3] != 80)
+    throw InputError(error + ": it does not give one logit per 2x2 cell");
 }
 
 HandMap::~HandMap() = default;

@@ -1,10 +1,11 @@
-// The hand map (beyond 004): a small convolutional network, trained on synthetic hands
-// over photos of rooms (scripts/hand-net), that tells for every cell of a coarse grid
-// whether it shows a hand or forearm. Colour alone cannot part a hand from a wall, a door
-// or a face of its colour; the network sees the shapes around each cell (about 70 px of
-// the 160x120 input, a quarter of the frame) as well. Its map gates the colour box: a
-// skin pixel outside the map leaves the mask, so the box still gives the outline
-// (docs/vision.md, "The hand map").
+// The hand map (beyond 004): a small convolutional network, trained on rendered hands and
+// on real hands pasted over photos of rooms (scripts/hand-net), that tells for every cell
+// of a coarse grid whether it shows a hand or forearm. Colour alone cannot part a hand
+// from a wall, a door or a face of its colour; the network sees the shapes around each
+// cell (about 70 px of the 160x120 input, a quarter of the frame) as well. Its map gates
+// the colour box region by region: a skin region mostly in the map is kept whole, the
+// others keep only their pixels in it, so the box still gives the outline (docs/vision.md,
+// "The hand map").
 //
 // The network (ONNX, read with OpenCV's dnn module) takes the frame shrunk to
 // kInputRows lines (its width kept in proportion, a multiple of 8) in YCrCb, each
@@ -48,7 +49,7 @@ class HandMap {
  public:
   static constexpr int kInputRows = 120;
 
-  // Reads the network when enabled; InputError when it cannot be read.
+  // Reads the network when enabled; InputError when it cannot be read or is not a map.
   explicit HandMap(const HandMapParams& params);
   ~HandMap();
   HandMap(const HandMap&) = delete;

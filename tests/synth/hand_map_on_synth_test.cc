@@ -33,7 +33,7 @@ TEST(HandMap, InputKeepsTheFramesProportionsInMultiplesOfEight) {
   EXPECT_EQ(HandMap::InputSize({480, 640}), cv::Size(88, 120));
 }
 
-TEST(HandMap, AMissingNetworkIsAnInputErrorNamingTheKey) {
+TEST(HandMap, AMissingOrWrongNetworkIsAnInputError) {
   HandMapParams p = On();
   p.model = "/nonexistent/hand_map.onnx";
   try {
@@ -41,8 +41,12 @@ TEST(HandMap, AMissingNetworkIsAnInputErrorNamingTheKey) {
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::kBadInput);
-    EXPECT_NE(std::string(e.what()).find("hand_map.model"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("hand_map: cannot read the network"), std::string::npos)
+        << e.what();
   }
+  // A file that is no network.
+  p.model = DataPath("assets/backgrounds/board.jpg");
+  EXPECT_THROW(HandMap{p}, Error);
   p.enabled = false;  // off: the file is never read
   EXPECT_NO_THROW(HandMap{p});
 }
