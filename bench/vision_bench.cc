@@ -64,7 +64,8 @@ void Segmentation(benchmark::State& state, cv::Size size, const HandFeatureParam
   }
 }
 
-// The hand map alone (on whatever the config says): the network, its map and the gate.
+// The hand map alone, on even when the config leaves it off: the network, its map and the
+// gate over the skin-wall frame's colour mask.
 void Map(benchmark::State& state, cv::Size size, const HandFeatureParams& params) {
   const cv::Mat frame = BenchFrame(size, BenchScene::kSkinWall);
   HandMapParams on = params.map;

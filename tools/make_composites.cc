@@ -19,7 +19,8 @@
 int main(int argc, char** argv) {
   if (argc != 7 || (std::string(argv[6]) != "even" && std::string(argv[6]) != "odd")) {
     std::fprintf(stderr,
-                 "usage: handar_make_composites HANDS_DIR PHOTOS_DIR OUT_DIR COUNT SEED even|odd\n");
+                 "usage: handar_make_composites HANDS_DIR PHOTOS_DIR OUT_DIR COUNT SEED "
+                 "even|odd\n");
     return 2;
   }
   try {

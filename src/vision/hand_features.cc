@@ -53,7 +53,7 @@ void HandFeatureExtractor::Process(const cv::Mat& bgr, std::vector<Hand>* hands,
   segmenter_.UseTable(colour && colour_.learned() ? &colour_.table() : nullptr, colour_.bounds());
   if (learn) background_.Observe(*input);
   segmenter_.Process(*input, &mask_);
-  // The hand map gates the colour: skin the network does not see as a hand leaves the mask.
+  // The hand map gates the colour: a skin region mostly outside it keeps only its part in it.
   if (map_.enabled()) {
     map_.Process(*input, &hand_map_);
     map_.Gate(hand_map_, &mask_);

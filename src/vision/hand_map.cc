@@ -18,8 +18,7 @@ struct HandMap::Network {
 HandMap::HandMap(const HandMapParams& params) : params_(params) {
   ValidateParams(params_, "hand_map");
   if (!params_.enabled) return;
-  const std::string path =
-      params_.model.empty() ? DataPath("assets/hand_map.onnx") : params_.model;
+  const std::string path = params_.model.empty() ? DataPath("assets/hand_map.onnx") : params_.model;
   net_ = std::make_unique<Network>();
   const std::string error = "hand_map: cannot read the network " + path;
   try {

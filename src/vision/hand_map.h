@@ -23,8 +23,8 @@ namespace handar {
 
 struct HandMapParams {
   bool enabled = false;
-  double threshold = 0.5;    // a cell is hand when its probability is at least this
-  double grow = 2;           // the map grown by this many px (480-line frame) at its edge
+  double threshold = 0.5;  // a cell is hand when its probability is at least this
+  double grow = 2;         // the map grown by this many px (480-line frame) at its edge
   // A skin region with at least this share of its pixels in the map is kept whole (a
   // lone hand keeps the highlights and creases the network doubts); the others keep only
   // their pixels in the map (a hand joined to a wall or face parts from it). 1: every

@@ -58,9 +58,9 @@ TEST(HandMap, TheGateKeepsRegionsMostlyInTheMapWhole) {
   p.keep_share = 0.8;
   HandMap gate(p);  // off: Gate needs no network
   cv::Mat mask = cv::Mat::zeros(40, 100, CV_8UC1), map = cv::Mat::zeros(40, 100, CV_8UC1);
-  mask(cv::Rect(0, 0, 10, 10)).setTo(255);    // A: 100 px, 90 inside
+  mask(cv::Rect(0, 0, 10, 10)).setTo(255);  // A: 100 px, 90 inside
   map(cv::Rect(0, 0, 10, 9)).setTo(255);
-  mask(cv::Rect(20, 0, 20, 10)).setTo(255);   // B: 200 px, 100 inside
+  mask(cv::Rect(20, 0, 20, 10)).setTo(255);  // B: 200 px, 100 inside
   map(cv::Rect(20, 0, 10, 10)).setTo(255);
   mask(cv::Rect(60, 20, 10, 10)).setTo(255);  // C: 100 px, none inside
   gate.Gate(map, &mask);
