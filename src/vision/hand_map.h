@@ -2,7 +2,7 @@
 // on real hands pasted over photos of rooms (scripts/hand-net), that tells for every cell
 // of a coarse grid whether it shows a hand or forearm. Colour alone cannot part a hand
 // from a wall, a door or a face of its colour; the network sees the shapes around each
-// cell (about 70 px of the 160x120 input, a quarter of the frame) as well. Its map gates
+// cell (123 px of the 160x120 input, most of the frame) as well. Its map gates
 // the colour box region by region: a skin region mostly in the map is kept whole, the
 // others keep only their pixels in it, so the box still gives the outline (docs/vision.md,
 // "The hand map").
