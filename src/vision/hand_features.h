@@ -66,8 +66,6 @@ class HandFeatureExtractor {
   RegionDepth Depth(int index) const;
 
   const cv::Mat& mask() const { return mask_; }  // skin mask at working resolution
-  // The hand map of the last frame (empty when hand_map is off), working resolution.
-  const cv::Mat& hand_map() const { return hand_map_; }
   double working_scale() const { return scale_; }
   SkinSegmenter& segmenter() { return segmenter_; }
   const StillBackground& background() const { return background_; }

@@ -55,9 +55,8 @@ void HandMap::Process(const cv::Mat& bgr, cv::Mat* map) {
   const cv::Size input = InputSize(bgr.size());
   cv::resize(bgr, small_, input, 0, 0, cv::INTER_AREA);
   cv::cvtColor(small_, small_, cv::COLOR_BGR2YCrCb);
-  cv::dnn::blobFromImage(small_, 1.0 / 64, cv::Size(), cv::Scalar(128, 128, 128), false, false,
-                         CV_32F)
-      .copyTo(blob_);
+  cv::dnn::blobFromImage(small_, blob_, 1.0 / 64, cv::Size(), cv::Scalar(128, 128, 128), false,
+                         false, CV_32F);
   net_->net.setInput(blob_);
   const cv::Mat out = net_->net.forward();  // 1x1xHxW logits, one per 2x2 input cell
   const cv::Mat logits(out.size[2], out.size[3], CV_32F, const_cast<float*>(out.ptr<float>()));
